@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(quadwalk VERSION 0.1.0 LANGUAGES C CXX)
+
+# quadwalk: forceplate processing for quadrupedal walking (Usherwood et al.).
+# Every dependency comes from Debian's packages (see scripts/setup.sh); the
+# build never downloads anything.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  # -O2: fmt 9 + GCC 12 at -O3 raises a false -Wstringop-overflow (notes/dependencies.md).
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(QUADWALK_WERROR "Treat warnings in quadwalk's own code as errors" ON)
+option(QUADWALK_BUILD_TESTS "Build the test suite" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode kinsol nvecserial sunmatrixdense sunlinsoldense)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+include(cmake/QuadwalkTargets.cmake)
+
+add_subdirectory(stages)
+add_subdirectory(pipeline)
+
+if(QUADWALK_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+option(QUADWALK_BUILD_BENCH "Build the Google Benchmark targets under bench/" OFF)
+if(QUADWALK_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+# Benchmarks (Google Benchmark). Built with -DQUADWALK_BUILD_BENCH=ON.

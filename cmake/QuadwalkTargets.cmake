@@ -1,0 +1,32 @@
+# Helpers so every quadwalk library and test gets the same warnings.
+# Third-party headers come in through imported targets (-isystem), so
+# -Werror only applies to the project's own code.
+
+function(quadwalk_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                           -Wno-sign-conversion)
+  if(QUADWALK_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# quadwalk_library(name SOURCES ... DEPS ...)
+function(quadwalk_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${ARG_DEPS})
+  quadwalk_warnings(${name})
+endfunction()
+
+# quadwalk_test(name SOURCES ... DEPS ...)
+function(quadwalk_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    QUADWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    QUADWALK_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  quadwalk_warnings(${name})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()

@@ -1,0 +1,16 @@
+#pragma once
+// One subcommand per file in pipeline/cli/. Each add_*_command() registers its
+// subcommand on the app; the subcommand's callback stores the process exit
+// status in `exit_code` (0 ok, 1 some trial failed, 2 bad command line or
+// configuration; see ../shared/spec/interface.md).
+
+#include <CLI/CLI.hpp>
+
+namespace quadwalk::cli {
+
+void add_trial_command(CLI::App& app, int& exit_code);
+void add_model_command(CLI::App& app, int& exit_code);
+void add_sweep_command(CLI::App& app, int& exit_code);
+void add_limit_command(CLI::App& app, int& exit_code);
+
+}  // namespace quadwalk::cli

@@ -1,0 +1,38 @@
+// quadwalk: the single binary. Parses the command line and hands over to one
+// subcommand; the only place that turns exceptions into exit statuses.
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+#include "pipeline/cli/commands.hpp"
+#include "stages/common/errors.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"quadwalk: forceplate mechanics of quadrupedal walking (Usherwood et al.)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "quadwalk 0.1.0");
+  int exit_code = 0;
+  quadwalk::cli::add_trial_command(app, exit_code);
+  quadwalk::cli::add_model_command(app, exit_code);
+  quadwalk::cli::add_sweep_command(app, exit_code);
+  quadwalk::cli::add_limit_command(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const quadwalk::ConfigError& e) {
+    std::cerr << "quadwalk: configuration error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "quadwalk: " << e.what() << "\n";
+    return 1;
+  }
+  return exit_code;
+}

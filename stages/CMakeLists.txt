@@ -1,0 +1,7 @@
+add_subdirectory(common)
+add_subdirectory(load)
+add_subdirectory(filter)
+add_subdirectory(events)
+add_subdirectory(com)
+add_subdirectory(energetics)
+add_subdirectory(model)

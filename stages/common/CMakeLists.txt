@@ -1,0 +1,1 @@
+quadwalk_library(quadwalk_common SOURCES errors.cpp sha256.cpp)

@@ -1,0 +1,51 @@
+#include "stages/common/errors.hpp"
+
+#include <utility>
+
+namespace quadwalk {
+namespace {
+
+std::string format_input(const std::string& file, const std::string& message, long line,
+                         long column, const std::string& field) {
+  std::string out = file;
+  if (line > 0) out += ":" + std::to_string(line);
+  if (line > 0 && column > 0) out += ":" + std::to_string(column);
+  out += ": ";
+  if (!field.empty()) out += "field '" + field + "': ";
+  out += message;
+  return out;
+}
+
+std::string format_config(const std::string& file, const std::string& key,
+                          const std::string& message, long line, long column) {
+  std::string out = file.empty() ? std::string("<command line>") : file;
+  if (line > 0) out += ":" + std::to_string(line);
+  if (line > 0 && column > 0) out += ":" + std::to_string(column);
+  out += ": ";
+  if (!key.empty()) out += "key '" + key + "': ";
+  out += message;
+  return out;
+}
+
+}  // namespace
+
+InputError::InputError(std::string file, std::string message, long line, long column,
+                       std::string field)
+    : std::runtime_error(format_input(file, message, line, column, field)),
+      file_(std::move(file)),
+      message_(std::move(message)),
+      line_(line),
+      column_(column),
+      field_(std::move(field)) {}
+
+ConfigError::ConfigError(std::string file, std::string key, std::string message, long line,
+                         long column)
+    : std::runtime_error(format_config(file, key, message, line, column)),
+      file_(std::move(file)),
+      key_(std::move(key)),
+      line_(line) {}
+
+NumericsError::NumericsError(std::string stage, const std::string& message)
+    : std::runtime_error(stage + ": " + message), stage_(std::move(stage)) {}
+
+}  // namespace quadwalk

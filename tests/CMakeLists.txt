@@ -1,0 +1,8 @@
+add_subdirectory(stages/common)
+add_subdirectory(stages/load)
+add_subdirectory(stages/filter)
+add_subdirectory(stages/events)
+add_subdirectory(stages/com)
+add_subdirectory(stages/energetics)
+add_subdirectory(stages/model)
+add_subdirectory(pipeline)
