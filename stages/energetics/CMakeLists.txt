@@ -1,1 +1,1 @@
-# filled in by the energetics stage
+quadwalk_library(quadwalk_energetics SOURCES energetics.cpp DEPS quadwalk_common)

@@ -1,1 +1,1 @@
-# tests of the energetics stage
+quadwalk_test(test_energetics SOURCES test_energetics.cpp DEPS quadwalk_energetics)

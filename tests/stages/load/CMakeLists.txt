@@ -1,1 +1,2 @@
-# tests of the load stage
+quadwalk_test(test_load SOURCES test_csv_table.cpp test_plain_text.cpp test_trial_folder.cpp
+  DEPS quadwalk_load)

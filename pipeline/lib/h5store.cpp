@@ -1,0 +1,147 @@
+#include "pipeline/lib/h5store.hpp"
+
+namespace quadwalk::h5 {
+namespace {
+
+H5::StrType vlen_string() {
+  H5::StrType t(H5::PredType::C_S1, H5T_VARIABLE);
+  t.setCset(H5T_CSET_UTF8);
+  return t;
+}
+
+void set_units(H5::DataSet& ds, const std::string& units) { set_attr(ds, "units", units); }
+
+}  // namespace
+
+void quiet_errors() { H5::Exception::dontPrint(); }
+
+H5::Group create_group(H5::Group& parent, const std::string& name) {
+  return parent.createGroup(name);
+}
+
+void write_vector(H5::Group& g, const std::string& name, const std::vector<double>& v,
+                  const std::string& units) {
+  const hsize_t dims[1] = {v.size()};
+  H5::DataSpace space(1, dims);
+  H5::DataSet ds = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space);
+  if (!v.empty()) ds.write(v.data(), H5::PredType::NATIVE_DOUBLE);
+  set_units(ds, units);
+}
+
+void write_matrix(H5::Group& g, const std::string& name, const Eigen::MatrixXd& m,
+                  const std::string& units) {
+  const hsize_t dims[2] = {static_cast<hsize_t>(m.rows()), static_cast<hsize_t>(m.cols())};
+  H5::DataSpace space(2, dims);
+  H5::DataSet ds = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space);
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rm = m;
+  if (rm.size() > 0) ds.write(rm.data(), H5::PredType::NATIVE_DOUBLE);
+  set_units(ds, units);
+}
+
+void write_scalar(H5::Group& g, const std::string& name, double value, const std::string& units) {
+  H5::DataSet ds = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR));
+  ds.write(&value, H5::PredType::NATIVE_DOUBLE);
+  set_units(ds, units);
+}
+
+void write_strings(H5::Group& g, const std::string& name, const std::vector<std::string>& v) {
+  const hsize_t dims[1] = {v.size()};
+  H5::DataSpace space(1, dims);
+  const H5::StrType t = vlen_string();
+  H5::DataSet ds = g.createDataSet(name, t, space);
+  std::vector<const char*> ptrs;
+  for (const auto& s : v) ptrs.push_back(s.c_str());
+  if (!ptrs.empty()) ds.write(ptrs.data(), t);
+}
+
+void set_attr(H5::H5Object& obj, const std::string& name, const std::string& value) {
+  const H5::StrType t = vlen_string();
+  H5::Attribute a = obj.createAttribute(name, t, H5::DataSpace(H5S_SCALAR));
+  const char* p = value.c_str();
+  a.write(t, &p);
+}
+
+void set_attr(H5::H5Object& obj, const std::string& name, double value) {
+  H5::Attribute a =
+      obj.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR));
+  a.write(H5::PredType::NATIVE_DOUBLE, &value);
+}
+
+void set_attr(H5::H5Object& obj, const std::string& name, long value) {
+  H5::Attribute a = obj.createAttribute(name, H5::PredType::NATIVE_LONG, H5::DataSpace(H5S_SCALAR));
+  a.write(H5::PredType::NATIVE_LONG, &value);
+}
+
+std::vector<double> read_vector(const H5::Group& g, const std::string& name) {
+  H5::DataSet ds = g.openDataSet(name);
+  const H5::DataSpace space = ds.getSpace();
+  std::vector<double> v(static_cast<std::size_t>(space.getSimpleExtentNpoints()));
+  if (!v.empty()) ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
+  return v;
+}
+
+Eigen::MatrixXd read_matrix(const H5::Group& g, const std::string& name) {
+  H5::DataSet ds = g.openDataSet(name);
+  const H5::DataSpace space = ds.getSpace();
+  hsize_t dims[2] = {0, 0};
+  if (space.getSimpleExtentNdims() != 2) {
+    throw H5::DataSetIException("read_matrix", name + " is not two-dimensional");
+  }
+  space.getSimpleExtentDims(dims);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rm(
+      static_cast<Eigen::Index>(dims[0]), static_cast<Eigen::Index>(dims[1]));
+  if (rm.size() > 0) ds.read(rm.data(), H5::PredType::NATIVE_DOUBLE);
+  return rm;
+}
+
+double read_scalar(const H5::Group& g, const std::string& name) {
+  H5::DataSet ds = g.openDataSet(name);
+  double v = 0;
+  ds.read(&v, H5::PredType::NATIVE_DOUBLE);
+  return v;
+}
+
+std::vector<std::string> read_strings(const H5::Group& g, const std::string& name) {
+  H5::DataSet ds = g.openDataSet(name);
+  const auto n = static_cast<std::size_t>(ds.getSpace().getSimpleExtentNpoints());
+  std::vector<char*> ptrs(n, nullptr);
+  const H5::StrType t = vlen_string();
+  if (n > 0) ds.read(ptrs.data(), t);
+  std::vector<std::string> out;
+  for (char* p : ptrs) out.emplace_back(p ? p : "");
+  if (n > 0) {
+    H5::DataSet::vlenReclaim(ptrs.data(), t, ds.getSpace());
+  }
+  return out;
+}
+
+std::string read_units(const H5::Group& g, const std::string& dataset) {
+  return attr_string(g.openDataSet(dataset), "units");
+}
+
+std::string attr_string(const H5::H5Object& obj, const std::string& name) {
+  H5::Attribute a = obj.openAttribute(name);
+  std::string s;
+  a.read(a.getStrType(), s);
+  return s;
+}
+
+double attr_double(const H5::H5Object& obj, const std::string& name) {
+  H5::Attribute a = obj.openAttribute(name);
+  double v = 0;
+  a.read(H5::PredType::NATIVE_DOUBLE, &v);
+  return v;
+}
+
+long attr_long(const H5::H5Object& obj, const std::string& name) {
+  H5::Attribute a = obj.openAttribute(name);
+  long v = 0;
+  a.read(H5::PredType::NATIVE_LONG, &v);
+  return v;
+}
+
+bool has_attr(const H5::H5Object& obj, const std::string& name) {
+  return obj.attrExists(name);
+}
+
+}  // namespace quadwalk::h5

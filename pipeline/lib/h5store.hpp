@@ -1,0 +1,43 @@
+#pragma once
+// Small helpers over the HDF5 C++ API for the trial files: every numeric
+// dataset carries a `units` attribute; strings are variable-length UTF-8.
+// HDF5 is not thread-safe in Debian's build: callers serialise all use.
+
+#include <H5Cpp.h>
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace quadwalk::h5 {
+
+// Silences HDF5's automatic error-stack printing; call once at start-up.
+void quiet_errors();
+
+H5::Group create_group(H5::Group& parent, const std::string& name);
+
+void write_vector(H5::Group& g, const std::string& name, const std::vector<double>& v,
+                  const std::string& units);
+// Rows = samples. Stored row-major (samples x columns) as h5py expects.
+void write_matrix(H5::Group& g, const std::string& name, const Eigen::MatrixXd& m,
+                  const std::string& units);
+void write_scalar(H5::Group& g, const std::string& name, double value, const std::string& units);
+void write_strings(H5::Group& g, const std::string& name, const std::vector<std::string>& v);
+
+void set_attr(H5::H5Object& obj, const std::string& name, const std::string& value);
+void set_attr(H5::H5Object& obj, const std::string& name, double value);
+void set_attr(H5::H5Object& obj, const std::string& name, long value);
+
+std::vector<double> read_vector(const H5::Group& g, const std::string& name);
+Eigen::MatrixXd read_matrix(const H5::Group& g, const std::string& name);
+double read_scalar(const H5::Group& g, const std::string& name);
+std::vector<std::string> read_strings(const H5::Group& g, const std::string& name);
+std::string read_units(const H5::Group& g, const std::string& dataset);
+
+std::string attr_string(const H5::H5Object& obj, const std::string& name);
+double attr_double(const H5::H5Object& obj, const std::string& name);
+long attr_long(const H5::H5Object& obj, const std::string& name);
+bool has_attr(const H5::H5Object& obj, const std::string& name);
+
+}  // namespace quadwalk::h5

@@ -1,0 +1,52 @@
+#pragma once
+// The load stage's output: a faithful model of what the trial's files hold,
+// before any processing. Samples are uniform: sample i of a record is at
+// t0_s + i / rate_hz on the clock shared by the force and marker files.
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace quadwalk {
+
+struct SourceFile {
+  std::string path;    // as given to the loader
+  std::string sha256;  // hex digest of the file's bytes
+};
+
+// trial.yaml (optional). The `truth:` block of synthetic trials is never read
+// by the pipeline: processing must not see what the generator put in.
+struct TrialMeta {
+  std::string dog;
+  std::string speed_label;
+  std::string notes;
+};
+
+struct Raw {
+  // grf.csv: force on the dog from the ground, lab axes, N. Rows = samples,
+  // columns = Fx, Fy, Fz. NaN = missing sample.
+  double force_rate_hz = 0.0;
+  double force_t0_s = 0.0;
+  Eigen::MatrixXd force_N;
+
+  // markers.csv: one M x 3 matrix (x, y, z in m, lab axes) per marker, in the
+  // order of the file's header. NaN = missing (occluded).
+  double marker_rate_hz = 0.0;
+  double marker_t0_s = 0.0;
+  std::vector<std::string> marker_names;
+  std::vector<Eigen::MatrixXd> markers_m;
+
+  std::vector<SourceFile> sources;
+  TrialMeta meta;
+  std::vector<std::string> warnings;  // non-fatal findings, for the log
+
+  // Index of the marker called `name`, if present.
+  std::optional<std::size_t> marker_index(const std::string& name) const;
+  double force_t_end_s() const {
+    return force_t0_s + static_cast<double>(force_N.rows() - 1) / force_rate_hz;
+  }
+};
+
+}  // namespace quadwalk

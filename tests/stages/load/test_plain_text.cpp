@@ -1,0 +1,79 @@
+#include "stages/load/plain_text.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "stages/common/errors.hpp"
+
+using namespace quadwalk;
+
+TEST(GrfCsv, ColumnsInAnyOrderExtraIgnored) {
+  const auto r = parse_grf_csv("Fz,extra,time,Fy,Fx\n200,9,0.000,2,1\n201,9,0.001,,3\n", "grf.csv");
+  EXPECT_DOUBLE_EQ(r.rate_hz, 1000.0);
+  EXPECT_DOUBLE_EQ(r.t0_s, 0.0);
+  ASSERT_EQ(r.force_N.rows(), 2);
+  EXPECT_DOUBLE_EQ(r.force_N(0, 0), 1.0);
+  EXPECT_DOUBLE_EQ(r.force_N(0, 2), 200.0);
+  EXPECT_TRUE(std::isnan(r.force_N(1, 1)));
+  EXPECT_DOUBLE_EQ(r.force_N(1, 0), 3.0);
+}
+
+TEST(GrfCsv, MissingFzNamed) {
+  try {
+    parse_grf_csv("time,Fx,Fy\n0,1,2\n0.001,1,2\n", "t/grf.csv");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "t/grf.csv");
+    EXPECT_NE(std::string(e.what()).find("missing required column 'Fz'"), std::string::npos);
+  }
+}
+
+TEST(MarkersCsv, GroupsAxesByName) {
+  const auto r = parse_markers_csv(
+      "time,trunk_x,trunk_y,trunk_z,LH_x,LH_y,LH_z\n"
+      "0,1,2,3,4,5,6\n"
+      "0.25,1.5,2,3,,5,6\n",
+      "markers.csv");
+  EXPECT_DOUBLE_EQ(r.rate_hz, 4.0);
+  ASSERT_EQ(r.names.size(), 2u);
+  EXPECT_EQ(r.names[0], "trunk");
+  EXPECT_EQ(r.names[1], "LH");
+  EXPECT_DOUBLE_EQ(r.positions_m[0](1, 0), 1.5);
+  EXPECT_DOUBLE_EQ(r.positions_m[1](0, 2), 6.0);
+  // One missing coordinate makes the whole sample missing.
+  EXPECT_TRUE(std::isnan(r.positions_m[1](1, 0)));
+  EXPECT_TRUE(std::isnan(r.positions_m[1](1, 2)));
+}
+
+TEST(MarkersCsv, IncompleteMarkerIsAnError) {
+  try {
+    parse_markers_csv("time,LH_x,LH_y\n0,1,2\n1,1,2\n", "markers.csv");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "markers.csv:1: marker 'LH' has no column 'LH_z': a marker needs all three of "
+                 "_x,_y,_z");
+  }
+}
+
+TEST(TrialYaml, ReadsMetaIgnoresTruthWarnsUnknown) {
+  std::vector<std::string> warnings;
+  const auto m = parse_trial_yaml("dog: dog3\nspeed_label: slow\ntruth: {V_mps: 1.0}\ncolour: red\n",
+                                  "trial.yaml", warnings);
+  EXPECT_EQ(m.dog, "dog3");
+  EXPECT_EQ(m.speed_label, "slow");
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("trial.yaml:4: unknown key 'colour'"), std::string::npos);
+}
+
+TEST(TrialYaml, BadYamlNamesLine) {
+  std::vector<std::string> warnings;
+  try {
+    parse_trial_yaml("dog: [a,\n", "trial.yaml", warnings);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "trial.yaml");
+    EXPECT_GT(e.line(), 0);
+  }
+}

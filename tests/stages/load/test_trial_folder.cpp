@@ -1,0 +1,61 @@
+#include "stages/load/trial_folder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "stages/common/errors.hpp"
+#include "stages/common/sha256.hpp"
+
+namespace fs = std::filesystem;
+using namespace quadwalk;
+
+namespace {
+
+fs::path make_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("quadwalk_test_load_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+}  // namespace
+
+TEST(TrialFolder, LoadsAndHashes) {
+  const fs::path d = make_dir("ok");
+  const std::string grf = "time,Fx,Fy,Fz\n0,0,0,100\n0.001,0,0,101\n";
+  write(d / "grf.csv", grf);
+  write(d / "markers.csv", "time,trunk_x,trunk_y,trunk_z\n0,0,0,0.5\n0.004,0.004,0,0.5\n");
+  write(d / "trial.yaml", "dog: dog1\n");
+  const Raw raw = load_trial_folder(d);
+  EXPECT_DOUBLE_EQ(raw.force_rate_hz, 1000.0);
+  EXPECT_DOUBLE_EQ(raw.marker_rate_hz, 250.0);
+  ASSERT_EQ(raw.sources.size(), 3u);
+  EXPECT_EQ(raw.sources[0].sha256, sha256_hex(grf));
+  EXPECT_EQ(raw.meta.dog, "dog1");
+  EXPECT_EQ(raw.marker_index("trunk"), 0u);
+  EXPECT_FALSE(raw.marker_index("LH").has_value());
+}
+
+TEST(TrialFolder, MissingFileNamed) {
+  const fs::path d = make_dir("missing");
+  write(d / "grf.csv", "time,Fx,Fy,Fz\n0,0,0,100\n0.001,0,0,101\n");
+  try {
+    load_trial_folder(d);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), (d / "markers.csv").string());
+    EXPECT_EQ(e.message(), "file not found");
+  }
+}
+
+TEST(TrialFolder, MissingFolderNamed) {
+  try {
+    load_trial_folder("/nonexistent/quadwalk/trial");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "/nonexistent/quadwalk/trial");
+  }
+}
