@@ -1,1 +1,1 @@
-quadwalk_library(quadwalk_energetics SOURCES energetics.cpp DEPS quadwalk_common)
+quadwalk_library(quadwalk_energetics SOURCES energetics.cpp energetics_h5.cpp DEPS quadwalk_common quadwalk_h5store)

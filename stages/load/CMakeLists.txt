@@ -1,2 +1,2 @@
-quadwalk_library(quadwalk_load SOURCES csv_table.cpp plain_text.cpp trial_folder.cpp
-  DEPS quadwalk_common Eigen3::Eigen yaml-cpp)
+quadwalk_library(quadwalk_load SOURCES csv_table.cpp plain_text.cpp trial_folder.cpp load_h5.cpp
+  DEPS quadwalk_common quadwalk_h5store Eigen3::Eigen yaml-cpp)

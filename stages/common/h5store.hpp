@@ -22,6 +22,11 @@ void write_vector(H5::Group& g, const std::string& name, const std::vector<doubl
 // Rows = samples. Stored row-major (samples x columns) as h5py expects.
 void write_matrix(H5::Group& g, const std::string& name, const Eigen::MatrixXd& m,
                   const std::string& units);
+// A samples x items x 3 array (e.g. markers: M samples x K markers x xyz),
+// given as one M x 3 matrix per item.
+void write_array3(H5::Group& g, const std::string& name, const std::vector<Eigen::MatrixXd>& items,
+                  const std::string& units);
+std::vector<Eigen::MatrixXd> read_array3(const H5::Group& g, const std::string& name);
 void write_scalar(H5::Group& g, const std::string& name, double value, const std::string& units);
 void write_strings(H5::Group& g, const std::string& name, const std::vector<std::string>& v);
 

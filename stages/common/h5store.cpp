@@ -1,4 +1,4 @@
-#include "pipeline/lib/h5store.hpp"
+#include "stages/common/h5store.hpp"
 
 namespace quadwalk::h5 {
 namespace {
@@ -36,6 +36,49 @@ void write_matrix(H5::Group& g, const std::string& name, const Eigen::MatrixXd& 
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rm = m;
   if (rm.size() > 0) ds.write(rm.data(), H5::PredType::NATIVE_DOUBLE);
   set_units(ds, units);
+}
+
+void write_array3(H5::Group& g, const std::string& name, const std::vector<Eigen::MatrixXd>& items,
+                  const std::string& units) {
+  const hsize_t m = items.empty() ? 0 : static_cast<hsize_t>(items.front().rows());
+  const hsize_t k = items.size();
+  const hsize_t dims[3] = {m, k, 3};
+  std::vector<double> buf(static_cast<std::size_t>(m * k * 3));
+  for (hsize_t j = 0; j < k; ++j) {
+    for (hsize_t i = 0; i < m; ++i) {
+      for (hsize_t a = 0; a < 3; ++a) {
+        buf[static_cast<std::size_t>((i * k + j) * 3 + a)] =
+            items[j](static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(a));
+      }
+    }
+  }
+  H5::DataSpace space(3, dims);
+  H5::DataSet ds = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space);
+  if (!buf.empty()) ds.write(buf.data(), H5::PredType::NATIVE_DOUBLE);
+  set_units(ds, units);
+}
+
+std::vector<Eigen::MatrixXd> read_array3(const H5::Group& g, const std::string& name) {
+  H5::DataSet ds = g.openDataSet(name);
+  const H5::DataSpace space = ds.getSpace();
+  if (space.getSimpleExtentNdims() != 3) {
+    throw H5::DataSetIException("read_array3", name + " is not three-dimensional");
+  }
+  hsize_t dims[3] = {0, 0, 0};
+  space.getSimpleExtentDims(dims);
+  std::vector<double> buf(static_cast<std::size_t>(dims[0] * dims[1] * dims[2]));
+  if (!buf.empty()) ds.read(buf.data(), H5::PredType::NATIVE_DOUBLE);
+  std::vector<Eigen::MatrixXd> items(static_cast<std::size_t>(dims[1]),
+                                     Eigen::MatrixXd(static_cast<Eigen::Index>(dims[0]), 3));
+  for (hsize_t j = 0; j < dims[1]; ++j) {
+    for (hsize_t i = 0; i < dims[0]; ++i) {
+      for (hsize_t a = 0; a < 3; ++a) {
+        items[j](static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(a)) =
+            buf[static_cast<std::size_t>((i * dims[1] + j) * dims[2] + a)];
+      }
+    }
+  }
+  return items;
 }
 
 void write_scalar(H5::Group& g, const std::string& name, double value, const std::string& units) {

@@ -1,0 +1,63 @@
+#include "stages/load/load_h5.hpp"
+
+#include "stages/common/h5store.hpp"
+
+namespace quadwalk {
+namespace {
+
+std::vector<double> times(double t0, double rate, Eigen::Index n) {
+  std::vector<double> t(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) t[static_cast<std::size_t>(i)] = t0 + static_cast<double>(i) / rate;
+  return t;
+}
+
+}  // namespace
+
+void write_raw(H5::Group& g, const Raw& raw) {
+  h5::write_matrix(g, "force_N", raw.force_N, "N");
+  H5::DataSet f = g.openDataSet("force_N");
+  h5::set_attr(f, "columns", std::string("Fx,Fy,Fz"));
+  h5::set_attr(f, "frame", std::string("lab axes; force on the dog from the ground"));
+  h5::write_vector(g, "force_time_s", times(raw.force_t0_s, raw.force_rate_hz, raw.force_N.rows()),
+                   "s");
+  h5::write_scalar(g, "force_rate_hz", raw.force_rate_hz, "Hz");
+  h5::write_scalar(g, "force_t0_s", raw.force_t0_s, "s");
+  h5::write_array3(g, "markers_m", raw.markers_m, "m");
+  const Eigen::Index m = raw.markers_m.empty() ? 0 : raw.markers_m.front().rows();
+  h5::write_strings(g, "marker_names", raw.marker_names);
+  h5::write_vector(g, "marker_time_s", times(raw.marker_t0_s, raw.marker_rate_hz, m), "s");
+  h5::write_scalar(g, "marker_rate_hz", raw.marker_rate_hz, "Hz");
+  h5::write_scalar(g, "marker_t0_s", raw.marker_t0_s, "s");
+  std::vector<std::string> files, hashes;
+  for (const auto& s : raw.sources) {
+    files.push_back(s.path);
+    hashes.push_back(s.sha256);
+  }
+  h5::write_strings(g, "source_files", files);
+  h5::write_strings(g, "source_sha256", hashes);
+  h5::set_attr(g, "dog", raw.meta.dog);
+  h5::set_attr(g, "speed_label", raw.meta.speed_label);
+  h5::set_attr(g, "notes", raw.meta.notes);
+}
+
+Raw read_raw(const H5::Group& g) {
+  Raw raw;
+  raw.force_N = h5::read_matrix(g, "force_N");
+  raw.force_rate_hz = h5::read_scalar(g, "force_rate_hz");
+  raw.force_t0_s = h5::read_scalar(g, "force_t0_s");
+  raw.markers_m = h5::read_array3(g, "markers_m");
+  raw.marker_names = h5::read_strings(g, "marker_names");
+  raw.marker_rate_hz = h5::read_scalar(g, "marker_rate_hz");
+  raw.marker_t0_s = h5::read_scalar(g, "marker_t0_s");
+  const auto files = h5::read_strings(g, "source_files");
+  const auto hashes = h5::read_strings(g, "source_sha256");
+  for (std::size_t i = 0; i < files.size() && i < hashes.size(); ++i) {
+    raw.sources.push_back({files[i], hashes[i]});
+  }
+  raw.meta.dog = h5::attr_string(g, "dog");
+  raw.meta.speed_label = h5::attr_string(g, "speed_label");
+  raw.meta.notes = h5::attr_string(g, "notes");
+  return raw;
+}
+
+}  // namespace quadwalk

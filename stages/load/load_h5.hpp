@@ -1,0 +1,16 @@
+#pragma once
+// The load stage's HDF5 adapter: the /raw group.
+//   force_N (N x 3: Fx, Fy, Fz) [N], force_time_s [s], force_rate_hz [Hz]
+//   markers_m (M x K x 3) [m], marker_names (K), marker_time_s [s], marker_rate_hz [Hz]
+//   source_files, source_sha256; attributes dog, speed_label, notes
+
+#include <H5Cpp.h>
+
+#include "stages/load/raw.hpp"
+
+namespace quadwalk {
+
+void write_raw(H5::Group& g, const Raw& raw);
+Raw read_raw(const H5::Group& g);
+
+}  // namespace quadwalk
