@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# One command from a fresh Debian 12 machine to results: installs what is
+# missing (apt-get, Debian's packages only), builds quadwalk, and runs the
+# main job on the bundled sample trials, writing results under out/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(cmake g++ pkg-config libeigen3-dev libsundials-dev libhdf5-dev hdf5-tools
+  libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libfmt-dev
+  nlohmann-json3-dev gnuplot-nox python3-h5py python3-scipy python3-numpy)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+
+if [ "${1:-}" = "--deps-only" ]; then exit 0; fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo
+cmake --build build -j"$(nproc)" --target quadwalk
+
+# The main job: every bundled sample trial through every stage.
+scripts/run_samples.sh build/quadwalk out

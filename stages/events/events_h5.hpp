@@ -1,0 +1,16 @@
+#pragma once
+// The events stage's HDF5 adapter: the /events group. Per foot (LH, RH, LF,
+// RF): <foot>_on_s, <foot>_off_s (every contact found; NaN where the record
+// starts or ends in stance), <foot>_duty_factor. The analysed step: H1_s,
+// H2_s, step_s, T_s, F1_s, phase_pct (Eq. 1), V_mps, theta_hind_deg (Eq. 2),
+// froude; attributes direction (+x/-x), H1_foot, H2_foot, F1_foot.
+
+#include <H5Cpp.h>
+
+#include "stages/events/events.hpp"
+
+namespace quadwalk {
+
+void write_events(H5::Group& g, const Gait& gait);
+
+}  // namespace quadwalk
