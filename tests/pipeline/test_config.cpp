@@ -1,0 +1,110 @@
+#include "pipeline/lib/config.hpp"
+
+#include <gtest/gtest.h>
+
+#include "stages/common/errors.hpp"
+#include "tests/pipeline/trial_fixture.hpp"
+
+namespace fs = std::filesystem;
+using namespace quadwalk;
+
+namespace {
+
+const char* kGood =
+    "id: dog3\n"
+    "breed: Australian shepherd\n"
+    "sex: female\n"
+    "mass_kg: 21.7\n"
+    "hindlimb_m: 0.46\n"
+    "back_m: 0.52\n"
+    "forelimb_m: 0.47\n";
+
+fs::path dog_file(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / ("quadwalk_test_" + name + ".yaml");
+  fixture::write_text(p, text);
+  return p;
+}
+
+std::string error_of(const std::string& name, const std::string& text) {
+  try {
+    load_dog_file(dog_file(name, text));
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "<no error>";
+}
+
+std::string tmp(const std::string& name) {
+  return (fs::temp_directory_path() / ("quadwalk_test_" + name + ".yaml")).string();
+}
+
+}  // namespace
+
+TEST(DogConfig, ReadsTheBundledDog) {
+  const DogConfig d = load_dog_file(fixture::source_dir() / "config/dogs/dog3.yaml");
+  EXPECT_EQ(d.id, "dog3");
+  EXPECT_EQ(d.breed, "Australian shepherd");
+  EXPECT_DOUBLE_EQ(d.mass_kg, 21.7);
+  EXPECT_DOUBLE_EQ(d.hindlimb_m, 0.46);
+  EXPECT_DOUBLE_EQ(d.back_m, 0.52);
+  EXPECT_DOUBLE_EQ(d.forelimb_m, 0.47);
+  EXPECT_EQ(d.markers.at("LF"), "LF");
+  EXPECT_FALSE(d.exclude_from_fig4);
+  EXPECT_DOUBLE_EQ(d.params.filter.force_cutoff_hz, 25.0);
+}
+
+TEST(DogConfig, StageSectionsOverride) {
+  const DogConfig d = load_dog_file(dog_file(
+      "sections", std::string(kGood) +
+                      "filter: {cutoff_hz: 20, reading: fourth_order_design}\n"
+                      "com: {mass_tolerance: 0.05}\n"
+                      "markers: {trunk: T10}\n"));
+  EXPECT_DOUBLE_EQ(d.params.filter.force_cutoff_hz, 20.0);
+  EXPECT_EQ(d.params.filter.reading, FilterReading::fourth_order_design);
+  EXPECT_DOUBLE_EQ(d.params.com.mass_tolerance, 0.05);
+  EXPECT_EQ(d.markers.at("trunk"), "T10");
+  EXPECT_EQ(d.markers.at("LH"), "LH");
+}
+
+TEST(DogConfig, UnknownKeySuggests) {
+  EXPECT_EQ(error_of("unknown", std::string(kGood) + "mass_kgs: 3\n"),
+            tmp("unknown") + ":8:1: key 'mass_kgs': unknown key; did you mean 'mass_kg'?");
+  EXPECT_EQ(error_of("unknown_section", std::string(kGood) + "filter:\n  cutof_hz: 20\n"),
+            tmp("unknown_section") +
+                ":9:3: key 'filter.cutof_hz': unknown key; did you mean 'filter.cutoff_hz'?");
+}
+
+TEST(DogConfig, WrongTypeNamesLine) {
+  EXPECT_EQ(error_of("type", "id: d\nmass_kg: heavy\nhindlimb_m: 0.4\nback_m: 0.5\nforelimb_m: 0.4\n"),
+            tmp("type") + ":2:10: key 'mass_kg': expected a number, got 'heavy'");
+  EXPECT_EQ(error_of("type_bool", std::string(kGood) + "exclude_from_fig4: maybe\n"),
+            tmp("type_bool") + ":8:20: key 'exclude_from_fig4': expected true or false, got 'maybe'");
+}
+
+TEST(DogConfig, MissingRequiredKey) {
+  EXPECT_EQ(error_of("missing", "id: d\nmass_kg: 3\nhindlimb_m: 0.4\nback_m: 0.5\n"),
+            tmp("missing") + ":1:1: key 'forelimb_m': missing required key");
+}
+
+TEST(DogConfig, NonPositiveLengthOrMass) {
+  EXPECT_EQ(error_of("negative", "id: d\nmass_kg: -3\nhindlimb_m: 0.4\nback_m: 0.5\nforelimb_m: 0.4\n"),
+            tmp("negative") + ":2:10: key 'mass_kg': must be a positive number, got -3");
+  EXPECT_EQ(error_of("zero", "id: d\nmass_kg: 3\nhindlimb_m: 0\nback_m: 0.5\nforelimb_m: 0.4\n"),
+            tmp("zero") + ":3:13: key 'hindlimb_m': must be a positive number, got 0");
+}
+
+TEST(DogConfig, UnknownMarkerRole) {
+  EXPECT_EQ(error_of("role", std::string(kGood) + "markers: {LHF: foot}\n"),
+            tmp("role") +
+                ":8:11: key 'markers.LHF': unknown marker role; did you mean 'LH'? (roles: trunk, "
+                "LH, RH, LF, RF)");
+}
+
+TEST(DogConfig, MissingFile) {
+  try {
+    load_dog_file("/nonexistent/dog.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/dog.yaml: cannot open the file");
+  }
+}

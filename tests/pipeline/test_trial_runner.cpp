@@ -1,0 +1,89 @@
+// The bundled sample trial through every stage, against the truth its
+// generator (scripts/make_sample_trials.py) wrote into trial.yaml.
+#include "pipeline/lib/trial_runner.hpp"
+
+#include <H5Cpp.h>
+#include <gtest/gtest.h>
+
+#include "stages/common/h5store.hpp"
+#include "tests/pipeline/trial_fixture.hpp"
+
+namespace fs = std::filesystem;
+using namespace quadwalk;
+
+namespace {
+
+DogConfig dog3() { return load_dog_file(fixture::source_dir() / "config/dogs/dog3.yaml"); }
+
+}  // namespace
+
+TEST(TrialRunner, SampleTrialMatchesItsTruth) {
+  for (const char* name : {"trial_01", "trial_02", "trial_03"}) {
+    SCOPED_TRACE(name);
+    const fs::path dir = fixture::source_dir() / "sample_trials/dog3" / name;
+    const fs::path out = fs::temp_directory_path() / "quadwalk_test_runner";
+    const TrialRun run = process_trial(dir, dog3(), out);
+    const TrialSummary& s = run.summary;
+    ASSERT_EQ(s.status, "ok");
+    EXPECT_EQ(s.trial, name);
+    const double V = fixture::truth_value(dir, "V_mps");
+    const double T = fixture::truth_value(dir, "T_s");
+    EXPECT_NEAR(*s.V_mps, V, 0.01 * V);
+    EXPECT_NEAR(*s.T_s, T, 0.010);
+    EXPECT_NEAR(*s.phase_pct, fixture::truth_value(dir, "phase_pct"), 1.0);
+    EXPECT_NEAR(*s.theta_hind_deg, fixture::truth_value(dir, "theta_hind_deg"), 0.5);
+    EXPECT_NEAR(*s.ER, fixture::truth_value(dir, "ER"), 0.03);
+    const double ep = fixture::truth_value(dir, "Ep_amp_J");
+    EXPECT_NEAR(*s.Ep_amp_obs_J, ep, 0.05 * ep);
+    // The generator adds a 1 N plate offset to the lab Fx: 1 N / m x step,
+    // negative in the direction of travel when the dog walks towards -x.
+    const double sign = s.direction == "+x" ? 1.0 : -1.0;
+    EXPECT_NEAR(*s.dvx_resid_mps, sign * 1.0 / 21.7 * T / 2, 0.01);
+    EXPECT_NEAR(*s.plate_mass_kg, 21.7, 0.05);
+    EXPECT_TRUE(fs::exists(run.h5_file));
+  }
+}
+
+TEST(TrialRunner, HdfFileHasEveryStageWithUnitsAndProvenance) {
+  const fs::path dir = fixture::source_dir() / "sample_trials/dog3/trial_02";
+  const fs::path out = fs::temp_directory_path() / "quadwalk_test_runner_h5";
+  const TrialRun run = process_trial(dir, dog3(), out);
+  ASSERT_EQ(run.summary.status, "ok");
+  h5::quiet_errors();
+  H5::H5File f(run.h5_file.string(), H5F_ACC_RDONLY);
+  for (const char* g : {"raw", "filter", "events", "com", "energetics"}) {
+    SCOPED_TRACE(g);
+    H5::Group grp = f.openGroup(g);
+    EXPECT_EQ(h5::attr_string(grp, "stage"), g);
+    EXPECT_EQ(h5::attr_long(grp, "stage_version"), 1);
+    EXPECT_EQ(h5::attr_string(grp, "config_hash").size(), 64u);
+    EXPECT_EQ(h5::attr_string(grp, "input_hash").size(), 64u);
+  }
+  H5::Group com = f.openGroup("com");
+  EXPECT_EQ(h5::read_units(com, "vx_mps"), "m/s");
+  EXPECT_EQ(h5::read_units(f.openGroup("energetics"), "P_com_W"), "W");
+  EXPECT_EQ(h5::attr_string(f.openGroup("events"), "direction"), "-x");
+  EXPECT_EQ(h5::attr_string(f.openGroup("/"), "status"), "ok");
+  // The raw group records each source file's SHA-256.
+  const auto hashes = h5::read_strings(f.openGroup("raw"), "source_sha256");
+  EXPECT_EQ(hashes.size(), 3u);
+  // No temporary file left behind.
+  for (const auto& e : fs::directory_iterator(out)) {
+    EXPECT_EQ(e.path().extension(), ".h5") << e.path();
+  }
+}
+
+TEST(TrialRunner, ConfigChangeChangesOnlyDownstreamHashes) {
+  const fs::path dir = fixture::source_dir() / "sample_trials/dog3/trial_01";
+  DogConfig a = dog3();
+  DogConfig b = dog3();
+  b.params.filter.force_cutoff_hz = 20.0;
+  const TrialRun ra = process_trial(dir, a, fs::temp_directory_path() / "quadwalk_test_hash_a");
+  const TrialRun rb = process_trial(dir, b, fs::temp_directory_path() / "quadwalk_test_hash_b");
+  h5::quiet_errors();
+  H5::H5File fa(ra.h5_file.string(), H5F_ACC_RDONLY), fb(rb.h5_file.string(), H5F_ACC_RDONLY);
+  auto hash = [](H5::H5File& f, const char* g) { return h5::attr_string(f.openGroup(g), "input_hash"); };
+  EXPECT_EQ(hash(fa, "raw"), hash(fb, "raw"));
+  EXPECT_NE(hash(fa, "filter"), hash(fb, "filter"));
+  EXPECT_NE(hash(fa, "com"), hash(fb, "com"));
+}
