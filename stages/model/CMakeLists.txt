@@ -1,1 +1,6 @@
-# filled in by the model stage
+# The stiff-limbed passive 4-bar linkage model (docs/stages/model.md).
+quadwalk_library(quadwalk_model
+  SOURCES params.cpp linkage.cpp root_find.cpp cvode_segment.cpp step_model.cpp model.cpp
+          sweep.cpp limit.cpp
+  DEPS quadwalk_common Eigen3::Eigen SUNDIALS::cvode SUNDIALS::kinsol SUNDIALS::nvecserial
+       SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)

@@ -1,0 +1,66 @@
+// The model series on an observed time base.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "stages/common/constants.hpp"
+#include "stages/common/errors.hpp"
+#include "stages/model/model.hpp"
+#include "test_helpers.hpp"
+
+namespace quadwalk::model {
+namespace {
+
+using testing::dog3;
+using testing::input_at;
+
+double mean_first(const std::vector<double>& v, std::size_t n) {
+  return std::accumulate(v.begin(), v.begin() + static_cast<long>(n), 0.0) / static_cast<double>(n);
+}
+
+TEST(UniformTimeBase, FromZeroToThePeriod) {
+  const auto t = uniform_time_base(0.5, 1000.0);
+  ASSERT_EQ(t.size(), 501u);
+  EXPECT_DOUBLE_EQ(t.front(), 0.0);
+  EXPECT_DOUBLE_EQ(t.back(), 0.5);
+  EXPECT_EQ(uniform_time_base(0.5005, 1000.0).size(), 501u);
+}
+
+TEST(SampleStride, MeanForcesAreWeightAndZeroOverAStride) {
+  for (Strategy st : {Strategy::immediate, Strategy::after_fore}) {
+    ModelParams p;
+    p.strategy = st;
+    const ModelOutput o = run_model(input_at(dog3(), 24.8, 13.0, 0.25), p);
+    // n samples spanning exactly one stride (the period's end is the next stride's start).
+    const std::size_t n = 997;
+    std::vector<double> t(n);
+    for (std::size_t i = 0; i < n; ++i) t[i] = o.T_model_s * static_cast<double>(i) / n;
+    const StrideSeries s = sample_stride(o, t);
+    const double W = o.morph.mass_kg * g_mps2;
+    EXPECT_NEAR(mean_first(s.Fz_N, n) / W, 1.0, 2e-3);
+    EXPECT_NEAR(mean_first(s.Fx_N, n) / W, 0.0, 2e-3);
+    EXPECT_NEAR(mean_first(s.vx_mps, n) / o.V_mps, 1.0, 5e-2);  // time mean of sampled vx
+  }
+}
+
+TEST(SampleStride, RepeatsEveryStride) {
+  const ModelOutput o = run_model(input_at(dog3(), 24.8, 13.0, 0.25), ModelParams{});
+  const double T = o.T_model_s;
+  const StrideSeries a = sample_stride(o, {0.1, 0.3});
+  const StrideSeries b = sample_stride(o, {0.1 + T, 0.3 + T});
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(a.z_m[i], b.z_m[i], 1e-12);
+    EXPECT_NEAR(a.vx_mps[i], b.vx_mps[i], 1e-12);
+    EXPECT_NEAR(b.x_m[i] - a.x_m[i], 2 * o.geometry.step_m, 1e-12);
+  }
+  // The two steps of a stride are the same motion, one step apart.
+  const StrideSeries c = sample_stride(o, {0.1 + 0.5 * T});
+  EXPECT_NEAR(c.z_m[0], a.z_m[0], 1e-12);
+  EXPECT_NEAR(c.x_m[0] - a.x_m[0], o.geometry.step_m, 1e-12);
+  EXPECT_THROW(sample_stride(o, {0.2, 0.1}), NumericsError);
+}
+
+}  // namespace
+}  // namespace quadwalk::model
