@@ -1,6 +1,7 @@
 #include "pipeline/lib/summary.hpp"
 
 #include <cstdio>
+#include <type_traits>
 
 namespace quadwalk {
 namespace {
@@ -22,8 +23,11 @@ std::string num(const std::optional<double>& v) {
   return buf;
 }
 
-// The numeric columns in order, as (name, value) pairs.
-std::vector<std::pair<std::string, const std::optional<double>*>> numeric(const TrialSummary& s) {
+// The numeric columns in order, as (name, pointer to value) pairs; S is
+// TrialSummary or const TrialSummary.
+template <class S, class V = std::conditional_t<std::is_const_v<S>, const std::optional<double>,
+                                                std::optional<double>>>
+std::vector<std::pair<std::string, V*>> numeric(S& s) {
   return {{"V_mps", &s.V_mps},
           {"T_s", &s.T_s},
           {"phase_pct", &s.phase_pct},
@@ -37,7 +41,9 @@ std::vector<std::pair<std::string, const std::optional<double>*>> numeric(const 
           {"dvz_resid_mps", &s.dvz_resid_mps}};
 }
 
-std::vector<std::pair<std::string, const std::optional<double>*>> extra(const TrialSummary& s) {
+template <class S, class V = std::conditional_t<std::is_const_v<S>, const std::optional<double>,
+                                                std::optional<double>>>
+std::vector<std::pair<std::string, V*>> extra(S& s) {
   return {{"plate_mass_kg", &s.plate_mass_kg},
           {"Ek_amp_J", &s.Ek_amp_J},
           {"duty_factor_hind", &s.duty_factor_hind},
@@ -84,6 +90,26 @@ nlohmann::ordered_json summary_json(const TrialSummary& s) {
   j["flags"] = s.flags;
   for (const auto& [name, v] : extra(s)) put(name, v);
   return j;
+}
+
+TrialSummary summary_from_json(const nlohmann::json& j) {
+  TrialSummary s;
+  auto text = [&](const char* key, std::string& out) {
+    if (j.contains(key) && j[key].is_string()) out = j[key].get<std::string>();
+  };
+  text("dog", s.dog);
+  text("trial", s.trial);
+  text("status", s.status);
+  text("direction", s.direction);
+  text("flags", s.flags);
+  auto fill = [&](const std::vector<std::pair<std::string, std::optional<double>*>>& cols) {
+    for (const auto& [name, v] : cols) {
+      if (j.contains(name) && j[name].is_number()) *v = j[name].get<double>();
+    }
+  };
+  fill(numeric(s));
+  fill(extra(s));
+  return s;
 }
 
 }  // namespace quadwalk

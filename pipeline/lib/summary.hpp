@@ -31,5 +31,7 @@ std::string summary_csv_row(const TrialSummary& s);
 std::string summary_csv_header();
 // Keys = summary_columns(); empty numeric fields are null.
 nlohmann::ordered_json summary_json(const TrialSummary& s);
+// Inverse of summary_json (unknown keys ignored, missing ones left empty).
+TrialSummary summary_from_json(const nlohmann::json& j);
 
 }  // namespace quadwalk

@@ -3,8 +3,10 @@
 #include <H5Cpp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <functional>
 #include <optional>
 
 #include "stages/com/com.hpp"
@@ -13,6 +15,7 @@
 #include "stages/common/errors.hpp"
 #include "stages/common/h5store.hpp"
 #include "stages/common/provenance.hpp"
+#include "stages/common/sha256.hpp"
 #include "stages/energetics/energetics.hpp"
 #include "stages/energetics/energetics_h5.hpp"
 #include "stages/events/events.hpp"
@@ -52,8 +55,8 @@ Eigen::MatrixXd marker_for_role(const Raw& raw, const DogConfig& dog, const std:
     for (const auto& n : raw.marker_names) have += (have.empty() ? "" : ", ") + n;
     const std::string file = raw.sources.size() > 1 ? raw.sources[1].path : "markers.csv";
     throw InputError(file,
-                     "no marker '" + name + "' for role " + role +
-                         " (columns " + name + "_x/_y/_z expected; markers in the file: " + have +
+                     "no marker '" + name + "' for role " + role + " (columns " + name +
+                         "_x/_y/_z expected; markers in the file: " + have +
                          "; map roles with the dog file's markers: table)",
                      1);
   }
@@ -66,7 +69,103 @@ double mean_of(double a, double b) {
   return 0.5 * (a + b);
 }
 
+// SHA-256 over the names and bytes of every input file in the trial folder
+// (sorted by name; hidden files and outputs excluded): any edit of any input
+// makes the whole chain stale.
+std::string folder_hash(const fs::path& dir) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (!e.is_regular_file() || name.empty() || name[0] == '.') continue;
+    if (e.path().extension() == ".h5") continue;
+    files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  std::string all;
+  for (const auto& f : files) {
+    all += f.filename().string() + " ";
+    try {
+      all += sha256_hex(read_file_bytes(f));
+    } catch (const InputError&) {
+      all += "unreadable";
+    }
+    all += "\n";
+  }
+  return sha256_hex(all);
+}
+
+// The provenance every stage group would get for these inputs and settings.
+std::vector<Provenance> expected_provenance(const fs::path& dir, const DogConfig& dog) {
+  const StageParams& P = dog.params;
+  std::string events_config = section_text(P, "events") + "hindlimb_m=" + num_text(dog.hindlimb_m);
+  for (const auto& [role, name] : dog.markers) events_config += "\nmarkers." + role + "=" + name;
+  std::vector<Provenance> p;
+  p.push_back(make_provenance("raw", kLoadVersion, "", folder_hash(dir)));
+  p.push_back(make_provenance("filter", kFilterVersion, section_text(P, "filter"), p.back().input_hash));
+  p.push_back(make_provenance("events", kEventsVersion, events_config, p.back().input_hash));
+  p.push_back(make_provenance("com", kComVersion,
+                              section_text(P, "com") + "mass_kg=" + num_text(dog.mass_kg),
+                              p.back().input_hash));
+  p.push_back(make_provenance("energetics", kEnergeticsVersion, "mass_kg=" + num_text(dog.mass_kg),
+                              p.back().input_hash));
+  return p;
+}
+
+// Stage outputs, computed or read back from the previous file.
+struct State {
+  std::optional<Raw> raw;
+  std::optional<FilterOutput> filter;
+  std::optional<Gait> gait;
+  std::optional<ComOutput> com;
+  std::optional<EnergeticsOutput> energetics;
+};
+
+// The number of leading stage groups of `file` whose input_hash matches.
+std::size_t fresh_prefix(const H5::H5File& file, const std::vector<Provenance>& expected) {
+  std::size_t k = 0;
+  for (; k < expected.size(); ++k) {
+    if (!file.nameExists(expected[k].stage)) break;
+    const H5::Group g = file.openGroup(expected[k].stage);
+    if (!h5::has_attr(g, "input_hash") ||
+        h5::attr_string(g, "input_hash") != expected[k].input_hash) {
+      break;
+    }
+  }
+  return k;
+}
+
+void fill_summary(TrialSummary& s, const State& st) {
+  if (st.gait) {
+    const Gait& gait = *st.gait;
+    s.direction = gait.direction > 0 ? "+x" : "-x";
+    s.V_mps = gait.V_mps;
+    s.T_s = gait.T_s;
+    s.phase_pct = gait.phase_pct;
+    s.theta_hind_deg = gait.theta_hind_rad * 180.0 / pi;
+    s.froude = gait.froude;
+    s.duty_factor_hind = mean_of(gait.foot(Foot::LH).duty_factor, gait.foot(Foot::RH).duty_factor);
+    s.duty_factor_fore = mean_of(gait.foot(Foot::LF).duty_factor, gait.foot(Foot::RF).duty_factor);
+  }
+  if (st.com) {
+    s.plate_mass_kg = st.com->plate_mass_kg;
+    s.dvx_resid_mps = st.com->dvx_resid_mps;
+    s.dvz_resid_mps = st.com->dvz_resid_mps;
+    if (st.com->drift_flag) s.flags = "drift";
+  }
+  if (st.energetics) {
+    s.ER = st.energetics->energy_recovery;
+    s.Ep_amp_obs_J = st.energetics->Ep_amp_J;
+    s.Ek_amp_J = st.energetics->Ek_amp_J;
+  }
+}
+
 }  // namespace
+
+const std::vector<std::string>& stage_groups() {
+  static const std::vector<std::string> g = {"raw", "filter", "events", "com", "energetics"};
+  return g;
+}
 
 std::string trial_name(const fs::path& trial_dir) {
   fs::path p = trial_dir.lexically_normal();
@@ -74,19 +173,50 @@ std::string trial_name(const fs::path& trial_dir) {
   return p.filename().string();
 }
 
-TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs::path& out_dir) {
+TrialSummary read_trial_summary(const fs::path& h5_file) {
+  h5::quiet_errors();
+  const H5::H5File f(h5_file.string(), H5F_ACC_RDONLY);
+  return summary_from_json(nlohmann::json::parse(h5::attr_string(f.openGroup("/"), "summary_json")));
+}
+
+TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs::path& out_dir,
+                       const TrialOptions& options) {
   TrialRun run;
   TrialSummary& s = run.summary;
   s.dog = dog.id;
   s.trial = trial_name(trial_dir);
   const StageParams& P = dog.params;
+  h5::quiet_errors();
 
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   run.h5_file = out_dir / (s.trial + ".h5");
   const fs::path tmp = out_dir / (s.trial + ".h5.tmp-" + std::to_string(::getpid()));
+  const std::vector<Provenance> expected = expected_provenance(trial_dir, dog);
+  const std::string run_hash = expected.back().input_hash;
 
-  h5::quiet_errors();
+  // What the existing file already holds.
+  std::optional<H5::H5File> old;
+  std::size_t reuse = 0;
+  if (!options.force && fs::exists(run.h5_file, ec)) {
+    try {
+      old.emplace(run.h5_file.string(), H5F_ACC_RDONLY);
+      const H5::Group old_root = old->openGroup("/");
+      if (h5::has_attr(old_root, "run_hash") && h5::attr_string(old_root, "run_hash") == run_hash) {
+        run.summary = summary_from_json(nlohmann::json::parse(h5::attr_string(old_root, "summary_json")));
+        run.up_to_date = true;
+        run.reused = stage_groups();
+        return run;
+      }
+      reuse = fresh_prefix(*old, expected);
+    } catch (const H5::Exception&) {
+      old.reset();  // unreadable: recompute everything
+      reuse = 0;
+    } catch (const nlohmann::json::exception&) {
+      reuse = 0;
+    }
+  }
+
   std::optional<H5::H5File> file;
   try {
     file.emplace(tmp.string(), H5F_ACC_TRUNC);
@@ -98,6 +228,9 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
   h5::set_attr(root, "quadwalk_version", std::string("0.1.0"));
   h5::set_attr(root, "dog", dog.id);
   h5::set_attr(root, "dog_file", dog.file.string());
+  h5::set_attr(root, "breed", dog.breed);
+  h5::set_attr(root, "sex", dog.sex);
+  h5::set_attr(root, "exclude_from_fig4", static_cast<long>(dog.exclude_from_fig4 ? 1 : 0));
   h5::set_attr(root, "trial", s.trial);
   h5::set_attr(root, "trial_dir", trial_dir.string());
   h5::set_attr(root, "mass_kg", dog.mass_kg);
@@ -105,86 +238,95 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
   h5::set_attr(root, "back_m", dog.back_m);
   h5::set_attr(root, "forelimb_m", dog.forelimb_m);
 
-  auto stage_group = [&](const std::string& name, long version, const std::string& config,
-                         const std::string& upstream) {
+  State st;
+  // Stage i: reuse its group from the old file (copy it, read its outputs
+  // back) when fresh, else compute it and write a new group.
+  auto stage = [&](std::size_t i, const std::function<void(H5::Group&)>& compute,
+                   const std::function<void(const H5::Group&)>& load) {
+    const std::string& name = expected[i].stage;
+    if (i < reuse && old) {
+      if (H5Ocopy(old->getId(), name.c_str(), file->getId(), name.c_str(), H5P_DEFAULT,
+                  H5P_DEFAULT) < 0) {
+        throw H5::GroupIException("H5Ocopy", "cannot copy group " + name);
+      }
+      load(old->openGroup(name));
+      run.reused.push_back(name);
+      return;
+    }
     H5::Group g = root.createGroup(name);
-    const Provenance p = make_provenance(name, version, config, upstream);
-    write_provenance(g, p);
-    return std::pair{g, p.input_hash};
+    compute(g);  // writes the group's data; on a throw the group is left incomplete
+    write_provenance(g, expected[i]);
+    run.recomputed.push_back(name);
   };
 
   try {
-    // load
-    const Raw raw = load_trial_folder(trial_dir);
-    for (const auto& w : raw.warnings) run.log.push_back(w);
-    std::string sources;
-    for (const auto& src : raw.sources) sources += src.sha256 + "\n";
-    auto [g_raw, h_raw] = stage_group("raw", kLoadVersion, "", sources);
-    write_raw(g_raw, raw);
+    stage(
+        0,
+        [&](H5::Group& g) {
+          st.raw = load_trial_folder(trial_dir);
+          for (const auto& w : st.raw->warnings) run.log.push_back(w);
+          write_raw(g, *st.raw);
+        },
+        [&](const H5::Group& g) { st.raw = read_raw(g); });
+    const Raw& raw = *st.raw;
 
-    // filter
-    for (const auto& problem : P.filter.validate(raw.force_rate_hz, raw.marker_rate_hz)) {
-      throw ConfigError(dog.file.string(), "filter", problem);
-    }
-    const FilterOutput filt =
-        run_filter({raw.force_rate_hz, raw.force_N, raw.marker_rate_hz, raw.markers_m}, P.filter);
-    auto [g_filt, h_filt] = stage_group("filter", kFilterVersion, section_text(P, "filter"), h_raw);
-    write_filter(g_filt, filt);
+    stage(
+        1,
+        [&](H5::Group& g) {
+          for (const auto& problem : P.filter.validate(raw.force_rate_hz, raw.marker_rate_hz)) {
+            throw ConfigError(dog.file.string(), "filter", problem);
+          }
+          st.filter = run_filter({raw.force_rate_hz, raw.force_N, raw.marker_rate_hz, raw.markers_m},
+                                 P.filter);
+          write_filter(g, *st.filter);
+        },
+        [&](const H5::Group& g) { st.filter = read_filter(g); });
 
-    // events
-    EventsInput ein;
-    ein.marker_rate_hz = raw.marker_rate_hz;
-    ein.marker_t0_s = raw.marker_t0_s;
-    ein.trunk_m = marker_for_role(raw, dog, "trunk", filt.markers_m);
-    ein.LH_m = marker_for_role(raw, dog, "LH", filt.markers_m);
-    ein.RH_m = marker_for_role(raw, dog, "RH", filt.markers_m);
-    ein.LF_m = marker_for_role(raw, dog, "LF", filt.markers_m);
-    ein.RF_m = marker_for_role(raw, dog, "RF", filt.markers_m);
-    ein.force_t0_s = raw.force_t0_s;
-    ein.force_t_end_s = raw.force_t_end_s();
-    ein.hindlimb_m = dog.hindlimb_m;
-    std::string events_config = section_text(P, "events") + "hindlimb_m=" + num_text(dog.hindlimb_m);
-    for (const auto& [role, name] : dog.markers) events_config += "\nmarkers." + role + "=" + name;
-    const Gait gait = run_events(ein, P.events);
-    auto [g_ev, h_ev] = stage_group("events", kEventsVersion, events_config, h_filt);
-    write_events(g_ev, gait);
-    s.direction = gait.direction > 0 ? "+x" : "-x";
-    s.V_mps = gait.V_mps;
-    s.T_s = gait.T_s;
-    s.phase_pct = gait.phase_pct;
-    s.theta_hind_deg = gait.theta_hind_rad * 180.0 / pi;
-    s.froude = gait.froude;
-    s.duty_factor_hind =
-        mean_of(gait.foot(Foot::LH).duty_factor, gait.foot(Foot::RH).duty_factor);
-    s.duty_factor_fore =
-        mean_of(gait.foot(Foot::LF).duty_factor, gait.foot(Foot::RF).duty_factor);
+    stage(
+        2,
+        [&](H5::Group& g) {
+          EventsInput ein;
+          ein.marker_rate_hz = raw.marker_rate_hz;
+          ein.marker_t0_s = raw.marker_t0_s;
+          ein.trunk_m = marker_for_role(raw, dog, "trunk", st.filter->markers_m);
+          ein.LH_m = marker_for_role(raw, dog, "LH", st.filter->markers_m);
+          ein.RH_m = marker_for_role(raw, dog, "RH", st.filter->markers_m);
+          ein.LF_m = marker_for_role(raw, dog, "LF", st.filter->markers_m);
+          ein.RF_m = marker_for_role(raw, dog, "RF", st.filter->markers_m);
+          ein.force_t0_s = raw.force_t0_s;
+          ein.force_t_end_s = raw.force_t_end_s();
+          ein.hindlimb_m = dog.hindlimb_m;
+          st.gait = run_events(ein, P.events);
+          write_events(g, *st.gait);
+        },
+        [&](const H5::Group& g) { st.gait = read_events(g); });
 
-    // com
-    ComInput cin;
-    cin.force_rate_hz = raw.force_rate_hz;
-    cin.force_t0_s = raw.force_t0_s;
-    cin.force_N = filt.force_N;
-    cin.direction = gait.direction;
-    cin.H1_s = gait.H1_s;
-    cin.H2_s = gait.H2_s;
-    cin.V_mps = gait.V_mps;
-    cin.mass_kg = dog.mass_kg;
-    const ComOutput com = run_com(cin, P.com);
-    auto [g_com, h_com] = stage_group(
-        "com", kComVersion, section_text(P, "com") + "mass_kg=" + num_text(dog.mass_kg), h_ev);
-    write_com(g_com, com);
-    s.plate_mass_kg = com.plate_mass_kg;
-    s.dvx_resid_mps = com.dvx_resid_mps;
-    s.dvz_resid_mps = com.dvz_resid_mps;
-    if (com.drift_flag) s.flags = "drift";
+    stage(
+        3,
+        [&](H5::Group& g) {
+          ComInput cin;
+          cin.force_rate_hz = raw.force_rate_hz;
+          cin.force_t0_s = raw.force_t0_s;
+          cin.force_N = st.filter->force_N;
+          cin.direction = st.gait->direction;
+          cin.H1_s = st.gait->H1_s;
+          cin.H2_s = st.gait->H2_s;
+          cin.V_mps = st.gait->V_mps;
+          cin.mass_kg = dog.mass_kg;
+          st.com = run_com(cin, P.com);
+          write_com(g, *st.com);
+        },
+        [&](const H5::Group& g) { st.com = read_com(g); });
 
-    // energetics
-    const EnergeticsOutput en = run_energetics({dog.mass_kg, com.dt_s, com.z_m, com.vx_mps, com.vz_mps});
-    auto [g_en, h_en] = stage_group("energetics", kEnergeticsVersion, "", h_com);
-    write_energetics(g_en, en);
-    s.ER = en.energy_recovery;
-    s.Ep_amp_obs_J = en.Ep_amp_J;
-    s.Ek_amp_J = en.Ek_amp_J;
+    stage(
+        4,
+        [&](H5::Group& g) {
+          st.energetics = run_energetics(
+              {dog.mass_kg, st.com->dt_s, st.com->z_m, st.com->vx_mps, st.com->vz_mps});
+          write_energetics(g, *st.energetics);
+        },
+        [&](const H5::Group& g) { st.energetics = read_energetics(g); });
+    fill_summary(s, st);
   } catch (const InputError& e) {
     s.status = std::string("failed: ") + e.what();
   } catch (const ConfigError& e) {
@@ -192,22 +334,24 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
   } catch (const NumericsError& e) {
     s.status = std::string("failed: ") + e.what();
   } catch (const H5::Exception& e) {
-    s.status = "failed: writing " + run.h5_file.string() + ": " + e.getDetailMsg();
+    s.status = "failed: HDF5: " + e.getDetailMsg();
   } catch (const std::exception& e) {
     s.status = std::string("failed: ") + e.what();
   }
   if (!s.ok()) {
     // A failed trial reports no numbers: a partial row would be mistaken
     // for a result.
-    const TrialSummary keep = s;
-    s = TrialSummary{};
-    s.dog = keep.dog;
-    s.trial = keep.trial;
-    s.status = keep.status;
+    TrialSummary failed;
+    failed.dog = s.dog;
+    failed.trial = s.trial;
+    failed.status = s.status;
+    s = failed;
   }
+  old.reset();
   try {
     h5::set_attr(root, "status", s.status);
     h5::set_attr(root, "summary_json", summary_json(s).dump());
+    h5::set_attr(root, "run_hash", run_hash);
     root.close();
     file->close();
   } catch (const H5::Exception& e) {

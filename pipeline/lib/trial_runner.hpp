@@ -4,6 +4,13 @@
 // trial's HDF5 file. The only place that wires stages together; it owns the
 // I/O and turns any fault into the trial's status, so one bad trial never
 // stops a batch.
+//
+// Incremental: before any work, the input_hash every stage would get is
+// computed from the trial folder's file hashes, the stage versions and the
+// configuration (stages/common/provenance.hpp). Stages whose stored hash
+// matches are reused from the existing file (copied group, outputs read
+// back); the first stale stage and everything after it are recomputed. A
+// file whose final hash matches is left untouched.
 
 #include <filesystem>
 #include <string>
@@ -14,21 +21,34 @@
 
 namespace quadwalk {
 
+struct TrialOptions {
+  bool force = false;  // recompute every stage even if the stored results are fresh
+};
+
 struct TrialRun {
   TrialSummary summary;
-  std::filesystem::path h5_file;   // OUT/<trial>.h5, complete or absent
-  std::vector<std::string> log;    // warnings and notes, for the caller to print
+  std::filesystem::path h5_file;        // OUT/<trial>.h5, complete or absent
+  bool up_to_date = false;              // nothing recomputed, file untouched
+  std::vector<std::string> recomputed;  // stage groups computed in this run
+  std::vector<std::string> reused;      // stage groups taken from the existing file
+  std::vector<std::string> log;         // warnings and notes, for the caller to print
 };
 
 // The trial's name: the last component of its folder.
 std::string trial_name(const std::filesystem::path& trial_dir);
 
-// Runs every stage on `trial_dir` with the dog's morphology and parameters
+// The stage groups of a trial file, in pipeline order.
+const std::vector<std::string>& stage_groups();
+
+// Runs the stages on `trial_dir` with the dog's morphology and parameters
 // and writes `out_dir/<trial>.h5` atomically (temporary file, then rename).
 // Never throws for a fault in the trial's data: the summary's status says
 // "failed: <reason>" and the file holds the groups of the stages that
 // completed, with the status as a root attribute.
 TrialRun process_trial(const std::filesystem::path& trial_dir, const DogConfig& dog,
-                       const std::filesystem::path& out_dir);
+                       const std::filesystem::path& out_dir, const TrialOptions& options = {});
+
+// The summary row stored in a trial file (root attribute summary_json).
+TrialSummary read_trial_summary(const std::filesystem::path& h5_file);
 
 }  // namespace quadwalk

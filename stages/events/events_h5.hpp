@@ -3,7 +3,8 @@
 // RF): <foot>_on_s, <foot>_off_s (every contact found; NaN where the record
 // starts or ends in stance), <foot>_duty_factor. The analysed step: H1_s,
 // H2_s, step_s, T_s, F1_s, phase_pct (Eq. 1), V_mps, theta_hind_deg (Eq. 2),
-// froude; attributes direction (+x/-x), H1_foot, H2_foot, F1_foot.
+// froude, window_start_s/window_end_s and <foot>_window_on_s/_off_s (the
+// contacts overlapping the stride window); attributes direction (+x/-x), H1_foot, H2_foot, F1_foot.
 
 #include <H5Cpp.h>
 
@@ -12,5 +13,6 @@
 namespace quadwalk {
 
 void write_events(H5::Group& g, const Gait& gait);
+Gait read_events(const H5::Group& g);
 
 }  // namespace quadwalk

@@ -1,5 +1,5 @@
 quadwalk_test(test_pipeline SOURCES test_config.cpp test_summary.cpp test_trial_runner.cpp
-  test_trial_bad_inputs.cpp trial_fixture.cpp DEPS quadwalk_pipeline)
+  test_trial_bad_inputs.cpp test_trial_incremental.cpp trial_fixture.cpp DEPS quadwalk_pipeline)
 
 # The command line: exit statuses and the printed row.
 add_test(NAME cli_trial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trial.sh $<TARGET_FILE:quadwalk>

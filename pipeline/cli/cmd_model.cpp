@@ -1,0 +1,216 @@
+// `quadwalk model --hind-m L --fore-m L --back-m B --mass-kg M [--p 0.6] --speed-mps V
+//  --period-s T --phase-pct PHI [--strategy immediate|after_fore|after_hind] [--steps 125]
+//  [--integrator increments|cvode] [--phase-input geometric|timing] [--json] [-o FILE.h5]`:
+// one run of the stiff-limbed 4-bar model (docs/stages/model.md).
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "pipeline/cli/commands.hpp"
+#include "stages/common/constants.hpp"
+#include "stages/common/errors.hpp"
+#include "stages/common/h5store.hpp"
+#include "stages/model/model.hpp"
+
+namespace quadwalk::cli {
+
+namespace {
+
+constexpr double kDeg = 180.0 / pi;
+
+void require_positive(double v, const char* flag) {
+  if (!(v > 0.0 && std::isfinite(v))) {
+    throw ConfigError("", flag, fmt::format("must be a positive number (got {})", v));
+  }
+}
+
+const char* foot_name(model::Foot f) {
+  return f == model::Foot::hind ? "hind" : "fore";
+}
+
+nlohmann::json to_json(const model::ModelOutput& o) {
+  nlohmann::json j;
+  j["Ep_amp_mod_J"] = o.Ep_amp_mod_J;
+  j["Ek_amp_J"] = o.Ek_amp_J;
+  j["Erot_amp_J"] = o.Erot_amp_J;
+  j["E_total_J"] = o.E_total_J;
+  j["theta_hind_deg"] = o.theta_hind_rad * kDeg;
+  j["theta_fore_deg"] = o.theta_fore_rad * kDeg;
+  j["theta_fore_star_deg"] = o.theta_fore_star_rad * kDeg;
+  j["phase_geom_pct"] = o.phase_geom_pct;
+  j["phase_time_pct"] = o.phase_time_pct;
+  j["gamma_hind_deg"] = o.gamma_hind_rad * kDeg;
+  j["gamma_fore_deg"] = o.gamma_fore_rad * kDeg;
+  j["strategy"] = model::to_string(o.strategy);
+  j["integrator"] = model::to_string(o.integrator);
+  j["dE_hind_J"] = o.dE_hind_J;
+  j["dE_fore_J"] = o.dE_fore_J;
+  j["dE_step_J"] = o.dE_step_J;
+  j["v_hind_mps"] = o.v_hind_mps;
+  j["v_fore_mps"] = o.v_fore_mps;
+  j["V_mps"] = o.V_mps;
+  j["V_model_mps"] = o.V_model_mps;
+  j["T_s"] = o.T_s;
+  j["froude"] = o.V_mps * o.V_mps / (g_mps2 * o.morph.hindlimb_m);
+  j["I_kgm2"] = o.I_kgm2;
+  j["step_m"] = o.geometry.step_m;
+  j["foot_gap_m"] = o.geometry.foot_gap_m;
+  j["az_min_mps2"] = o.az_min_mps2;
+  j["energy_solver"] = o.energy_kinsol ? "kinsol" : "brent";
+  nlohmann::json cs = nlohmann::json::array();
+  for (const auto& c : o.contacts) {
+    cs.push_back({{"t_s", c.t_s},
+                  {"foot", foot_name(c.foot)},
+                  {"gamma_deg", c.gamma_rad * kDeg},
+                  {"v_before_mps", c.v_before_mps},
+                  {"v_after_mps", c.v_after_mps},
+                  {"dE_coll_J", c.dE_coll_J},
+                  {"E_before_J", c.E_before_J},
+                  {"E_after_J", c.E_after_J}});
+  }
+  j["contacts"] = cs;
+  return j;
+}
+
+// The series and scalars under /model (units on every dataset).
+void write_h5(const std::string& path, const model::ModelOutput& o) {
+  h5::quiet_errors();
+  try {
+    H5::H5File file(path, H5F_ACC_TRUNC);
+    H5::Group root = file.openGroup("/");
+    H5::Group g = h5::create_group(root, "model");
+    const auto& s = o.series;
+    h5::write_vector(g, "t_s", s.t_s, "s");
+    h5::write_vector(g, "theta_hind_rad", s.theta_hind_rad, "rad");
+    h5::write_vector(g, "x_m", s.x_m, "m");
+    h5::write_vector(g, "z_m", s.z_m, "m");
+    h5::write_vector(g, "vx_mps", s.vx_mps, "m/s");
+    h5::write_vector(g, "vz_mps", s.vz_mps, "m/s");
+    h5::write_vector(g, "ax_mps2", s.ax_mps2, "m/s^2");
+    h5::write_vector(g, "az_mps2", s.az_mps2, "m/s^2");
+    h5::write_vector(g, "Fx_N", s.Fx_N, "N");
+    h5::write_vector(g, "Fz_N", s.Fz_N, "N");
+    h5::write_vector(g, "Ep_J", s.Ep_J, "J");
+    h5::write_vector(g, "Ek_J", s.Ek_J, "J");
+    h5::write_vector(g, "Erot_J", s.Erot_J, "J");
+    h5::write_vector(g, "body_angle_rad", s.body_angle_rad, "rad");
+    std::vector<double> ct, cg, cv, cd, cf;
+    for (const auto& c : o.contacts) {
+      ct.push_back(c.t_s);
+      cf.push_back(c.foot == model::Foot::hind ? 0.0 : 1.0);
+      cg.push_back(c.gamma_rad);
+      cv.push_back(c.v_before_mps);
+      cd.push_back(c.dE_coll_J);
+    }
+    h5::write_vector(g, "contact_t_s", ct, "s");
+    h5::write_vector(g, "contact_is_fore", cf, "1");
+    h5::write_vector(g, "contact_gamma_rad", cg, "rad");
+    h5::write_vector(g, "contact_v_before_mps", cv, "m/s");
+    h5::write_vector(g, "contact_dE_coll_J", cd, "J");
+    h5::write_scalar(g, "Ep_amp_mod_J", o.Ep_amp_mod_J, "J");
+    h5::write_scalar(g, "Ek_amp_J", o.Ek_amp_J, "J");
+    h5::write_scalar(g, "Erot_amp_J", o.Erot_amp_J, "J");
+    h5::write_scalar(g, "E_total_J", o.E_total_J, "J");
+    h5::write_scalar(g, "theta_hind_rad", o.theta_hind_rad, "rad");
+    h5::write_scalar(g, "theta_fore_rad", o.theta_fore_rad, "rad");
+    h5::write_scalar(g, "phase_geom_pct", o.phase_geom_pct, "%");
+    h5::write_scalar(g, "phase_time_pct", o.phase_time_pct, "%");
+    h5::write_scalar(g, "dE_hind_J", o.dE_hind_J, "J");
+    h5::write_scalar(g, "dE_fore_J", o.dE_fore_J, "J");
+    h5::write_scalar(g, "dE_step_J", o.dE_step_J, "J");
+    h5::set_attr(g, "strategy", model::to_string(o.strategy));
+    h5::set_attr(g, "integrator", model::to_string(o.integrator));
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error("cannot write " + path + ": " + e.getDetailMsg());
+  }
+}
+
+}  // namespace
+
+void add_model_command(CLI::App& app, int& exit_code) {
+  struct Options {
+    model::ModelInput in;
+    std::string strategy = "immediate";
+    std::string integrator = "increments";
+    std::string phase_input = "geometric";
+    int steps = 125;
+    bool json = false;
+    std::string out;
+  };
+  auto opt = std::make_shared<Options>();
+  opt->in.morph.p = 0.6;
+  CLI::App* sub = app.add_subcommand("model", "One run of the stiff-limbed 4-bar linkage model");
+  auto& mo = opt->in.morph;
+  sub->add_option("--hind-m", mo.hindlimb_m, "hindlimb length L_hind (m)")->required();
+  sub->add_option("--fore-m", mo.forelimb_m, "forelimb length L_fore (m)")->required();
+  sub->add_option("--back-m", mo.back_m, "back length hip to shoulder B (m)")->required();
+  sub->add_option("--mass-kg", mo.mass_kg, "body mass (kg)")->required();
+  sub->add_option("--p", mo.p, "COM fraction from hip towards shoulder")->capture_default_str();
+  sub->add_option("--speed-mps", opt->in.V_mps, "mean horizontal speed V (m/s)")->required();
+  sub->add_option("--period-s", opt->in.T_s, "stride period T (s)")->required();
+  sub->add_option("--phase-pct", opt->in.phase_pct, "limb phase (%)")->required();
+  sub->add_option("--strategy", opt->strategy, "immediate | after_fore | after_hind")
+      ->capture_default_str();
+  sub->add_option("--steps", opt->steps, "increments per theta_hind")->capture_default_str();
+  sub->add_option("--integrator", opt->integrator, "increments | cvode")->capture_default_str();
+  sub->add_option("--phase-input", opt->phase_input,
+                  "geometric (Eq. 3, the paper) | timing (Eq. 1, solved)")
+      ->capture_default_str();
+  sub->add_flag("--json", opt->json, "print one JSON object");
+  sub->add_option("-o,--out", opt->out, "write the series to this HDF5 file (/model)");
+  sub->callback([opt, &exit_code] {
+    const auto& in = opt->in;
+    require_positive(in.morph.hindlimb_m, "--hind-m");
+    require_positive(in.morph.forelimb_m, "--fore-m");
+    require_positive(in.morph.back_m, "--back-m");
+    require_positive(in.morph.mass_kg, "--mass-kg");
+    if (!(in.morph.p > 0.0 && in.morph.p < 1.0)) {
+      throw ConfigError("", "--p", "must be in (0, 1)");
+    }
+    require_positive(in.V_mps, "--speed-mps");
+    require_positive(in.T_s, "--period-s");
+    if (!std::isfinite(in.phase_pct)) throw ConfigError("", "--phase-pct", "must be finite");
+    if (!(in.V_mps * in.T_s < 4.0 * in.morph.hindlimb_m)) {
+      throw ConfigError("", "--speed-mps",
+                        "V T must be below 4 L_hind for a hind-leg sweep to exist (Eq. 2)");
+    }
+    model::ModelParams p;
+    try {
+      p.strategy = model::parse_strategy(opt->strategy);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError("", "--strategy", e.what());
+    }
+    try {
+      p.integrator = model::parse_integrator(opt->integrator);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError("", "--integrator", e.what());
+    }
+    try {
+      p.phase_input = model::parse_phase_input(opt->phase_input);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError("", "--phase-input", e.what());
+    }
+    p.increments_per_theta = opt->steps;
+    if (opt->steps < 4) throw ConfigError("", "--steps", "must be at least 4");
+
+    const model::ModelOutput o = model::run_model(in, p);
+    if (!opt->out.empty()) write_h5(opt->out, o);
+    const nlohmann::json j = to_json(o);
+    if (opt->json) {
+      std::cout << j.dump() << "\n";
+    } else {
+      for (const auto& [k, v] : j.items()) {
+        if (k != "contacts") std::cout << k << " " << v.dump() << "\n";
+      }
+    }
+    exit_code = 0;
+  });
+}
+
+}  // namespace quadwalk::cli

@@ -1,0 +1,89 @@
+// Re-runs: nothing changed recomputes nothing; a changed setting recomputes
+// its stage and everything after it, not what comes before.
+#include <gtest/gtest.h>
+
+#include "pipeline/lib/trial_runner.hpp"
+#include "tests/pipeline/trial_fixture.hpp"
+
+namespace fs = std::filesystem;
+using namespace quadwalk;
+
+namespace {
+
+using Names = std::vector<std::string>;
+
+DogConfig dog3() { return load_dog_file(fixture::source_dir() / "config/dogs/dog3.yaml"); }
+
+}  // namespace
+
+TEST(TrialIncremental, UnchangedRerunTouchesNothing) {
+  const fs::path dir = fixture::source_dir() / "sample_trials/dog3/trial_01";
+  const fs::path out = fs::temp_directory_path() / "quadwalk_test_incr_same";
+  fs::remove_all(out);
+  const TrialRun first = process_trial(dir, dog3(), out);
+  ASSERT_EQ(first.summary.status, "ok");
+  EXPECT_EQ(first.recomputed, (Names{"raw", "filter", "events", "com", "energetics"}));
+  const auto mtime = fs::last_write_time(first.h5_file);
+  const TrialRun second = process_trial(dir, dog3(), out);
+  EXPECT_TRUE(second.up_to_date);
+  EXPECT_TRUE(second.recomputed.empty());
+  EXPECT_EQ(fs::last_write_time(second.h5_file), mtime);
+  EXPECT_EQ(summary_csv_row(second.summary), summary_csv_row(first.summary));
+}
+
+TEST(TrialIncremental, FilterChangeRecomputesFromFilterOn) {
+  const fs::path dir = fixture::source_dir() / "sample_trials/dog3/trial_01";
+  const fs::path out = fs::temp_directory_path() / "quadwalk_test_incr_filter";
+  fs::remove_all(out);
+  const TrialRun first = process_trial(dir, dog3(), out);
+  DogConfig changed = dog3();
+  changed.params.filter.force_cutoff_hz = 15.0;
+  const TrialRun second = process_trial(dir, changed, out);
+  ASSERT_EQ(second.summary.status, "ok");
+  EXPECT_EQ(second.reused, (Names{"raw"}));
+  EXPECT_EQ(second.recomputed, (Names{"filter", "events", "com", "energetics"}));
+  EXPECT_NE(*second.summary.ER, *first.summary.ER);  // a 15 Hz cutoff changes the energetics
+  // The same result as computing from scratch with the new setting.
+  const TrialRun scratch =
+      process_trial(dir, changed, fs::temp_directory_path() / "quadwalk_test_incr_scratch");
+  EXPECT_EQ(summary_csv_row(second.summary), summary_csv_row(scratch.summary));
+}
+
+TEST(TrialIncremental, MassChangeKeepsFilterAndEvents) {
+  const fs::path dir = fixture::source_dir() / "sample_trials/dog3/trial_01";
+  const fs::path out = fs::temp_directory_path() / "quadwalk_test_incr_mass";
+  fs::remove_all(out);
+  process_trial(dir, dog3(), out);
+  DogConfig changed = dog3();
+  changed.mass_kg = 22.0;
+  const TrialRun second = process_trial(dir, changed, out);
+  EXPECT_EQ(second.reused, (Names{"raw", "filter", "events"}));
+  EXPECT_EQ(second.recomputed, (Names{"com", "energetics"}));
+}
+
+TEST(TrialIncremental, EditedInputFileRecomputesEverything) {
+  const fs::path dir = fixture::copy_sample_trial("incr_edit");
+  const fs::path out = dir / "out";
+  process_trial(dir, dog3(), out);
+  fixture::write_text(dir / "trial.yaml", fixture::read_text(dir / "trial.yaml") + "notes2: x\n");
+  const TrialRun second = process_trial(dir, dog3(), out);
+  EXPECT_TRUE(second.reused.empty());
+  EXPECT_EQ(second.recomputed.size(), 5u);
+}
+
+TEST(TrialIncremental, ForceRecomputesAll) {
+  const fs::path dir = fixture::source_dir() / "sample_trials/dog3/trial_01";
+  const fs::path out = fs::temp_directory_path() / "quadwalk_test_incr_force";
+  process_trial(dir, dog3(), out);
+  const TrialRun second = process_trial(dir, dog3(), out, TrialOptions{.force = true});
+  EXPECT_FALSE(second.up_to_date);
+  EXPECT_EQ(second.recomputed.size(), 5u);
+}
+
+TEST(TrialIncremental, StoredSummaryReadsBack) {
+  const fs::path dir = fixture::source_dir() / "sample_trials/dog3/trial_03";
+  const TrialRun run = process_trial(dir, dog3(), fs::temp_directory_path() / "quadwalk_test_incr_read");
+  const TrialSummary back = read_trial_summary(run.h5_file);
+  EXPECT_EQ(summary_csv_row(back), summary_csv_row(run.summary));
+  EXPECT_DOUBLE_EQ(*back.ER, *run.summary.ER);
+}
