@@ -411,13 +411,20 @@ C3dFile parse_c3d(std::span<const std::uint8_t> bytes, const std::string& file) 
                          " is used");
   }
   f.float_storage = f.point_scale < 0.0;
+  if ((h.scale < 0.0) != f.float_storage && h.scale != 0.0) {
+    f.warnings.push_back("the header's scale " + fmt(h.scale) + " and POINT:SCALE " +
+                         fmt(f.point_scale) +
+                         " differ in sign; POINT:SCALE decides the "
+                         "storage (" +
+                         std::string(f.float_storage ? "float" : "int16") + ")");
+  }
   f.point_scale = std::fabs(f.point_scale);
   if (f.point_scale == 0.0) {
     f.point_scale = 1.0;
     f.warnings.push_back("POINT:SCALE is 0; taken as 1");
   }
 
-  if (const auto r = number(f, "POINT", "RATE"); r && *r > 0.0) {
+  if (const auto r = number(f, "POINT", "RATE"); r && *r > 0.0 && std::isfinite(*r)) {
     f.point_rate_hz = *r;
   } else {
     f.point_rate_hz = h.frame_rate_hz;
@@ -480,7 +487,7 @@ C3dFile parse_c3d(std::span<const std::uint8_t> bytes, const std::string& file) 
                          std::to_string(nch) + " channels; the header is used");
   }
   f.samples_per_frame = spf;
-  if (const auto r = number(f, "ANALOG", "RATE"); r && *r > 0.0) {
+  if (const auto r = number(f, "ANALOG", "RATE"); r && *r > 0.0 && std::isfinite(*r)) {
     f.analog_rate_hz = *r;
     if (nch > 0) {
       const double ratio = f.analog_rate_hz / f.point_rate_hz;
