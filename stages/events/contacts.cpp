@@ -1,0 +1,169 @@
+#include "stages/events/contacts.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+namespace quadwalk {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Linear-interpolated percentile (0-100) of a non-empty sample.
+double percentile(std::vector<double> v, double pct) {
+  std::sort(v.begin(), v.end());
+  const double pos = pct / 100.0 * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  const double w = pos - static_cast<double>(lo);
+  return v[lo] + w * (v[hi] - v[lo]);
+}
+
+// A maximal stretch of one state (stance or swing). An edge is the start of
+// the record, its end, or a gap too long to bridge: nothing is known beyond
+// it, so the boundary there is not an event.
+struct Run {
+  bool stance = false;
+  double start_s = 0.0;
+  double end_s = 0.0;
+  bool start_edge = false;
+  bool end_edge = false;
+  double evidence = 0.0;  // integral of |margin| over the run (s): how clearly it is this state
+  double duration() const { return end_s - start_s; }
+};
+
+// Removes runs too short to be real (noise flicker, filter ringing, a brief
+// pause). Among the too-short runs the least convincing one (smallest
+// integral of |margin|) goes first: next to a transition a flicker and the
+// true stance (or swing) remnant beside it can both be short, and removing
+// the remnant would move the event to the flicker. An interior run merges
+// its two neighbours into one; an edge run is absorbed by its only
+// neighbour, which then becomes the edge (no event is invented there).
+void debounce(std::vector<Run>& runs, const EventsParams& p) {
+  while (runs.size() > 1) {
+    std::size_t worst = runs.size();
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const double min_len = runs[i].stance ? p.min_stance_s : p.min_swing_s;
+      if (runs[i].duration() < min_len &&
+          (worst == runs.size() || runs[i].evidence < runs[worst].evidence)) {
+        worst = i;
+      }
+    }
+    if (worst == runs.size()) return;
+    if (worst == 0) {
+      runs[1].start_s = runs[0].start_s;
+      runs[1].start_edge = runs[0].start_edge;
+      runs.erase(runs.begin());
+    } else if (worst == runs.size() - 1) {
+      runs[worst - 1].end_s = runs[worst].end_s;
+      runs[worst - 1].end_edge = runs[worst].end_edge;
+      runs.pop_back();
+    } else {
+      runs[worst - 1].end_s = runs[worst + 1].end_s;
+      runs[worst - 1].end_edge = runs[worst + 1].end_edge;
+      runs[worst - 1].evidence += runs[worst + 1].evidence;
+      const auto first = runs.begin() + static_cast<std::ptrdiff_t>(worst);
+      runs.erase(first, first + 2);
+    }
+  }
+}
+
+}  // namespace
+
+FootContacts detect_contacts(const Eigen::MatrixXd& foot_m, double rate_hz, double t0_s,
+                             const EventsParams& p) {
+  FootContacts out;
+  const Eigen::Index n = foot_m.rows();
+  const double dt = 1.0 / rate_hz;
+  auto time_of = [&](Eigen::Index i) { return t0_s + static_cast<double>(i) * dt; };
+
+  std::vector<char> valid(static_cast<std::size_t>(n), 0);
+  std::vector<double> heights;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (foot_m.row(i).allFinite()) {
+      valid[static_cast<std::size_t>(i)] = 1;
+      heights.push_back(foot_m(i, 2));
+    }
+  }
+  out.valid_samples = static_cast<long>(heights.size());
+  if (heights.empty()) return out;
+  const double z_stance = percentile(heights, p.stance_height_percentile);
+  out.stance_height_m = z_stance;
+
+  // Stance margin per sample: < 0 in stance, > 0 in swing. Taking the larger
+  // of the two normalised criteria makes "slow AND low" one continuous
+  // quantity whose zero crossing can be interpolated like the speed's.
+  std::vector<double> margin(static_cast<std::size_t>(n), kNaN);
+  auto is_valid = [&](Eigen::Index i) {
+    return i >= 0 && i < n && valid[static_cast<std::size_t>(i)] != 0;
+  };
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!is_valid(i)) continue;
+    const bool prev = is_valid(i - 1);
+    const bool next = is_valid(i + 1);
+    Eigen::Vector2d v;
+    if (prev && next) {  // central difference where both neighbours exist
+      v = (foot_m.row(i + 1).head<2>() - foot_m.row(i - 1).head<2>()).transpose() / (2.0 * dt);
+    } else if (next) {  // one-sided at the edge of a gap or of the record
+      v = (foot_m.row(i + 1).head<2>() - foot_m.row(i).head<2>()).transpose() / dt;
+    } else if (prev) {
+      v = (foot_m.row(i).head<2>() - foot_m.row(i - 1).head<2>()).transpose() / dt;
+    } else {
+      continue;  // an isolated sample has no speed
+    }
+    const double speed_term = v.norm() / p.contact_speed_mps;
+    const double height_term = (foot_m(i, 2) - z_stance) / p.contact_height_m;
+    margin[static_cast<std::size_t>(i)] = std::max(speed_term, height_term) - 1.0;
+  }
+
+  // Runs of one state between interpolated crossings; a gap longer than
+  // max_gap_s ends the current run at an edge and starts a new one.
+  std::vector<Run> runs;
+  Eigen::Index last = -1;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double m = margin[static_cast<std::size_t>(i)];
+    if (std::isnan(m)) continue;
+    const bool stance = m < 0.0;
+    const double missing_s = static_cast<double>(i - last - 1) * dt;
+    if (last < 0 || missing_s > p.max_gap_s + 1e-9 * dt) {
+      if (!runs.empty()) {
+        runs.back().end_s = time_of(last);
+        runs.back().end_edge = true;
+      }
+      runs.push_back({stance, time_of(i), time_of(i), true, false, 0.0});
+    } else if (stance != runs.back().stance) {
+      const double m_last = margin[static_cast<std::size_t>(last)];
+      const double frac = m_last / (m_last - m);  // zero crossing of the margin
+      const double t_cross = time_of(last) + frac * (time_of(i) - time_of(last));
+      runs.back().end_s = t_cross;
+      runs.push_back({stance, t_cross, t_cross, false, false, 0.0});
+    }
+    runs.back().evidence += std::abs(m) * dt;
+    last = i;
+  }
+  if (runs.empty()) return out;
+  runs.back().end_s = time_of(last);
+  runs.back().end_edge = true;
+
+  // Debounce each stretch between long gaps on its own: an edge is a hard
+  // boundary that a merge must not cross.
+  std::vector<Run> kept;
+  std::size_t begin = 0;
+  while (begin < runs.size()) {
+    std::size_t end = begin;
+    while (!runs[end].end_edge) ++end;
+    std::vector<Run> piece(runs.begin() + static_cast<std::ptrdiff_t>(begin),
+                           runs.begin() + static_cast<std::ptrdiff_t>(end + 1));
+    debounce(piece, p);
+    kept.insert(kept.end(), piece.begin(), piece.end());
+    begin = end + 1;
+  }
+
+  for (const Run& r : kept) {
+    if (!r.stance) continue;
+    out.contacts.push_back({r.start_edge ? kNaN : r.start_s, r.end_edge ? kNaN : r.end_s});
+  }
+  return out;
+}
+
+}  // namespace quadwalk
