@@ -38,6 +38,13 @@ struct Raw {
   std::vector<std::string> marker_names;
   std::vector<Eigen::MatrixXd> markers_m;
 
+  // Lab files with several force plates (C3D, QTM TSV, OpenSim .mot): each
+  // plate's force on the dog (samples x 3, lab axes, N; they sum to force_N)
+  // and its centre of pressure (samples x 3, lab axes, m; NaN where the
+  // plate's vertical force is below the COP threshold). Empty for grf.csv.
+  std::vector<Eigen::MatrixXd> plate_force_N;
+  std::vector<Eigen::MatrixXd> plate_cop_m;
+
   std::vector<SourceFile> sources;
   TrialMeta meta;
   std::vector<std::string> warnings;  // non-fatal findings, for the log
