@@ -87,7 +87,7 @@ void write_h5(const std::string& path, const model::ModelOutput& o) {
     H5::Group g = h5::create_group(root, "model");
     const auto& s = o.series;
     h5::write_vector(g, "t_s", s.t_s, "s");
-    h5::write_vector(g, "theta_hind_rad", s.theta_hind_rad, "rad");
+    h5::write_vector(g, "hind_angle_rad", s.hind_angle_rad, "rad");
     h5::write_vector(g, "x_m", s.x_m, "m");
     h5::write_vector(g, "z_m", s.z_m, "m");
     h5::write_vector(g, "vx_mps", s.vx_mps, "m/s");

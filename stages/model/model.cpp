@@ -211,7 +211,7 @@ StrideSeries sample_stride(const ModelOutput& out, const std::vector<double>& t)
 
   StrideSeries s;
   const std::size_t n = t.size();
-  for (auto* v : {&s.t_s, &s.theta_hind_rad, &s.x_m, &s.z_m, &s.vx_mps, &s.vz_mps, &s.ax_mps2,
+  for (auto* v : {&s.t_s, &s.hind_angle_rad, &s.x_m, &s.z_m, &s.vx_mps, &s.vz_mps, &s.ax_mps2,
                   &s.az_mps2, &s.Fx_N, &s.Fz_N, &s.Ep_J, &s.Ek_J, &s.Erot_J, &s.body_angle_rad}) {
     v->resize(n);
   }
@@ -247,7 +247,7 @@ StrideSeries sample_stride(const ModelOutput& out, const std::vector<double>& t)
     const double w = std::sqrt(w2);
     const double acc = -(mg * st.dcom.y() + 0.5 * dMg * w2) / Mg;
     s.t_s[i] = t[i];
-    s.theta_hind_rad[i] = th;
+    s.hind_angle_rad[i] = th;
     s.x_m[i] = st.com_m.x() + (2.0 * kstride + step) * S;
     s.z_m[i] = st.com_m.y();
     s.vx_mps[i] = st.dcom.x() * w;

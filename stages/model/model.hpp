@@ -39,8 +39,9 @@ struct ContactEvent {
 // contact impulses, each put into the sample whose interval holds its instant (so the mean
 // vertical force over a stride is the body weight, and the peaks depend on the sample rate, as
 // the paper notes for its increments).
+// hind_angle_rad: theta of the stance hind leg (-theta_hind .. +theta_hind in each step).
 struct StrideSeries {
-  std::vector<double> t_s, theta_hind_rad, x_m, z_m, vx_mps, vz_mps, ax_mps2, az_mps2;
+  std::vector<double> t_s, hind_angle_rad, x_m, z_m, vx_mps, vz_mps, ax_mps2, az_mps2;
   std::vector<double> Fx_N, Fz_N, Ep_J, Ek_J, Erot_J, body_angle_rad;
 };
 
