@@ -33,6 +33,9 @@ TEST(MatchedRun, MeanSpeedAndPeriodMatchTheInputs) {
       EXPECT_NEAR(o.V_model_mps / in.V_mps - 1.0, 0.0, 2e-9) << to_string(integ);
       EXPECT_NEAR(o.T_model_s / in.T_s - 1.0, 0.0, 2e-9);
       EXPECT_NEAR(o.theta_hind_rad, deg(24.8), 1e-12);  // Eq. 2 inverted by input_at
+      EXPECT_TRUE(o.energy_kinsol) << "KINSOL's Newton answer accepted, no Brent fallback";
+      std::cout << "[report] energy root find " << to_string(integ) << " " << to_string(s) << ": "
+                << o.energy_evaluations << " residual evaluations\n";
     }
   }
 }
