@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "quadwalk 0.1.0");
   int exit_code = 0;
   quadwalk::cli::add_trial_command(app, exit_code);
+  quadwalk::cli::add_inspect_command(app, exit_code);
+  quadwalk::cli::add_convert_command(app, exit_code);
 #ifndef QUADWALK_TMP_NO_MODEL
   quadwalk::cli::add_model_command(app, exit_code);
   quadwalk::cli::add_sweep_command(app, exit_code);

@@ -191,7 +191,7 @@ Raw load_opensim(const std::vector<fs::path>& files, const LabLoadOptions& opt) 
     for (std::size_t c = 0; c < m.columns.size(); ++c) {
       const std::string& label = m.columns[c];
       if (!label.ends_with("_vx")) continue;
-      const std::string base = label.substr(0, label.size() - 2);  // "..._v"
+      const std::string base = label.substr(0, label.size() - 1);  // "..._v"
       const long cy = m.column(base + "y"), cz = m.column(base + "z");
       if (cy < 0 || cz < 0) continue;
       Eigen::MatrixXd v(m.data.rows(), 3);
