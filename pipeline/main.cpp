@@ -14,14 +14,15 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "quadwalk 0.1.0");
   int exit_code = 0;
+  quadwalk::cli::add_run_command(app, exit_code);
   quadwalk::cli::add_trial_command(app, exit_code);
   quadwalk::cli::add_inspect_command(app, exit_code);
   quadwalk::cli::add_convert_command(app, exit_code);
-#ifndef QUADWALK_TMP_NO_MODEL
+  quadwalk::cli::add_summarize_command(app, exit_code);
+  quadwalk::cli::add_plot_trial_command(app, exit_code);
   quadwalk::cli::add_model_command(app, exit_code);
   quadwalk::cli::add_sweep_command(app, exit_code);
   quadwalk::cli::add_limit_command(app, exit_code);
-#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -11,6 +11,9 @@ namespace quadwalk::cli {
 void add_trial_command(CLI::App& app, int& exit_code);
 void add_inspect_command(CLI::App& app, int& exit_code);
 void add_convert_command(CLI::App& app, int& exit_code);
+void add_run_command(CLI::App& app, int& exit_code);
+void add_summarize_command(CLI::App& app, int& exit_code);
+void add_plot_trial_command(CLI::App& app, int& exit_code);
 void add_model_command(CLI::App& app, int& exit_code);
 void add_sweep_command(CLI::App& app, int& exit_code);
 void add_limit_command(CLI::App& app, int& exit_code);

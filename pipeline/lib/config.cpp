@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <glob.h>
+
 #include <algorithm>
 #include <fstream>
 #include <set>
@@ -84,8 +86,12 @@ std::string closest_key(const std::string& word, const std::vector<std::string>&
 }
 
 DogConfig load_dog_file(const std::filesystem::path& file, const StageParams& defaults) {
+  return parse_dog(load_yaml(file), file, defaults);
+}
+
+DogConfig parse_dog(const YAML::Node& root, const std::filesystem::path& file,
+                    const StageParams& defaults) {
   const std::string f = file.string();
-  const YAML::Node root = load_yaml(file);
   if (!root.IsMap()) throw ConfigError(f, "", "expected a mapping of dog keys (id, mass_kg, ...)");
   DogConfig dog;
   dog.file = file;
@@ -93,7 +99,7 @@ DogConfig load_dog_file(const std::filesystem::path& file, const StageParams& de
   static const std::vector<std::string> known = {
       "id",      "breed",   "sex",     "mass_kg", "hindlimb_m",       "back_m",
       "forelimb_m", "trials", "markers", "exclude_from_fig4", "mass_bias_p", "filter",
-      "events",  "com"};
+      "events",  "com", "model"};
   std::set<std::string> seen;
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();
@@ -115,6 +121,7 @@ DogConfig load_dog_file(const std::filesystem::path& file, const StageParams& de
       dog.forelimb_m = positive_number(v, f, key);
     } else if (key == "trials") {
       dog.trials = text(v, f, key);
+      dog.trials_line = line_of(kv.first);
     } else if (key == "markers") {
       if (!v.IsMap()) {
         throw ConfigError(f, key, "expected a mapping role -> marker name", line_of(v), col_of(v));
@@ -156,6 +163,132 @@ DogConfig load_dog_file(const std::filesystem::path& file, const StageParams& de
   const auto problems = dog.params.validate();
   if (!problems.empty()) throw ConfigError(f, "", problems.front());
   return dog;
+}
+
+}  // namespace quadwalk
+
+namespace quadwalk {
+
+std::vector<std::filesystem::path> trial_folders(const DogConfig& dog) {
+  const std::string f = dog.file.string();
+  if (dog.trials.empty()) {
+    throw ConfigError(f, "trials", "missing: the glob of this dog's trial folders is needed to run it");
+  }
+  std::filesystem::path pattern = dog.trials;
+  if (pattern.is_relative()) pattern = dog.file.parent_path() / pattern;
+  glob_t g{};
+  const int rc = ::glob(pattern.string().c_str(), GLOB_MARK, nullptr, &g);
+  std::vector<std::filesystem::path> out;
+  if (rc == 0) {
+    for (std::size_t i = 0; i < g.gl_pathc; ++i) {
+      const std::filesystem::path p = g.gl_pathv[i];
+      std::error_code ec;
+      if (std::filesystem::is_directory(p, ec)) out.push_back(p.lexically_normal());
+    }
+  }
+  globfree(&g);
+  if (out.empty()) {
+    throw ConfigError(f, "trials",
+                      "the glob '" + dog.trials + "' matches no trial folder (looked for " +
+                          pattern.lexically_normal().string() + ")",
+                      dog.trials_line);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+StudyConfig load_study_file(const std::filesystem::path& file) {
+  const std::string f = file.string();
+  const YAML::Node root = load_yaml(file);
+  if (!root.IsMap()) throw ConfigError(f, "", "expected a mapping of study keys (study, dogs, defaults)");
+  StudyConfig study;
+  study.file = file;
+  StageParams defaults;
+  // defaults first: they apply to every dog whatever the key order.
+  if (const YAML::Node d = root["defaults"]) {
+    if (!d.IsMap()) {
+      throw ConfigError(f, "defaults", "expected a mapping of stage settings", line_of(d), col_of(d));
+    }
+    std::vector<std::string> allowed = section_names();
+    allowed.push_back("mass_bias_p");
+    for (const auto& kv : d) {
+      const std::string key = kv.first.Scalar();
+      if (key == "mass_bias_p") {
+        defaults.mass_bias_p = positive_number(kv.second, f, "defaults.mass_bias_p");
+      } else if (!section_keys(key).empty()) {
+        apply_section(defaults, key, kv.second, f);
+      } else {
+        throw ConfigError(f, "defaults." + key,
+                          "unknown key; did you mean 'defaults." + closest_key(key, allowed) + "'?",
+                          line_of(kv.first), col_of(kv.first));
+      }
+    }
+    const auto problems = defaults.validate();
+    if (!problems.empty()) throw ConfigError(f, "defaults", problems.front(), line_of(d));
+  }
+  static const std::vector<std::string> known = {"study", "dogs", "defaults", "fig3_trials"};
+  bool have_dogs = false;
+  for (const auto& kv : root) {
+    const std::string key = kv.first.Scalar();
+    const YAML::Node& v = kv.second;
+    if (key == "study") {
+      study.study = text(v, f, key);
+    } else if (key == "defaults") {
+      continue;
+    } else if (key == "dogs") {
+      have_dogs = true;
+      if (!v.IsSequence()) {
+        throw ConfigError(f, key, "expected a list of dog files or inline dogs", line_of(v), col_of(v));
+      }
+      for (const auto& item : v) {
+        if (item.IsScalar()) {
+          std::filesystem::path p = item.Scalar();
+          if (p.is_relative()) p = file.parent_path() / p;
+          std::error_code ec;
+          if (!std::filesystem::exists(p, ec)) {
+            throw ConfigError(f, "dogs", "dog file '" + item.Scalar() + "' not found (looked for " +
+                                             p.lexically_normal().string() + ")",
+                              line_of(item), col_of(item));
+          }
+          study.dogs.push_back(load_dog_file(p.lexically_normal(), defaults));
+        } else if (item.IsMap()) {
+          study.dogs.push_back(parse_dog(item, file, defaults));
+        } else {
+          throw ConfigError(f, "dogs", "expected a dog file name or an inline dog mapping",
+                            line_of(item), col_of(item));
+        }
+      }
+    } else if (key == "fig3_trials") {
+      if (!v.IsSequence()) {
+        throw ConfigError(f, key, "expected a list of dog/trial names", line_of(v), col_of(v));
+      }
+      for (const auto& item : v) study.fig3_trials.push_back(text(item, f, key));
+    } else {
+      throw ConfigError(f, key, "unknown key; did you mean '" + closest_key(key, known) + "'?",
+                        line_of(kv.first), col_of(kv.first));
+    }
+  }
+  if (!have_dogs || study.dogs.empty()) {
+    throw ConfigError(f, "dogs", "missing required key: the list of dogs", line_of(root), col_of(root));
+  }
+  if (study.study.empty()) study.study = file.stem().string();
+  std::set<std::string> ids;
+  for (const auto& d : study.dogs) {
+    if (!ids.insert(d.id).second) {
+      throw ConfigError(f, "dogs", "two dogs have the id '" + d.id + "'");
+    }
+  }
+  return study;
+}
+
+StudyConfig load_run_config(const std::filesystem::path& file) {
+  const YAML::Node root = load_yaml(file);
+  if (root.IsMap() && (root["study"] || root["dogs"])) return load_study_file(file);
+  StudyConfig study;
+  study.file = file;
+  study.dogs.push_back(parse_dog(root, file, {}));
+  study.study = study.dogs.front().id;
+  return study;
 }
 
 }  // namespace quadwalk

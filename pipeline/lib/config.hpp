@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "pipeline/lib/stage_params.hpp"
 
 namespace quadwalk {
@@ -23,6 +25,7 @@ struct DogConfig {
   double back_m = 0.0;      // hip to shoulder (B)
   double forelimb_m = 0.0;  // floor to shoulder, standing (L_fore)
   std::string trials;       // glob relative to the dog file
+  long trials_line = 0;     // where `trials:` stands, for errors
   // role (trunk, LH, RH, LF, RF) -> marker name in the trial's files
   std::map<std::string, std::string> markers = {
       {"trunk", "trunk"}, {"LH", "LH"}, {"RH", "RH"}, {"LF", "LF"}, {"RF", "RF"}};
@@ -34,6 +37,29 @@ struct DogConfig {
 // dog file's own sections (filter:, events:, com:, model:, mass_bias_p)
 // override. Throws ConfigError.
 DogConfig load_dog_file(const std::filesystem::path& file, const StageParams& defaults = {});
+// A dog given inline in a study file (relative paths against the study file).
+DogConfig parse_dog(const YAML::Node& root, const std::filesystem::path& file,
+                    const StageParams& defaults);
+
+// The trial folders the dog's `trials:` glob matches, sorted. ConfigError
+// naming the file, line and key when the glob is missing or matches no
+// folder.
+std::vector<std::filesystem::path> trial_folders(const DogConfig& dog);
+
+// A study: dog files (or inline dogs) with study-wide defaults.
+struct StudyConfig {
+  std::filesystem::path file;
+  std::string study;  // the study's name
+  std::vector<DogConfig> dogs;
+  // "dog/trial" names of the example trials drawn as Fig. 3.
+  std::vector<std::string> fig3_trials;
+};
+
+StudyConfig load_study_file(const std::filesystem::path& file);
+
+// A run configuration is a study file when it has a `study` or `dogs` key,
+// else a dog file (run as a study of one dog).
+StudyConfig load_run_config(const std::filesystem::path& file);
 
 // The closest of `candidates` to `word` (edit distance), for "did you mean".
 std::string closest_key(const std::string& word, const std::vector<std::string>& candidates);

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "pipeline/lib/config.hpp"
 #include "stages/common/errors.hpp"
@@ -125,17 +126,55 @@ const std::vector<ParamKey> com_keys = {
     QW_NUMBER(com, "drift_limit_mps", drift_limit_mps, "residual drift above which a trial is flagged"),
 };
 
+// An enumerated model setting, parsed by the model's own parse_* function.
+#define QW_MODEL_ENUM(yaml, field, parse, allowed, help)                                    \
+  ParamKey {                                                                                \
+    yaml, "one of: " allowed,                                                               \
+        [](StageParams& p, const YAML::Node& n, const std::string& f) {                     \
+          const std::string s = as_text(n, f, "model." yaml);                               \
+          try {                                                                             \
+            p.model.field = model::parse(s);                                                \
+          } catch (const std::invalid_argument&) {                                          \
+            throw ConfigError(f, "model." yaml, "expected one of " allowed ", got '" + s + "'", \
+                              n.Mark().line + 1, n.Mark().column + 1);                      \
+          }                                                                                 \
+        },                                                                                  \
+        [](const StageParams& p) { return model::to_string(p.model.field); }, help          \
+  }
+
+const std::vector<ParamKey> model_keys = {
+    ParamKey{"increments_per_theta", "integer",
+             [](StageParams& p, const YAML::Node& n, const std::string& f) {
+               p.model.increments_per_theta =
+                   static_cast<int>(as_integer(n, f, "model.increments_per_theta"));
+             },
+             [](const StageParams& p) { return std::to_string(p.model.increments_per_theta); },
+             "hind-angle increments per theta_hind (the paper: 125)"},
+    QW_MODEL_ENUM("integrator", integrator, parse_integrator, "increments, cvode",
+                  "the paper's increments or SUNDIALS CVODE"),
+    QW_MODEL_ENUM("strategy", strategy, parse_strategy, "immediate, after_fore, after_hind",
+                  "when collision losses are put back"),
+    QW_MODEL_ENUM("phase_input", phase_input, parse_phase_input, "geometric, timing",
+                  "observed phase used as Eq. 3's geometric phase or matched as Eq. 1's"),
+    QW_NUMBER(model, "speed_rel_tol", speed_rel_tol, "relative tolerance of the speed match"),
+    QW_NUMBER(model, "inertia_kgm2", inertia_kgm2,
+              "body moment of inertia about the COM, kg m^2 (<= 0: from p)"),
+    QW_NUMBER(model, "sample_rate_hz", sample_rate_hz, "rate of the model's own series, Hz"),
+};
+
+#undef QW_MODEL_ENUM
 #undef QW_NUMBER
 
 }  // namespace
 
-std::vector<std::string> section_names() { return {"filter", "events", "com"}; }
+std::vector<std::string> section_names() { return {"filter", "events", "com", "model"}; }
 
 const std::vector<ParamKey>& section_keys(const std::string& section) {
   static const std::vector<ParamKey> none;
   if (section == "filter") return filter_keys;
   if (section == "events") return events_keys;
   if (section == "com") return com_keys;
+  if (section == "model") return model_keys;
   return none;
 }
 
@@ -175,6 +214,7 @@ std::vector<std::string> StageParams::validate() const {
   for (const auto& s : filter.validate()) out.push_back(s);
   for (const auto& s : events.validate()) out.push_back(s);
   for (const auto& s : com.validate()) out.push_back(s);
+  for (const auto& s : model.validate()) out.push_back(s);
   if (!(mass_bias_p > 0.0 && mass_bias_p < 1.0)) {
     out.push_back("mass_bias_p must be a fraction in (0, 1), got " + num_text(mass_bias_p));
   }

@@ -14,6 +14,7 @@
 #include "stages/com/params.hpp"
 #include "stages/events/params.hpp"
 #include "stages/filter/params.hpp"
+#include "stages/model/params.hpp"
 
 namespace quadwalk {
 
@@ -21,6 +22,7 @@ struct StageParams {
   FilterParams filter;
   EventsParams events;
   ComParams com;
+  model::ModelParams model;
   // Fraction of the back length from hip to the COM (the paper's p = 0.6,
   // after Jayes and Alexander 1978; Lee et al. 1999; Griffin et al. 2004).
   double mass_bias_p = 0.6;
@@ -41,7 +43,7 @@ struct ParamKey {
 };
 
 // Sections that may appear in a dog or study file: "filter", "events",
-// "com". Empty for an unknown section.
+// "com", "model". Empty for an unknown section.
 const std::vector<ParamKey>& section_keys(const std::string& section);
 std::vector<std::string> section_names();
 

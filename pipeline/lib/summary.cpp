@@ -47,7 +47,10 @@ std::vector<std::pair<std::string, V*>> extra(S& s) {
   return {{"plate_mass_kg", &s.plate_mass_kg},
           {"Ek_amp_J", &s.Ek_amp_J},
           {"duty_factor_hind", &s.duty_factor_hind},
-          {"duty_factor_fore", &s.duty_factor_fore}};
+          {"duty_factor_fore", &s.duty_factor_fore},
+          {"CR_biped", &s.CR_biped},
+          {"dE_hind_mod_J", &s.dE_hind_mod_J},
+          {"dE_fore_mod_J", &s.dE_fore_mod_J}};
 }
 
 }  // namespace
@@ -57,7 +60,7 @@ const std::vector<std::string>& summary_columns() {
       "dog",   "trial", "status",       "direction",    "V_mps",         "T_s",
       "phase_pct", "theta_hind_deg", "froude", "ER", "CR", "Ep_amp_obs_J", "Ep_amp_mod_J",
       "dvx_resid_mps", "dvz_resid_mps", "flags", "plate_mass_kg", "Ek_amp_J",
-      "duty_factor_hind", "duty_factor_fore"};
+      "duty_factor_hind", "duty_factor_fore", "CR_biped", "dE_hind_mod_J", "dE_fore_mod_J"};
   return cols;
 }
 

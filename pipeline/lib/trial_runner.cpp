@@ -1,7 +1,11 @@
 #include "pipeline/lib/trial_runner.hpp"
 
 #include <H5Cpp.h>
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
 
 #include <algorithm>
 #include <charconv>
@@ -24,6 +28,8 @@
 #include "stages/filter/filter_h5.hpp"
 #include "stages/load/load_h5.hpp"
 #include "stages/load/trial_folder.hpp"
+#include "stages/model/model.hpp"
+#include "stages/model/model_h5.hpp"
 
 namespace fs = std::filesystem;
 
@@ -37,6 +43,7 @@ constexpr long kFilterVersion = 1;
 constexpr long kEventsVersion = 1;
 constexpr long kComVersion = 1;
 constexpr long kEnergeticsVersion = 1;
+constexpr long kModelVersion = 1;
 
 // Shortest text that reads back to the same double: canonical for hashing.
 std::string num_text(double v) {
@@ -109,6 +116,13 @@ std::vector<Provenance> expected_provenance(const fs::path& dir, const DogConfig
                               p.back().input_hash));
   p.push_back(make_provenance("energetics", kEnergeticsVersion, "mass_kg=" + num_text(dog.mass_kg),
                               p.back().input_hash));
+  p.push_back(make_provenance("model", kModelVersion,
+                              section_text(P, "model") + "mass_bias_p=" + num_text(P.mass_bias_p) +
+                                  "\nmass_kg=" + num_text(dog.mass_kg) +
+                                  "\nhindlimb_m=" + num_text(dog.hindlimb_m) +
+                                  "\nforelimb_m=" + num_text(dog.forelimb_m) +
+                                  "\nback_m=" + num_text(dog.back_m),
+                              p.back().input_hash));
   return p;
 }
 
@@ -119,6 +133,7 @@ struct State {
   std::optional<Gait> gait;
   std::optional<ComOutput> com;
   std::optional<EnergeticsOutput> energetics;
+  std::optional<model::StoredModel> model;
 };
 
 // The number of leading stage groups of `file` whose input_hash matches.
@@ -135,7 +150,7 @@ std::size_t fresh_prefix(const H5::H5File& file, const std::vector<Provenance>& 
   return k;
 }
 
-void fill_summary(TrialSummary& s, const State& st) {
+void fill_summary(TrialSummary& s, const State& st, double mass_kg, double hindlimb_m) {
   if (st.gait) {
     const Gait& gait = *st.gait;
     s.direction = gait.direction > 0 ? "+x" : "-x";
@@ -158,12 +173,45 @@ void fill_summary(TrialSummary& s, const State& st) {
     s.Ep_amp_obs_J = st.energetics->Ep_amp_J;
     s.Ek_amp_J = st.energetics->Ek_amp_J;
   }
+  if (st.model && st.energetics && st.gait) {
+    s.Ep_amp_mod_J = st.model->Ep_amp_mod_J;
+    s.CR = model::compression_ratio(st.energetics->Ep_amp_J, st.model->Ep_amp_mod_J);  // Eq. 9
+    s.CR_biped = model::compression_ratio_biped(st.energetics->Ep_amp_J, mass_kg, hindlimb_m,
+                                                st.gait->theta_hind_rad);  // Eq. 10
+    s.dE_hind_mod_J = st.model->dE_hind_J;
+    s.dE_fore_mod_J = st.model->dE_fore_J;
+  }
 }
 
 }  // namespace
 
+std::string temp_suffix() {
+  char host[256] = {0};
+  if (::gethostname(host, sizeof host - 1) != 0) host[0] = 0;
+  return std::string(".h5.tmp-") + host + "-" + std::to_string(::getpid());
+}
+
+void remove_stale_temporaries(const fs::path& dir) {
+  char host[256] = {0};
+  if (::gethostname(host, sizeof host - 1) != 0) return;
+  const std::string prefix = std::string(".h5.tmp-") + host + "-";
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const auto at = name.find(prefix);
+    if (at == std::string::npos) continue;
+    const std::string pid_text = name.substr(at + prefix.size());
+    char* end = nullptr;
+    const long pid = std::strtol(pid_text.c_str(), &end, 10);
+    if (end == pid_text.c_str() || *end != 0 || pid <= 0) continue;
+    // Only files whose writer is gone: another live run may be writing.
+    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) fs::remove(e.path(), ec);
+  }
+}
+
 const std::vector<std::string>& stage_groups() {
-  static const std::vector<std::string> g = {"raw", "filter", "events", "com", "energetics"};
+  static const std::vector<std::string> g = {"raw", "filter", "events", "com", "energetics",
+                                             "model"};
   return g;
 }
 
@@ -191,7 +239,7 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   run.h5_file = out_dir / (s.trial + ".h5");
-  const fs::path tmp = out_dir / (s.trial + ".h5.tmp-" + std::to_string(::getpid()));
+  const fs::path tmp = out_dir / (s.trial + temp_suffix());
   const std::vector<Provenance> expected = expected_provenance(trial_dir, dog);
   const std::string run_hash = expected.back().input_hash;
 
@@ -326,7 +374,24 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
           write_energetics(g, *st.energetics);
         },
         [&](const H5::Group& g) { st.energetics = read_energetics(g); });
-    fill_summary(s, st);
+
+    stage(
+        5,
+        [&](H5::Group& g) {
+          // The matched stiff-limbed model: this trial's V, T and phase with
+          // the dog's morphology, on the observed stride's time base.
+          model::ModelInput min;
+          min.morph = {dog.hindlimb_m, dog.forelimb_m, dog.back_m, dog.mass_kg, P.mass_bias_p};
+          min.V_mps = st.gait->V_mps;
+          min.T_s = st.gait->T_s;
+          min.phase_pct = st.gait->phase_pct;
+          const model::ModelOutput mo = model::run_model(min, P.model);
+          model::write_model(g, mo, model::sample_stride(mo, st.com->t_s));
+          st.model = model::StoredModel{mo.Ep_amp_mod_J, mo.Erot_amp_J, mo.dE_hind_J, mo.dE_fore_J,
+                                        mo.dE_step_J};
+        },
+        [&](const H5::Group& g) { st.model = model::read_model(g); });
+    fill_summary(s, st, dog.mass_kg, dog.hindlimb_m);
   } catch (const InputError& e) {
     s.status = std::string("failed: ") + e.what();
   } catch (const ConfigError& e) {

@@ -48,6 +48,14 @@ const std::vector<std::string>& stage_groups();
 TrialRun process_trial(const std::filesystem::path& trial_dir, const DogConfig& dog,
                        const std::filesystem::path& out_dir, const TrialOptions& options = {});
 
+// The suffix of this process's temporary trial files:
+// ".h5.tmp-<host>-<pid>" (host and pid, so shards on a shared file system
+// can tell their own leftovers from another live run's).
+std::string temp_suffix();
+// Removes temporary trial files in `dir` left by dead processes of this host
+// (a batch killed mid-write).
+void remove_stale_temporaries(const std::filesystem::path& dir);
+
 // The summary row stored in a trial file (root attribute summary_json).
 TrialSummary read_trial_summary(const std::filesystem::path& h5_file);
 

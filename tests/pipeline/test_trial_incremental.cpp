@@ -22,7 +22,7 @@ TEST(TrialIncremental, UnchangedRerunTouchesNothing) {
   fs::remove_all(out);
   const TrialRun first = process_trial(dir, dog3(), out);
   ASSERT_EQ(first.summary.status, "ok");
-  EXPECT_EQ(first.recomputed, (Names{"raw", "filter", "events", "com", "energetics"}));
+  EXPECT_EQ(first.recomputed, (Names{"raw", "filter", "events", "com", "energetics", "model"}));
   const auto mtime = fs::last_write_time(first.h5_file);
   const TrialRun second = process_trial(dir, dog3(), out);
   EXPECT_TRUE(second.up_to_date);
@@ -41,7 +41,7 @@ TEST(TrialIncremental, FilterChangeRecomputesFromFilterOn) {
   const TrialRun second = process_trial(dir, changed, out);
   ASSERT_EQ(second.summary.status, "ok");
   EXPECT_EQ(second.reused, (Names{"raw"}));
-  EXPECT_EQ(second.recomputed, (Names{"filter", "events", "com", "energetics"}));
+  EXPECT_EQ(second.recomputed, (Names{"filter", "events", "com", "energetics", "model"}));
   EXPECT_NE(*second.summary.ER, *first.summary.ER);  // a 15 Hz cutoff changes the energetics
   // The same result as computing from scratch with the new setting.
   const TrialRun scratch =
@@ -58,7 +58,7 @@ TEST(TrialIncremental, MassChangeKeepsFilterAndEvents) {
   changed.mass_kg = 22.0;
   const TrialRun second = process_trial(dir, changed, out);
   EXPECT_EQ(second.reused, (Names{"raw", "filter", "events"}));
-  EXPECT_EQ(second.recomputed, (Names{"com", "energetics"}));
+  EXPECT_EQ(second.recomputed, (Names{"com", "energetics", "model"}));
 }
 
 TEST(TrialIncremental, EditedInputFileRecomputesEverything) {
@@ -68,7 +68,21 @@ TEST(TrialIncremental, EditedInputFileRecomputesEverything) {
   fixture::write_text(dir / "trial.yaml", fixture::read_text(dir / "trial.yaml") + "notes2: x\n");
   const TrialRun second = process_trial(dir, dog3(), out);
   EXPECT_TRUE(second.reused.empty());
-  EXPECT_EQ(second.recomputed.size(), 5u);
+  EXPECT_EQ(second.recomputed.size(), 6u);
+}
+
+TEST(TrialIncremental, ModelSettingRecomputesOnlyTheModel) {
+  const fs::path dir = fixture::source_dir() / "sample_trials/dog3/trial_01";
+  const fs::path out = fs::temp_directory_path() / "quadwalk_test_incr_model";
+  fs::remove_all(out);
+  const TrialRun first = process_trial(dir, dog3(), out);
+  DogConfig changed = dog3();
+  changed.params.mass_bias_p = 0.5;
+  const TrialRun second = process_trial(dir, changed, out);
+  EXPECT_EQ(second.reused, (Names{"raw", "filter", "events", "com", "energetics"}));
+  EXPECT_EQ(second.recomputed, (Names{"model"}));
+  EXPECT_EQ(*second.summary.ER, *first.summary.ER);
+  EXPECT_NE(*second.summary.Ep_amp_mod_J, *first.summary.Ep_amp_mod_J);
 }
 
 TEST(TrialIncremental, ForceRecomputesAll) {
@@ -77,7 +91,7 @@ TEST(TrialIncremental, ForceRecomputesAll) {
   process_trial(dir, dog3(), out);
   const TrialRun second = process_trial(dir, dog3(), out, TrialOptions{.force = true});
   EXPECT_FALSE(second.up_to_date);
-  EXPECT_EQ(second.recomputed.size(), 5u);
+  EXPECT_EQ(second.recomputed.size(), 6u);
 }
 
 TEST(TrialIncremental, StoredSummaryReadsBack) {

@@ -41,6 +41,8 @@ TEST(TrialRunner, SampleTrialMatchesItsTruth) {
     EXPECT_NEAR(*s.dvx_resid_mps, sign * 1.0 / 21.7 * T / 2, 0.01);
     EXPECT_NEAR(*s.plate_mass_kg, 21.7, 0.05);
     EXPECT_TRUE(fs::exists(run.h5_file));
+    // Eq. 9 from the row's own amplitudes.
+    EXPECT_DOUBLE_EQ(*s.CR, *s.Ep_amp_obs_J / *s.Ep_amp_mod_J);
   }
 }
 
@@ -51,7 +53,7 @@ TEST(TrialRunner, HdfFileHasEveryStageWithUnitsAndProvenance) {
   ASSERT_EQ(run.summary.status, "ok");
   h5::quiet_errors();
   H5::H5File f(run.h5_file.string(), H5F_ACC_RDONLY);
-  for (const char* g : {"raw", "filter", "events", "com", "energetics"}) {
+  for (const char* g : {"raw", "filter", "events", "com", "energetics", "model"}) {
     SCOPED_TRACE(g);
     H5::Group grp = f.openGroup(g);
     EXPECT_EQ(h5::attr_string(grp, "stage"), g);

@@ -1,0 +1,140 @@
+// `quadwalk run CONFIG.yaml [-o OUT] [-j N] [--force] [--shard K/N] [-q|-v]`:
+// every trial of a study (or of one dog file) through every stage, then the
+// summaries under OUT/summary/.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "pipeline/cli/commands.hpp"
+#include "pipeline/lib/batch.hpp"
+#include "pipeline/lib/summaries.hpp"
+#include "stages/common/errors.hpp"
+
+namespace quadwalk::cli {
+namespace {
+
+std::string clock_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%d:%04.1f", static_cast<int>(s) / 60, s - 60 * (static_cast<int>(s) / 60));
+  return buf;
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : ",") + s;
+  return out.empty() ? "-" : out;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  struct Options {
+    std::string config;
+    std::string out_dir = "out";
+    int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    bool force = false;
+    std::string shard;
+    bool quiet = false;
+    bool verbose = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(
+      "run", "Run every trial of a study file (or a dog file) through every stage; summaries");
+  sub->add_option("CONFIG", opt->config, "study or dog YAML file")->required();
+  sub->add_option("-o,--out", opt->out_dir, "output folder (OUT/<dog>/<trial>.h5, OUT/summary/)")
+      ->capture_default_str();
+  sub->add_option("-j,--jobs", opt->jobs, "trials processed in parallel (default: cores)")
+      ->check(CLI::PositiveNumber);
+  sub->add_flag("--force", opt->force, "recompute every stage, even fresh ones");
+  sub->add_option("--shard", opt->shard,
+                  "K/N: process only the K-th of N deterministic slices of the trials "
+                  "(then `quadwalk summarize OUT`)");
+  sub->add_flag("-q,--quiet", opt->quiet, "print only failures and errors");
+  sub->add_flag("-v,--verbose", opt->verbose, "print the stages recomputed and reused per trial");
+  sub->callback([opt, &exit_code] {
+    int shard_k = 1, shard_n = 1;
+    if (!opt->shard.empty()) {
+      char slash = 0;
+      std::istringstream in(opt->shard);
+      if (!(in >> shard_k >> slash >> shard_n) || slash != '/' || !in.eof() || shard_n < 1 ||
+          shard_k < 1 || shard_k > shard_n) {
+        throw ConfigError("", "--shard", "expected K/N with 1 <= K <= N, got '" + opt->shard + "'");
+      }
+    }
+    const StudyConfig study = load_run_config(opt->config);
+    std::vector<BatchJob> jobs = study_jobs(study);  // validates every glob before any work
+    if (shard_n > 1) jobs = shard_of(jobs, shard_k, shard_n);
+    const std::filesystem::path out = opt->out_dir;
+    for (const auto& d : study.dogs) {
+      std::filesystem::create_directories(out / d.id);
+      remove_stale_temporaries(out / d.id);
+    }
+
+    const bool tty = ::isatty(STDERR_FILENO) != 0 && !opt->quiet;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto progress = [&](std::size_t i, std::size_t done, const TrialRun& r) {
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const std::string name = r.summary.dog + "/" + r.summary.trial;
+      const std::string count = "[" + std::to_string(done) + "/" + std::to_string(jobs.size()) + "]";
+      if (!r.summary.ok()) {
+        std::cerr << (tty ? "\r\033[K" : "") << "quadwalk: " << name << " " << r.summary.status
+                  << "\n";
+      } else if (opt->verbose) {
+        std::cerr << (tty ? "\r\033[K" : "") << "quadwalk: " << count << " " << name << " ok"
+                  << (r.up_to_date ? " (up to date)" : "") << "; recomputed " << join(r.recomputed)
+                  << "; reused " << join(r.reused) << "\n";
+        for (const auto& l : r.log) std::cerr << "quadwalk:   " << l << "\n";
+      } else if (!tty && !opt->quiet) {
+        std::cerr << "quadwalk: " << count << " " << name << " ok"
+                  << (r.up_to_date ? " (up to date)" : "") << "\n";
+      }
+      if (tty) {
+        const double eta = elapsed / static_cast<double>(done) * static_cast<double>(jobs.size() - done);
+        std::cerr << "\r\033[K" << count << " " << name << "  " << clock_text(elapsed)
+                  << " elapsed, ETA " << clock_text(eta) << std::flush;
+      }
+      (void)i;
+    };
+    BatchOptions bo;
+    bo.out_dir = out;
+    bo.jobs = opt->jobs;
+    bo.force = opt->force;
+    const BatchResult result = run_batch(jobs, bo, progress);
+    if (tty) std::cerr << "\n";
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!opt->quiet) {
+      std::cerr << "quadwalk: " << jobs.size() - static_cast<std::size_t>(result.failed) << " of "
+                << jobs.size() << " trials ok, " << result.failed << " failed, in "
+                << clock_text(elapsed) << "\n";
+    }
+    if (shard_n > 1) {
+      if (!opt->quiet) {
+        std::cerr << "quadwalk: shard " << shard_k << "/" << shard_n
+                  << " done; when every shard has finished, run: quadwalk summarize " << out.string()
+                  << "\n";
+      }
+    } else {
+      StudySummary s;
+      s.study = study.study;
+      for (const auto& d : study.dogs) s.dogs.push_back(dog_info(d));
+      for (const auto& r : result.runs) {
+        s.trials.push_back(r.summary);
+        s.trial_files.push_back(r.h5_file);
+      }
+      s.fig3_trials = study.fig3_trials;
+      const SummaryFiles files = write_summaries(s, out);
+      for (const auto& n : files.notes) std::cerr << "quadwalk: " << n << "\n";
+      if (!opt->quiet) std::cerr << "quadwalk: summaries in " << (out / "summary").string() << "\n";
+    }
+    exit_code = result.failed > 0 ? 1 : 0;
+  });
+}
+
+}  // namespace quadwalk::cli

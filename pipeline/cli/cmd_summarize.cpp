@@ -1,0 +1,44 @@
+// `quadwalk summarize OUT [--fig3 dog/trial ...]`: the summaries from
+// whatever trial files exist in OUT (after sharded runs, for example).
+
+#include <iostream>
+
+#include "pipeline/cli/commands.hpp"
+#include "pipeline/lib/summaries.hpp"
+#include "stages/common/errors.hpp"
+
+namespace quadwalk::cli {
+
+void add_summarize_command(CLI::App& app, int& exit_code) {
+  struct Options {
+    std::string out_dir;
+    std::vector<std::string> fig3;
+    std::string study = "study";
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(
+      "summarize", "Build OUT/summary/ (tables, figures, report) from the trial files in OUT");
+  sub->add_option("OUT", opt->out_dir, "output folder of one or more runs")->required();
+  sub->add_option("--fig3", opt->fig3, "dog/trial names to draw as Fig. 3");
+  sub->add_option("--study", opt->study, "study name for the report")->capture_default_str();
+  sub->callback([opt, &exit_code] {
+    if (!std::filesystem::is_directory(opt->out_dir)) {
+      throw ConfigError("", "OUT", "'" + opt->out_dir + "' is not a folder");
+    }
+    StudySummary s = collect_trial_files(opt->out_dir);
+    if (s.trials.empty()) {
+      throw ConfigError("", "OUT", "no trial files (OUT/<dog>/<trial>.h5) in '" + opt->out_dir + "'");
+    }
+    s.study = opt->study;
+    s.fig3_trials = opt->fig3;
+    const SummaryFiles files = write_summaries(s, opt->out_dir);
+    for (const auto& n : files.notes) std::cerr << "quadwalk: " << n << "\n";
+    int failed = 0;
+    for (const auto& t : s.trials) failed += t.ok() ? 0 : 1;
+    std::cerr << "quadwalk: " << s.trials.size() << " trials (" << failed << " failed) summarised in "
+              << (std::filesystem::path(opt->out_dir) / "summary").string() << "\n";
+    exit_code = 0;
+  });
+}
+
+}  // namespace quadwalk::cli

@@ -1,0 +1,338 @@
+#include "pipeline/lib/summaries.hpp"
+
+#include <H5Cpp.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+
+#include "pipeline/lib/fig3.hpp"
+#include "pipeline/lib/plots.hpp"
+#include "pipeline/lib/trial_runner.hpp"
+#include "stages/common/h5store.hpp"
+
+namespace fs = std::filesystem;
+
+namespace quadwalk {
+namespace {
+
+// Morphology as given (shortest round-trip text: 21.7 stays 21.7).
+std::string exact(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string g6(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string csv_text(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string html_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else if (c == '"') out += "&quot;";
+    else out += c;
+  }
+  return out;
+}
+
+// The paper's colours are per dog; any distinct set will do.
+const char* dog_colour(std::size_t i) {
+  static const char* c[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
+                            "#e377c2", "#17becf"};
+  return c[i % 8];
+}
+
+}  // namespace
+
+DogInfo dog_info(const DogConfig& d) {
+  return {d.id, d.breed, d.sex, d.mass_kg, d.hindlimb_m, d.back_m, d.forelimb_m,
+          d.exclude_from_fig4};
+}
+
+std::vector<Table1Row> table1(const StudySummary& s) {
+  std::vector<Table1Row> rows;
+  for (const DogInfo& d : s.dogs) {
+    Table1Row r;
+    r.dog = d;
+    std::vector<double> theta, phase;
+    for (const auto& t : s.trials) {
+      if (t.dog != d.id || !t.ok()) continue;
+      if (t.theta_hind_deg) theta.push_back(*t.theta_hind_deg);
+      if (t.phase_pct) phase.push_back(*t.phase_pct);
+    }
+    r.n_trials = static_cast<int>(theta.size());
+    r.theta_hind_mean_deg = mean(theta);
+    r.theta_hind_sd_deg = sample_sd(theta);
+    r.phase_mean_pct = mean(phase);
+    r.phase_sd_pct = sample_sd(phase);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+std::vector<Fig4Dog> fig4(const StudySummary& s) {
+  std::vector<Fig4Dog> out;
+  for (const DogInfo& d : s.dogs) {
+    Fig4Dog f;
+    f.dog = d.id;
+    for (const auto& t : s.trials) {
+      if (t.dog != d.id || !t.ok() || !t.froude) continue;
+      if (t.ER) {
+        f.froude.push_back(*t.froude);
+        f.er.push_back(*t.ER);
+      }
+      if (t.CR) {
+        f.froude_cr.push_back(*t.froude);
+        f.cr.push_back(*t.CR);
+      }
+    }
+    const bool all_low = !f.er.empty() && std::all_of(f.er.begin(), f.er.end(),
+                                                      [](double e) { return e < 0.5; });
+    if (d.exclude_from_fig4) {
+      f.included = false;
+      f.reason = "exclude_from_fig4 is set in its dog file";
+    } else if (f.er.empty()) {
+      f.included = false;
+      f.reason = "no trial passed";
+    } else if (all_low) {
+      f.included = false;
+      f.reason = "energy recovery below 0.5 in every trial (the paper's rule for its Dog 5)";
+    }
+    f.er_fit = fit_polynomial(f.froude, f.er, 2);
+    f.cr_fit = fit_polynomial(f.froude_cr, f.cr, 2);
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+StudySummary collect_trial_files(const fs::path& out_dir) {
+  StudySummary s;
+  std::error_code ec;
+  std::vector<fs::path> dog_dirs;
+  for (const auto& e : fs::directory_iterator(out_dir, ec)) {
+    if (e.is_directory() && e.path().filename() != "summary") dog_dirs.push_back(e.path());
+  }
+  std::sort(dog_dirs.begin(), dog_dirs.end());
+  h5::quiet_errors();
+  for (const auto& dir : dog_dirs) {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      if (e.is_regular_file() && e.path().extension() == ".h5") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      try {
+        const H5::H5File file(f.string(), H5F_ACC_RDONLY);
+        const H5::Group root = file.openGroup("/");
+        const std::string id = h5::attr_string(root, "dog");
+        if (std::none_of(s.dogs.begin(), s.dogs.end(), [&](const DogInfo& d) { return d.id == id; })) {
+          DogInfo d;
+          d.id = id;
+          d.breed = h5::attr_string(root, "breed");
+          d.sex = h5::attr_string(root, "sex");
+          d.mass_kg = h5::attr_double(root, "mass_kg");
+          d.hindlimb_m = h5::attr_double(root, "hindlimb_m");
+          d.back_m = h5::attr_double(root, "back_m");
+          d.forelimb_m = h5::attr_double(root, "forelimb_m");
+          d.exclude_from_fig4 = h5::attr_long(root, "exclude_from_fig4") != 0;
+          s.dogs.push_back(d);
+        }
+        s.trials.push_back(
+            summary_from_json(nlohmann::json::parse(h5::attr_string(root, "summary_json"))));
+        s.trial_files.push_back(f);
+      } catch (const std::exception&) {
+        TrialSummary bad;
+        bad.dog = dir.filename().string();
+        bad.trial = f.stem().string();
+        bad.status = "failed: trial file " + f.string() + " is unreadable";
+        s.trials.push_back(bad);
+        s.trial_files.push_back(f);
+      }
+    }
+  }
+  return s;
+}
+
+SummaryFiles write_summaries(const StudySummary& s, const fs::path& out_dir) {
+  SummaryFiles files;
+  const fs::path dir = out_dir / "summary";
+  fs::create_directories(dir);
+  auto put = [&](const fs::path& p, const std::string& text) {
+    // Written whole then renamed: a summary is never half-written.
+    const fs::path tmp = fs::path(p.string() + ".tmp");
+    std::ofstream(tmp, std::ios::binary) << text;
+    fs::rename(tmp, p);
+    files.written.push_back(p);
+  };
+
+  // trials.csv
+  std::string trials = summary_csv_header() + "\n";
+  for (const auto& t : s.trials) trials += summary_csv_row(t) + "\n";
+  put(dir / "trials.csv", trials);
+
+  // table1.csv
+  std::string t1 =
+      "dog,breed,sex,mass_kg,hindlimb_m,back_m,forelimb_m,n_trials,theta_hind_mean_deg,"
+      "theta_hind_sd_deg,phase_mean_pct,phase_sd_pct\n";
+  const auto rows = table1(s);
+  for (const auto& r : rows) {
+    t1 += csv_text(r.dog.id) + "," + csv_text(r.dog.breed) + "," + csv_text(r.dog.sex) + "," +
+          exact(r.dog.mass_kg) + "," + exact(r.dog.hindlimb_m) + "," + exact(r.dog.back_m) + "," +
+          exact(r.dog.forelimb_m) + "," + std::to_string(r.n_trials) + "," +
+          g6(r.theta_hind_mean_deg) + "," + g6(r.theta_hind_sd_deg) + "," + g6(r.phase_mean_pct) +
+          "," + g6(r.phase_sd_pct) + "\n";
+  }
+  put(dir / "table1.csv", t1);
+
+  // Fig. 4: fits, data, caption, figure.
+  const auto f4 = fig4(s);
+  std::string fits = "dog,quantity,included,n,c0,c1,c2,r2,froude_min,froude_max\n";
+  std::string data = "dog,froude,ER,CR\n";
+  std::string caption =
+      "Fig. 4. Compression ratio CR (left axis, filled symbols) and energy recovery ER (right "
+      "axis, open symbols) against Froude number, with quadratic least-squares fits per dog.\n";
+  std::string plot_data, plot_cmds;
+  std::size_t colour = 0;
+  for (const auto& f : f4) {
+    auto fit_row = [&](const char* q, const std::optional<PolyFit>& fit, const std::vector<double>& x) {
+      fits += f.dog + "," + q + "," + (f.included ? "true" : "false") + "," +
+              std::to_string(x.size()) + ",";
+      if (fit) {
+        fits += g6(fit->coeffs[0]) + "," + g6(fit->coeffs[1]) + "," + g6(fit->coeffs[2]) + "," +
+                g6(fit->r2);
+      } else {
+        fits += ",,,";
+      }
+      const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+      fits += "," + (x.empty() ? std::string() : g6(*lo)) + "," + (x.empty() ? std::string() : g6(*hi)) + "\n";
+    };
+    fit_row("CR", f.cr_fit, f.froude_cr);
+    fit_row("ER", f.er_fit, f.froude);
+    for (const auto& t : s.trials) {
+      if (t.dog == f.dog && t.ok() && t.froude) {
+        data += f.dog + "," + g6(*t.froude) + "," + (t.ER ? g6(*t.ER) : "") + "," +
+                (t.CR ? g6(*t.CR) : "") + "\n";
+      }
+    }
+    if (!f.included) {
+      caption += "Left out: " + f.dog + " (" + f.reason + ").\n";
+      continue;
+    }
+    const std::string c = dog_colour(colour++);
+    const std::string id = "d" + std::to_string(colour);
+    plot_data += data_block(id + "er", {f.froude, f.er});
+    plot_cmds += "$" + id + "er using 1:2 axes x1y2 with points pt 6 ps 1.3 lc rgb '" + c +
+                 "' title '" + f.dog + " ER', ";
+    if (!f.cr.empty()) {
+      plot_data += data_block(id + "cr", {f.froude_cr, f.cr});
+      plot_cmds += "$" + id + "cr using 1:2 axes x1y1 with points pt 7 ps 1.3 lc rgb '" + c +
+                   "' title '" + f.dog + " CR', ";
+    }
+    auto curve = [&](const std::optional<PolyFit>& fit, const std::vector<double>& x,
+                     const std::string& name, const char* axes, const char* dash) {
+      if (!fit || x.empty()) return;
+      const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+      std::vector<double> cx, cy;
+      for (int i = 0; i <= 50; ++i) {
+        const double v = *lo + (*hi - *lo) * i / 50.0;
+        cx.push_back(v);
+        cy.push_back((*fit)(v));
+      }
+      plot_data += data_block(name, {cx, cy});
+      plot_cmds += "$" + name + " using 1:2 axes " + axes + " with lines lw 2 dt " + dash +
+                   " lc rgb '" + c + "' notitle, ";
+    };
+    curve(f.er_fit, f.froude, id + "erfit", "x1y2", "2");
+    curve(f.cr_fit, f.froude_cr, id + "crfit", "x1y1", "1");
+  }
+  caption += "Fits (c0 + c1 Fr + c2 Fr^2) and R^2 in fig4_fits.csv; points in fig4_data.csv.\n";
+  put(dir / "fig4_fits.csv", fits);
+  put(dir / "fig4_data.csv", data);
+  put(dir / "fig4_caption.txt", caption);
+  if (!plot_cmds.empty()) {
+    plot_cmds.erase(plot_cmds.size() - 2);
+    const std::string body = plot_data +
+                             "set title 'Fig. 4: compression ratio and energy recovery'\n"
+                             "set xlabel 'Froude number V^2/(g L_{hind})'\n"
+                             "set ylabel 'Compression ratio CR'\n"
+                             "set y2label 'Energy recovery ER'\n"
+                             "set yrange [0:1.2]\nset y2range [0:1]\nset ytics nomirror\n"
+                             "set y2tics\nset grid\nset key outside right top\n"
+                             "plot " + plot_cmds + "\n";
+    std::string note;
+    for (const auto& p : render_gnuplot(dir / "fig4", body, 900, 560, note)) files.written.push_back(p);
+    if (!note.empty()) files.notes.push_back(note);
+  }
+
+  // Fig. 3: the study's example trials.
+  std::vector<std::string> fig3_made;
+  for (const auto& name : s.fig3_trials) {
+    for (std::size_t i = 0; i < s.trials.size(); ++i) {
+      if (s.trials[i].dog + "/" + s.trials[i].trial != name || !s.trials[i].ok()) continue;
+      std::string note;
+      const std::string stem = "fig3_" + s.trials[i].dog + "_" + s.trials[i].trial;
+      for (const auto& p : plot_trial(s.trial_files[i], dir / stem, note)) files.written.push_back(p);
+      if (!note.empty()) files.notes.push_back(note);
+      fig3_made.push_back(stem);
+    }
+  }
+
+  // report.html: one page, relative links, no server needed.
+  std::string html =
+      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>quadwalk: " +
+      html_escape(s.study) +
+      "</title>\n<style>body{font-family:sans-serif;max-width:1000px;margin:2em auto}"
+      "table{border-collapse:collapse}td,th{border:1px solid #aaa;padding:3px 8px;text-align:right}"
+      "th{background:#eee}td.l{text-align:left}</style></head><body>\n<h1>quadwalk study: " +
+      html_escape(s.study) + "</h1>\n<h2>Table 1. Morphology and key kinematic variables</h2>\n<table>"
+      "<tr><th>dog</th><th>breed</th><th>sex</th><th>mass (kg)</th><th>hindlimb (m)</th>"
+      "<th>back (m)</th><th>forelimb (m)</th><th>n trials</th><th>&theta;<sub>hind</sub> (&deg;)</th>"
+      "<th>phase (%)</th></tr>\n";
+  for (const auto& r : rows) {
+    html += "<tr><td class=l>" + html_escape(r.dog.id) + "</td><td class=l>" +
+            html_escape(r.dog.breed) + "</td><td class=l>" + html_escape(r.dog.sex) + "</td><td>" +
+            exact(r.dog.mass_kg) + "</td><td>" + exact(r.dog.hindlimb_m) + "</td><td>" +
+            exact(r.dog.back_m) + "</td><td>" + exact(r.dog.forelimb_m) + "</td><td>" +
+            std::to_string(r.n_trials) + "</td><td>" + g6(r.theta_hind_mean_deg) + " &plusmn; " +
+            g6(r.theta_hind_sd_deg) + "</td><td>" + g6(r.phase_mean_pct) + " &plusmn; " +
+            g6(r.phase_sd_pct) + "</td></tr>\n";
+  }
+  html += "</table>\n<p>Mean &plusmn; 1 s.d. over the trials that passed. "
+          "<a href=\"table1.csv\">table1.csv</a>, <a href=\"trials.csv\">trials.csv</a></p>\n";
+  html += "<h2>Fig. 4</h2>\n<img src=\"fig4.svg\" alt=\"Fig. 4 (fig4.svg; see fig4.gp)\" width=900>\n<pre>" +
+          html_escape(caption) + "</pre>\n";
+  for (const auto& stem : fig3_made) {
+    html += "<h2>Fig. 3: " + html_escape(stem.substr(5)) + "</h2>\n<img src=\"" + stem +
+            ".svg\" alt=\"" + stem + "\" width=900>\n";
+  }
+  html += "<h2>Failed trials</h2>\n<ul>\n";
+  int failed = 0;
+  for (const auto& t : s.trials) {
+    if (t.ok()) continue;
+    ++failed;
+    html += "<li>" + html_escape(t.dog + "/" + t.trial) + ": " + html_escape(t.status) + "</li>\n";
+  }
+  if (failed == 0) html += "<li>none</li>\n";
+  html += "</ul>\n</body></html>\n";
+  put(dir / "report.html", html);
+  return files;
+}
+
+}  // namespace quadwalk
