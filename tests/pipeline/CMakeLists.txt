@@ -1,5 +1,8 @@
 quadwalk_test(test_pipeline SOURCES test_config.cpp test_summary.cpp test_trial_runner.cpp
-  test_trial_bad_inputs.cpp test_trial_incremental.cpp trial_fixture.cpp DEPS quadwalk_pipeline)
+  test_trial_bad_inputs.cpp test_trial_incremental.cpp test_study_run.cpp test_fits.cpp trial_fixture.cpp
+  DEPS quadwalk_pipeline)
+target_compile_definitions(test_pipeline PRIVATE QUADWALK_BINARY="$<TARGET_FILE:quadwalk>")
+add_dependencies(test_pipeline quadwalk)
 
 # The command line: exit statuses and the printed row.
 add_test(NAME cli_trial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trial.sh $<TARGET_FILE:quadwalk>
