@@ -17,6 +17,7 @@
 #include "pipeline/cli/commands.hpp"
 #include "stages/common/constants.hpp"
 #include "stages/common/errors.hpp"
+#include "pipeline/lib/fig5.hpp"
 #include "stages/model/sweep.hpp"
 
 namespace quadwalk::cli {
@@ -71,6 +72,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
     if (!f) throw std::runtime_error("cannot write " + csv.string());
     f << "panel,phase_pct,strategy,dE_hind_J,dE_fore_J,dE_step_J\n";
     std::size_t rows = 0;
+    std::vector<Fig5Panel> figure;
     nlohmann::json settings;
     settings["theta_hind_deg"] = opt->theta_hind_deg;
     settings["froude"] = opt->froude;
@@ -79,6 +81,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
     for (char panel : panels) {
       const model::Morphology m = model::fig5_panel(panel);
       const auto pts = model::collision_sweep(m, th, opt->froude, phases, p);
+      figure.push_back({panel, pts});
       for (const auto& r : pts) {
         f << fmt::format("{},{:.6g},{},{:.10g},{:.10g},{:.10g}\n", panel, r.phase_pct,
                          model::to_string(r.strategy), r.dE_hind_J, r.dE_fore_J, r.dE_step_J);
@@ -98,6 +101,11 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
     std::ofstream js(std::filesystem::path(opt->out) / "sweep_settings.json");
     js << settings.dump(2) << "\n";
     std::cout << "wrote " << csv.string() << " (" << rows << " rows)\n";
+    std::string note;
+    for (const auto& made : plot_fig5(figure, std::filesystem::path(opt->out) / "fig5", note)) {
+      std::cout << "wrote " << made.string() << "\n";
+    }
+    if (!note.empty()) std::cerr << "quadwalk: " << note << "\n";
     exit_code = 0;
   });
 }
