@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One command from a fresh Debian 12 machine to results: installs what is
 # missing (apt-get, Debian's packages only), builds quadwalk, and runs the
-# main job on the bundled sample trials, writing results under out/.
+# main job on the bundled study (sample_trials/), writing results under out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -26,5 +26,6 @@ if [ "${1:-}" = "--deps-only" ]; then exit 0; fi
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build -j"$(nproc)" --target quadwalk
 
-# The main job: every bundled sample trial through every stage.
-scripts/run_samples.sh build/quadwalk out
+# The main job: the bundled study through every stage; tables and figures
+# in out/summary/ (trials.csv, table1.csv, Fig. 4, Fig. 3, report.html).
+build/quadwalk run config/study.yaml -o out
