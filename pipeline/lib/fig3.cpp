@@ -3,6 +3,7 @@
 #include <H5Cpp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "pipeline/lib/plots.hpp"
@@ -79,7 +80,13 @@ std::vector<fs::path> plot_trial(const fs::path& h5_file, const fs::path& stem, 
   body += "set format x ''\n";
   body += panel(2, "E_p (J)", "A") + panel(3, "E_k (J)", "B");
   body += "set yrange [-20:20]\n" + panel(4, "a_x (m s^{-2})", "C") + panel(5, "a_z (m s^{-2})", "D");
-  body += "set autoscale y\n" + panel(6, "P_{COM} (W)", "E");
+  // The model's power has spikes at the contacts (a step change of energy
+  // over one sample): scale the panel to the observed power so both show.
+  const auto p_obs = h5::read_vector(en, "P_com_W");
+  double p_max = 1.0;
+  for (double v : p_obs) p_max = std::max(p_max, std::abs(v));
+  body += "set yrange [" + std::to_string(-2.5 * p_max) + ":" + std::to_string(2.5 * p_max) +
+          "]\n" + panel(6, "P_{COM} (W)", "E");
   body += "set format x '%g'\nset xlabel 'time from hind contact (s)'\nset ylabel 'foot'\n"
           "set yrange [0.5:4.5]\nset ytics ('RF' 1, 'LF' 2, 'RH' 3, 'LH' 4)\nset label 1 'F'\n"
           "plot $feet using 2:1:($3-$2):(0) with vectors nohead lw 8 lc rgb '#444444' notitle\n"
