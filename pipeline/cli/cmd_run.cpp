@@ -41,6 +41,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     std::string shard;
     bool quiet = false;
     bool verbose = false;
+    bool no_figures = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
@@ -56,6 +57,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
                   "(then `quadwalk summarize OUT`)");
   sub->add_flag("-q,--quiet", opt->quiet, "print only failures and errors");
   sub->add_flag("-v,--verbose", opt->verbose, "print the stages recomputed and reused per trial");
+  sub->add_flag("--no-figures", opt->no_figures,
+                "write the summary tables and figure data but draw no figure (no gnuplot)");
   sub->callback([opt, &exit_code] {
     int shard_k = 1, shard_n = 1;
     if (!opt->shard.empty()) {
@@ -129,7 +132,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
         s.trial_files.push_back(r.h5_file);
       }
       s.fig3_trials = study.fig3_trials;
-      const SummaryFiles files = write_summaries(s, out);
+      const SummaryFiles files = write_summaries(s, out, !opt->no_figures);
       for (const auto& n : files.notes) std::cerr << "quadwalk: " << n << "\n";
       if (!opt->quiet) std::cerr << "quadwalk: summaries in " << (out / "summary").string() << "\n";
     }

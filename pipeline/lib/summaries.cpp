@@ -170,7 +170,7 @@ StudySummary collect_trial_files(const fs::path& out_dir) {
   return s;
 }
 
-SummaryFiles write_summaries(const StudySummary& s, const fs::path& out_dir) {
+SummaryFiles write_summaries(const StudySummary& s, const fs::path& out_dir, bool figures) {
   SummaryFiles files;
   const fs::path dir = out_dir / "summary";
   fs::create_directories(dir);
@@ -266,7 +266,7 @@ SummaryFiles write_summaries(const StudySummary& s, const fs::path& out_dir) {
   put(dir / "fig4_fits.csv", fits);
   put(dir / "fig4_data.csv", data);
   put(dir / "fig4_caption.txt", caption);
-  if (!plot_cmds.empty()) {
+  if (figures && !plot_cmds.empty()) {
     plot_cmds.erase(plot_cmds.size() - 2);
     const std::string body = plot_data +
                              "set title 'Fig. 4: compression ratio and energy recovery'\n"
@@ -283,7 +283,7 @@ SummaryFiles write_summaries(const StudySummary& s, const fs::path& out_dir) {
 
   // Fig. 3: the study's example trials.
   std::vector<std::string> fig3_made;
-  for (const auto& name : s.fig3_trials) {
+  for (const auto& name : figures ? s.fig3_trials : std::vector<std::string>{}) {
     for (std::size_t i = 0; i < s.trials.size(); ++i) {
       if (s.trials[i].dog + "/" + s.trials[i].trial != name || !s.trials[i].ok()) continue;
       std::string note;

@@ -62,7 +62,9 @@ struct SummaryFiles {
 
 // Writes everything under out_dir/summary/. Figures need gnuplot; without
 // it the tables, figure data and gnuplot scripts are still written and a
-// note says how to draw them.
-SummaryFiles write_summaries(const StudySummary& s, const std::filesystem::path& out_dir);
+// note says how to draw them. figures = false skips Fig. 3 and Fig. 4's
+// scripts and drawings (tables and figure data are still written).
+SummaryFiles write_summaries(const StudySummary& s, const std::filesystem::path& out_dir,
+                             bool figures = true);
 
 }  // namespace quadwalk

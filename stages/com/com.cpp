@@ -1,5 +1,7 @@
 #include "stages/com/com.hpp"
 
+#include <cstdio>
+
 #include <cmath>
 #include <string>
 
@@ -98,8 +100,11 @@ ComOutput run_com(const ComInput& in, const ComParams& params) {
   const std::vector<double> fx_step(fx.begin(), fx.end() - 1), fz_step(fz.begin(), fz.end() - 1);
   out.plate_mass_kg = mean(fz_step) / g_mps2;
   if (std::abs(out.plate_mass_kg - m) > params.mass_tolerance * m) {
-    throw NumericsError("com", "plate-derived mass mean(Fz)/g = " +
-                                   std::to_string(out.plate_mass_kg) +
+    // std::to_string prints every digit of an absurd value (300 of them for Fz = 1e300 N).
+    char plate_mass[32];
+    std::snprintf(plate_mass, sizeof plate_mass, std::abs(out.plate_mass_kg) < 1e6 ? "%f" : "%g",
+                  out.plate_mass_kg);
+    throw NumericsError("com", "plate-derived mass mean(Fz)/g = " + std::string(plate_mass) +
                                    " kg differs from the configured mass " + std::to_string(m) +
                                    " kg by more than " +
                                    std::to_string(100.0 * params.mass_tolerance) + "%");

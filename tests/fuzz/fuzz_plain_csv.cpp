@@ -1,0 +1,13 @@
+// Fuzz target: the plain-text trial files grf.csv and markers.csv
+// (stages/load/plain_text.cpp, csv_table.cpp). The same bytes go through
+// both readers.
+#include "stages/load/plain_text.hpp"
+#include "tests/fuzz/fuzz_common.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const auto text = quadwalk::fuzz::as_text(data, size);
+  quadwalk::fuzz::expect_clean_rejection([&] { (void)quadwalk::parse_grf_csv(text, "grf.csv"); });
+  quadwalk::fuzz::expect_clean_rejection(
+      [&] { (void)quadwalk::parse_markers_csv(text, "markers.csv"); });
+  return 0;
+}
