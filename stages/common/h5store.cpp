@@ -94,7 +94,13 @@ void write_strings(H5::Group& g, const std::string& name, const std::vector<std:
   H5::DataSet ds = g.createDataSet(name, t, space);
   std::vector<const char*> ptrs;
   for (const auto& s : v) ptrs.push_back(s.c_str());
-  if (!ptrs.empty()) ds.write(ptrs.data(), t);
+  if (ptrs.empty()) return;
+  // A variable-length write goes through HDF5's type conversion, whose buffers default to
+  // 1 MiB each and are calloc'ed on every write: 2 MiB zeroed per string dataset, ~40% of a
+  // trial's run time. A buffer sized to the strings' pointers/descriptors is enough.
+  H5::DSetMemXferPropList xfer;
+  xfer.setBuffer(64 * ptrs.size(), nullptr, nullptr);
+  ds.write(ptrs.data(), t, H5::DataSpace::ALL, H5::DataSpace::ALL, xfer);
 }
 
 void set_attr(H5::H5Object& obj, const std::string& name, const std::string& value) {

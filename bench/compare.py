@@ -1,0 +1,126 @@
+#!/usr/bin/env python3
+"""quadwalk against the numpy/scipy baseline (bench/baseline.py), side by side in one run.
+
+    /usr/bin/python3 bench/compare.py [--build build-bench] [--study config/study.yaml]
+                                       [--repeat 5]
+
+Prints, for each of: the zero-lag filter on 3 x 10^6 samples, one trial's full stage chain
+(in process, HDF5 file written), and the whole study end to end (every stage, HDF5 files,
+summaries; figures timed apart), the baseline's time, quadwalk's time and their ratio
+(baseline / quadwalk). Best-of-N for the kernels, median of N for whole runs; both sides run
+on the same trials, on the same machine, in the same invocation. Needs the bench build:
+  cmake -S . -B build-bench -DQUADWALK_BUILD_BENCH=ON && cmake --build build-bench -j2 \\
+      --target quadwalk bench_kernels
+"""
+
+import argparse
+import json
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+from scipy import signal
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+import baseline  # noqa: E402
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--build", default=os.path.join(ROOT, "build-bench"))
+ap.add_argument("--study", default=os.path.join(ROOT, "config", "study.yaml"))
+ap.add_argument("--repeat", type=int, default=5)
+ap.add_argument("--jobs", type=int, default=2)
+args = ap.parse_args()
+QW = os.path.join(args.build, "quadwalk")
+BENCH = os.path.join(args.build, "bench", "bench_kernels")
+tmp = tempfile.mkdtemp(prefix="quadwalk_compare_")
+rows = []
+
+
+def report(what, base_s, qw_s, note=""):
+    rows.append((what, base_s, qw_s, note))
+    print("%-44s baseline %9.4f s   quadwalk %9.4f s   ratio %7.1fx  %s" %
+          (what, base_s, qw_s, base_s / qw_s, note), flush=True)
+
+
+def best(fn, n):
+    ts = []
+    for _ in range(n):
+        t0 = time.perf_counter()
+        fn()
+        ts.append(time.perf_counter() - t0)
+    return min(ts)
+
+
+def gbench(name):
+    out = subprocess.run([BENCH, "--benchmark_filter=^%s$" % name, "--benchmark_format=json",
+                          "--benchmark_repetitions=%d" % args.repeat,
+                          "--benchmark_report_aggregates_only=false"],
+                         capture_output=True, text=True, check=True).stdout
+    runs = [b for b in json.loads(out)["benchmarks"] if b.get("run_type") == "iteration"]
+    unit = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[runs[0]["time_unit"]]
+    return min(b["real_time"] for b in runs) * unit, runs
+
+
+print("compare: %s, %d repeats, quadwalk -j %d, %d cores, load %s" %
+      (os.path.relpath(args.study, ROOT), args.repeat, args.jobs, os.cpu_count(),
+       " ".join("%.2f" % x for x in os.getloadavg())), flush=True)
+
+# 1. The zero-lag filter, 3 channels x 1e6 samples at 1 kHz, 25 Hz, the default reading.
+rng = np.random.default_rng(7)
+x = 210.0 + 5.0 * rng.standard_normal((1_000_000, 3))
+b, a = baseline.butter_zero_lag(25.0, 1000.0)
+t_scipy = best(lambda: signal.filtfilt(b, a, x, axis=0), args.repeat)
+t_qw, runs = gbench("BM_ZeroLagFilter/0/real_time")
+report("filter: 3 x 1e6 samples (filtfilt vs ZeroLagFilter)", t_scipy, t_qw,
+       "(%.0f M samples/s vs %.0f M samples/s)" % (3e6 / t_scipy / 1e6, 3e6 / t_qw / 1e6))
+
+# 2. One trial's whole chain, in process, HDF5 file written.
+jobs = baseline.study_trials(args.study)
+dog, trial = jobs[0]
+t_base1 = best(lambda: baseline.process_trial(dog, trial, os.path.join(tmp, "one")), args.repeat)
+t_qw1, _ = gbench("BM_TrialChain/real_time")
+report("one trial, all stages + HDF5 (in process)", t_base1, t_qw1,
+       "(%s)" % os.path.basename(trial))
+
+
+# 3. The whole study end to end.
+def median_wall(cmd, out, n):
+    ts = []
+    for _ in range(n):
+        shutil.rmtree(out, ignore_errors=True)
+        t0 = time.perf_counter()
+        subprocess.run(cmd, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        ts.append(time.perf_counter() - t0)
+    return statistics.median(ts)
+
+
+py = sys.executable
+t_base_study = median_wall([py, os.path.join(HERE, "baseline.py"), args.study,
+                            os.path.join(tmp, "base")], os.path.join(tmp, "base"), args.repeat)
+t_qw_study = median_wall([QW, "run", args.study, "-o", os.path.join(tmp, "qw"), "-j",
+                          str(args.jobs), "-q", "--no-figures"], os.path.join(tmp, "qw"),
+                         args.repeat)
+report("study end to end (%d trials, no figures)" % len(jobs), t_base_study, t_qw_study,
+       "(processes started from scratch, output folder empty)")
+t_base_inproc = best(lambda: baseline.run_study(args.study, os.path.join(tmp, "base_in")), 1)
+report("study, baseline in process (no interpreter start)", t_base_inproc, t_qw_study, "")
+
+# Figures apart: a re-run with every trial up to date, with and without figures.
+ts_fig, ts_nofig = [], []
+for _ in range(max(1, args.repeat // 2)):
+    for flags, acc in (([], ts_fig), (["--no-figures"], ts_nofig)):
+        t0 = time.perf_counter()
+        subprocess.run([QW, "run", args.study, "-o", os.path.join(tmp, "qw"), "-q"] + flags,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        acc.append(time.perf_counter() - t0)
+print("figures (gnuplot, PNG + SVG of Fig. 3 and Fig. 4): %.3f s on top of the run" %
+      (statistics.median(ts_fig) - statistics.median(ts_nofig)))
+
+shutil.rmtree(tmp, ignore_errors=True)
