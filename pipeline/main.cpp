@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   quadwalk::cli::add_model_command(app, exit_code);
   quadwalk::cli::add_sweep_command(app, exit_code);
   quadwalk::cli::add_limit_command(app, exit_code);
+  quadwalk::cli::add_simulate_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

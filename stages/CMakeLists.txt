@@ -5,6 +5,7 @@ add_subdirectory(events)
 add_subdirectory(com)
 add_subdirectory(energetics)
 add_subdirectory(model)
+add_subdirectory(simulate)
 
 # HDF5 adapters of the stages whose cores were written separately.
 target_sources(quadwalk_filter PRIVATE filter/filter_h5.cpp)

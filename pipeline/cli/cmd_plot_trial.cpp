@@ -18,7 +18,9 @@ void add_plot_trial_command(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "plot-trial", "Fig. 3 for one trial file: observed vs model energies, accelerations, power");
-  sub->add_option("FILE", opt->h5_file, "a trial's HDF5 file")->required()->check(CLI::ExistingFile);
+  sub->add_option("FILE", opt->h5_file, "a trial's HDF5 file")
+      ->required()
+      ->check(CLI::ExistingFile);
   sub->add_option("-o,--out", opt->stem, "output stem (default: beside FILE, <trial>_fig3)");
   sub->callback([opt, &exit_code] {
     std::filesystem::path stem = opt->stem;
@@ -31,7 +33,8 @@ void add_plot_trial_command(CLI::App& app, int& exit_code) {
     try {
       made = plot_trial(opt->h5_file, stem, note);
     } catch (const H5::Exception& e) {
-      throw ConfigError(opt->h5_file, "FILE", "not a complete quadwalk trial file: " + e.getDetailMsg());
+      throw ConfigError(opt->h5_file, "FILE",
+                        "not a complete quadwalk trial file: " + e.getDetailMsg());
     }
     for (const auto& p : made) std::cout << p.string() << "\n";
     if (!note.empty()) std::cerr << "quadwalk: " << note << "\n";

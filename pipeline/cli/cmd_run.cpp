@@ -20,7 +20,8 @@ namespace {
 
 std::string clock_text(double s) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%d:%04.1f", static_cast<int>(s) / 60, s - 60 * (static_cast<int>(s) / 60));
+  std::snprintf(buf, sizeof buf, "%d:%04.1f", static_cast<int>(s) / 60,
+                s - 60 * (static_cast<int>(s) / 60));
   return buf;
 }
 
@@ -84,7 +85,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
       const double elapsed =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const std::string name = r.summary.dog + "/" + r.summary.trial;
-      const std::string count = "[" + std::to_string(done) + "/" + std::to_string(jobs.size()) + "]";
+      const std::string count =
+          "[" + std::to_string(done) + "/" + std::to_string(jobs.size()) + "]";
       if (!r.summary.ok()) {
         std::cerr << (tty ? "\r\033[K" : "") << "quadwalk: " << name << " " << r.summary.status
                   << "\n";
@@ -98,7 +100,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
                   << (r.up_to_date ? " (up to date)" : "") << "\n";
       }
       if (tty) {
-        const double eta = elapsed / static_cast<double>(done) * static_cast<double>(jobs.size() - done);
+        const double eta =
+            elapsed / static_cast<double>(done) * static_cast<double>(jobs.size() - done);
         std::cerr << "\r\033[K" << count << " " << name << "  " << clock_text(elapsed)
                   << " elapsed, ETA " << clock_text(eta) << std::flush;
       }
@@ -120,8 +123,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
     if (shard_n > 1) {
       if (!opt->quiet) {
         std::cerr << "quadwalk: shard " << shard_k << "/" << shard_n
-                  << " done; when every shard has finished, run: quadwalk summarize " << out.string()
-                  << "\n";
+                  << " done; when every shard has finished, run: quadwalk summarize "
+                  << out.string() << "\n";
       }
     } else {
       StudySummary s;

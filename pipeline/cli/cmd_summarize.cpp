@@ -27,7 +27,8 @@ void add_summarize_command(CLI::App& app, int& exit_code) {
     }
     StudySummary s = collect_trial_files(opt->out_dir);
     if (s.trials.empty()) {
-      throw ConfigError("", "OUT", "no trial files (OUT/<dog>/<trial>.h5) in '" + opt->out_dir + "'");
+      throw ConfigError("", "OUT",
+                        "no trial files (OUT/<dog>/<trial>.h5) in '" + opt->out_dir + "'");
     }
     s.study = opt->study;
     s.fig3_trials = opt->fig3;
@@ -35,7 +36,8 @@ void add_summarize_command(CLI::App& app, int& exit_code) {
     for (const auto& n : files.notes) std::cerr << "quadwalk: " << n << "\n";
     int failed = 0;
     for (const auto& t : s.trials) failed += t.ok() ? 0 : 1;
-    std::cerr << "quadwalk: " << s.trials.size() << " trials (" << failed << " failed) summarised in "
+    std::cerr << "quadwalk: " << s.trials.size() << " trials (" << failed
+              << " failed) summarised in "
               << (std::filesystem::path(opt->out_dir) / "summary").string() << "\n";
     exit_code = 0;
   });

@@ -23,8 +23,7 @@ void add_trial_command(CLI::App& app, int& exit_code) {
   sub->add_option("DIR", opt->trial_dir, "trial folder")->required();
   sub->add_option("--dog", opt->dog_file, "the dog's YAML file (morphology, marker roles)")
       ->required();
-  sub->add_option("-o,--out", opt->out_dir, "output folder for <trial>.h5")
-      ->capture_default_str();
+  sub->add_option("-o,--out", opt->out_dir, "output folder for <trial>.h5")->capture_default_str();
   sub->add_flag("--json", opt->json, "print the summary row as one JSON object");
   sub->add_flag("--no-header", opt->no_header, "print the CSV row without the header line");
   sub->callback([opt, &exit_code] {

@@ -28,8 +28,12 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
-long line_of(const YAML::Node& n) { return n.Mark().line + 1; }
-long col_of(const YAML::Node& n) { return n.Mark().column + 1; }
+long line_of(const YAML::Node& n) {
+  return n.Mark().line + 1;
+}
+long col_of(const YAML::Node& n) {
+  return n.Mark().column + 1;
+}
 
 YAML::Node load_yaml(const std::filesystem::path& file) {
   std::ifstream in(file);
@@ -97,9 +101,9 @@ DogConfig parse_dog(const YAML::Node& root, const std::filesystem::path& file,
   dog.file = file;
   dog.params = defaults;
   static const std::vector<std::string> known = {
-      "id",      "breed",   "sex",     "mass_kg", "hindlimb_m",       "back_m",
-      "forelimb_m", "trials", "markers", "exclude_from_fig4", "mass_bias_p", "filter",
-      "events",  "com", "model"};
+      "id",          "breed",      "sex",    "mass_kg", "hindlimb_m",
+      "back_m",      "forelimb_m", "trials", "markers", "exclude_from_fig4",
+      "mass_bias_p", "filter",     "events", "com",     "model"};
   std::set<std::string> seen;
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();
@@ -172,7 +176,8 @@ namespace quadwalk {
 std::vector<std::filesystem::path> trial_folders(const DogConfig& dog) {
   const std::string f = dog.file.string();
   if (dog.trials.empty()) {
-    throw ConfigError(f, "trials", "missing: the glob of this dog's trial folders is needed to run it");
+    throw ConfigError(f, "trials",
+                      "missing: the glob of this dog's trial folders is needed to run it");
   }
   std::filesystem::path pattern = dog.trials;
   if (pattern.is_relative()) pattern = dog.file.parent_path() / pattern;
@@ -200,14 +205,16 @@ std::vector<std::filesystem::path> trial_folders(const DogConfig& dog) {
 StudyConfig load_study_file(const std::filesystem::path& file) {
   const std::string f = file.string();
   const YAML::Node root = load_yaml(file);
-  if (!root.IsMap()) throw ConfigError(f, "", "expected a mapping of study keys (study, dogs, defaults)");
+  if (!root.IsMap())
+    throw ConfigError(f, "", "expected a mapping of study keys (study, dogs, defaults)");
   StudyConfig study;
   study.file = file;
   StageParams defaults;
   // defaults first: they apply to every dog whatever the key order.
   if (const YAML::Node d = root["defaults"]) {
     if (!d.IsMap()) {
-      throw ConfigError(f, "defaults", "expected a mapping of stage settings", line_of(d), col_of(d));
+      throw ConfigError(f, "defaults", "expected a mapping of stage settings", line_of(d),
+                        col_of(d));
     }
     std::vector<std::string> allowed = section_names();
     allowed.push_back("mass_bias_p");
@@ -238,7 +245,8 @@ StudyConfig load_study_file(const std::filesystem::path& file) {
     } else if (key == "dogs") {
       have_dogs = true;
       if (!v.IsSequence()) {
-        throw ConfigError(f, key, "expected a list of dog files or inline dogs", line_of(v), col_of(v));
+        throw ConfigError(f, key, "expected a list of dog files or inline dogs", line_of(v),
+                          col_of(v));
       }
       for (const auto& item : v) {
         if (item.IsScalar()) {
@@ -246,8 +254,9 @@ StudyConfig load_study_file(const std::filesystem::path& file) {
           if (p.is_relative()) p = file.parent_path() / p;
           std::error_code ec;
           if (!std::filesystem::exists(p, ec)) {
-            throw ConfigError(f, "dogs", "dog file '" + item.Scalar() + "' not found (looked for " +
-                                             p.lexically_normal().string() + ")",
+            throw ConfigError(f, "dogs",
+                              "dog file '" + item.Scalar() + "' not found (looked for " +
+                                  p.lexically_normal().string() + ")",
                               line_of(item), col_of(item));
           }
           study.dogs.push_back(load_dog_file(p.lexically_normal(), defaults));
@@ -269,7 +278,8 @@ StudyConfig load_study_file(const std::filesystem::path& file) {
     }
   }
   if (!have_dogs || study.dogs.empty()) {
-    throw ConfigError(f, "dogs", "missing required key: the list of dogs", line_of(root), col_of(root));
+    throw ConfigError(f, "dogs", "missing required key: the list of dogs", line_of(root),
+                      col_of(root));
   }
   if (study.study.empty()) study.study = file.stem().string();
   std::set<std::string> ids;

@@ -31,23 +31,24 @@ std::vector<fs::path> plot_trial(const fs::path& h5_file, const fs::path& stem, 
   const H5::Group com = f.openGroup("com");
   const H5::Group en = f.openGroup("energetics");
   const Gait gait = read_events(f.openGroup("events"));
-  std::string title = h5::attr_string(f.openGroup("/"), "dog") + "/" +
-                            h5::attr_string(f.openGroup("/"), "trial");
+  std::string title =
+      h5::attr_string(f.openGroup("/"), "dog") + "/" + h5::attr_string(f.openGroup("/"), "trial");
   // Underscores would turn into subscripts in gnuplot's enhanced text.
   for (std::size_t at = title.find('_'); at != std::string::npos; at = title.find('_', at + 2)) {
     title.replace(at, 1, "\\_");
   }
   const auto t = h5::read_vector(com, "t_s");
-  std::string body = data_block(
-      "obs", {t, minus_mean(h5::read_vector(en, "Ep_J")), minus_mean(h5::read_vector(en, "Ek_J")),
-              h5::read_vector(com, "ax_mps2"), h5::read_vector(com, "az_mps2"),
-              h5::read_vector(en, "P_com_W")});
+  std::string body =
+      data_block("obs", {t, minus_mean(h5::read_vector(en, "Ep_J")),
+                         minus_mean(h5::read_vector(en, "Ek_J")), h5::read_vector(com, "ax_mps2"),
+                         h5::read_vector(com, "az_mps2"), h5::read_vector(en, "P_com_W")});
   const bool model = f.nameExists("model");
   if (model) {
     const H5::Group m = f.openGroup("model");
-    body += data_block("mod", {h5::read_vector(m, "t_s"), minus_mean(h5::read_vector(m, "Ep_J")),
-                               minus_mean(h5::read_vector(m, "Ek_J")), h5::read_vector(m, "ax_mps2"),
-                               h5::read_vector(m, "az_mps2"), h5::read_vector(m, "P_com_W")});
+    body +=
+        data_block("mod", {h5::read_vector(m, "t_s"), minus_mean(h5::read_vector(m, "Ep_J")),
+                           minus_mean(h5::read_vector(m, "Ek_J")), h5::read_vector(m, "ax_mps2"),
+                           h5::read_vector(m, "az_mps2"), h5::read_vector(m, "P_com_W")});
   }
   // Foot-contact bars: one row per foot, time relative to H1, clipped to the stride.
   std::vector<double> bar_y, bar_on, bar_off;
@@ -65,8 +66,8 @@ std::vector<fs::path> plot_trial(const fs::path& h5_file, const fs::path& stem, 
   body += data_block("feet", {bar_y, bar_on, bar_off});
   const std::string T = std::to_string(gait.T_s);
   auto panel = [&](int col, const std::string& ylabel, const std::string& letter) {
-    std::string s = "set ylabel '" + ylabel + "'\nset label 1 '" + letter +
-                    "' at graph 0.01, graph 0.9\n";
+    std::string s =
+        "set ylabel '" + ylabel + "'\nset label 1 '" + letter + "' at graph 0.01, graph 0.9\n";
     s += "plot $obs using 1:" + std::to_string(col) +
          " with lines lw 2 lc rgb '#d62728' title 'observed'";
     if (model) {
@@ -79,7 +80,8 @@ std::vector<fs::path> plot_trial(const fs::path& h5_file, const fs::path& stem, 
   body += "set xrange [0:" + T + "]\nset grid\nset key right top\nset lmargin 12\n";
   body += "set format x ''\n";
   body += panel(2, "E_p (J)", "A") + panel(3, "E_k (J)", "B");
-  body += "set yrange [-20:20]\n" + panel(4, "a_x (m s^{-2})", "C") + panel(5, "a_z (m s^{-2})", "D");
+  body +=
+      "set yrange [-20:20]\n" + panel(4, "a_x (m s^{-2})", "C") + panel(5, "a_z (m s^{-2})", "D");
   // The model's power has spikes at the contacts (a step change of energy
   // over one sample): scale the panel to the observed power so both show.
   const auto p_obs = h5::read_vector(en, "P_com_W");
@@ -87,10 +89,11 @@ std::vector<fs::path> plot_trial(const fs::path& h5_file, const fs::path& stem, 
   for (double v : p_obs) p_max = std::max(p_max, std::abs(v));
   body += "set yrange [" + std::to_string(-2.5 * p_max) + ":" + std::to_string(2.5 * p_max) +
           "]\n" + panel(6, "P_{COM} (W)", "E");
-  body += "set format x '%g'\nset xlabel 'time from hind contact (s)'\nset ylabel 'foot'\n"
-          "set yrange [0.5:4.5]\nset ytics ('RF' 1, 'LF' 2, 'RH' 3, 'LH' 4)\nset label 1 'F'\n"
-          "plot $feet using 2:1:($3-$2):(0) with vectors nohead lw 8 lc rgb '#444444' notitle\n"
-          "unset multiplot\n";
+  body +=
+      "set format x '%g'\nset xlabel 'time from hind contact (s)'\nset ylabel 'foot'\n"
+      "set yrange [0.5:4.5]\nset ytics ('RF' 1, 'LF' 2, 'RH' 3, 'LH' 4)\nset label 1 'F'\n"
+      "plot $feet using 2:1:($3-$2):(0) with vectors nohead lw 8 lc rgb '#444444' notitle\n"
+      "unset multiplot\n";
   return render_gnuplot(stem, body, 800, 1100, note);
 }
 

@@ -41,7 +41,9 @@ std::vector<std::filesystem::path> plot_fig5(const std::vector<Fig5Panel>& panel
     cmd.erase(cmd.size() - 2);
     const int idx = panels[p].panel - 'A';
     plots += "set title '" + std::string(idx >= 0 && idx < 4 ? titles[idx] : "") + "'\n";
-    plots += "set object 1 rect from 10, graph 0 to 17, graph 1 behind fc rgb '#dddddd' fs solid 0.5 noborder\n";
+    plots +=
+        "set object 1 rect from 10, graph 0 to 17, graph 1 behind fc rgb '#dddddd' fs solid 0.5 "
+        "noborder\n";
     plots += cmd + "\n";
   }
   body += "set multiplot layout " + std::to_string((panels.size() + 1) / 2) + "," +

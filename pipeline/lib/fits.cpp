@@ -43,8 +43,7 @@ std::optional<PolyFit> fit_polynomial(const std::vector<double>& x, const std::v
     double binom = 1.0;
     for (int k = 0; k <= d; ++k) {
       // term: b_d / xs^d * C(d, k) x^k (-xm)^(d-k)
-      c[static_cast<std::size_t>(k)] +=
-          b(d) / std::pow(xs, d) * binom * std::pow(-xm, d - k);
+      c[static_cast<std::size_t>(k)] += b(d) / std::pow(xs, d) * binom * std::pow(-xm, d - k);
       binom = binom * (d - k) / (k + 1);
     }
   }

@@ -52,9 +52,10 @@ std::vector<fs::path> render_gnuplot(const fs::path& stem, const std::string& bo
   std::ofstream(script) << text;
   std::vector<fs::path> made = {script};
   if (!gnuplot_available()) {
-    note = "gnuplot not found: figure data and scripts written; install gnuplot-nox and run "
-           "'gnuplot -e \"term=\\'png\\'\" " + script.filename().string() + "' in " +
-           script.parent_path().string();
+    note =
+        "gnuplot not found: figure data and scripts written; install gnuplot-nox and run "
+        "'gnuplot -e \"term=\\'png\\'\" " +
+        script.filename().string() + "' in " + script.parent_path().string();
     return made;
   }
   for (const char* term : {"png", "svg"}) {

@@ -36,8 +36,8 @@ double as_number(const YAML::Node& n, const std::string& file, const std::string
 long as_integer(const YAML::Node& n, const std::string& file, const std::string& key) {
   const double v = as_number(n, file, key);
   if (v != std::floor(v)) {
-    throw ConfigError(file, key, "expected an integer, got '" + n.Scalar() + "'",
-                      n.Mark().line + 1, n.Mark().column + 1);
+    throw ConfigError(file, key, "expected an integer, got '" + n.Scalar() + "'", n.Mark().line + 1,
+                      n.Mark().column + 1);
   }
   return static_cast<long>(v);
 }
@@ -60,13 +60,13 @@ std::string as_text(const YAML::Node& n, const std::string& file, const std::str
   return n.Scalar();
 }
 
-#define QW_NUMBER(section, yaml, field, help)                                               \
-  ParamKey {                                                                                \
-    yaml, "number",                                                                         \
-        [](StageParams& p, const YAML::Node& n, const std::string& f) {                     \
-          p.section.field = as_number(n, f, #section "." yaml);                             \
-        },                                                                                  \
-        [](const StageParams& p) { return num_text(p.section.field); }, help                \
+#define QW_NUMBER(section, yaml, field, help)                                \
+  ParamKey {                                                                 \
+    yaml, "number",                                                          \
+        [](StageParams& p, const YAML::Node& n, const std::string& f) {      \
+          p.section.field = as_number(n, f, #section "." yaml);              \
+        },                                                                   \
+        [](const StageParams& p) { return num_text(p.section.field); }, help \
   }
 
 const std::vector<ParamKey> filter_keys = {
@@ -75,10 +75,10 @@ const std::vector<ParamKey> filter_keys = {
                const std::string s = as_text(n, f, "filter.reading");
                const auto r = parse_filter_reading(s);
                if (!r) {
-                 throw ConfigError(f, "filter.reading",
-                                   "expected second_order_twice or fourth_order_design, got '" +
-                                       s + "'",
-                                   n.Mark().line + 1, n.Mark().column + 1);
+                 throw ConfigError(
+                     f, "filter.reading",
+                     "expected second_order_twice or fourth_order_design, got '" + s + "'",
+                     n.Mark().line + 1, n.Mark().column + 1);
                }
                p.filter.reading = *r;
              },
@@ -90,7 +90,9 @@ const std::vector<ParamKey> filter_keys = {
              [](StageParams& p, const YAML::Node& n, const std::string& f) {
                p.filter.filter_markers = as_boolean(n, f, "filter.filter_markers");
              },
-             [](const StageParams& p) { return std::string(p.filter.filter_markers ? "true" : "false"); },
+             [](const StageParams& p) {
+               return std::string(p.filter.filter_markers ? "true" : "false");
+             },
              "low-pass the markers before differentiation"},
     ParamKey{"pad_factor", "integer",
              [](StageParams& p, const YAML::Node& n, const std::string& f) {
@@ -123,23 +125,24 @@ const std::vector<ParamKey> events_keys = {
 const std::vector<ParamKey> com_keys = {
     QW_NUMBER(com, "mass_tolerance", mass_tolerance,
               "largest |plate mass - mass| / mass before the trial fails"),
-    QW_NUMBER(com, "drift_limit_mps", drift_limit_mps, "residual drift above which a trial is flagged"),
+    QW_NUMBER(com, "drift_limit_mps", drift_limit_mps,
+              "residual drift above which a trial is flagged"),
 };
 
 // An enumerated model setting, parsed by the model's own parse_* function.
-#define QW_MODEL_ENUM(yaml, field, parse, allowed, help)                                    \
-  ParamKey {                                                                                \
-    yaml, "one of: " allowed,                                                               \
-        [](StageParams& p, const YAML::Node& n, const std::string& f) {                     \
-          const std::string s = as_text(n, f, "model." yaml);                               \
-          try {                                                                             \
-            p.model.field = model::parse(s);                                                \
-          } catch (const std::invalid_argument&) {                                          \
+#define QW_MODEL_ENUM(yaml, field, parse, allowed, help)                                        \
+  ParamKey {                                                                                    \
+    yaml, "one of: " allowed,                                                                   \
+        [](StageParams& p, const YAML::Node& n, const std::string& f) {                         \
+          const std::string s = as_text(n, f, "model." yaml);                                   \
+          try {                                                                                 \
+            p.model.field = model::parse(s);                                                    \
+          } catch (const std::invalid_argument&) {                                              \
             throw ConfigError(f, "model." yaml, "expected one of " allowed ", got '" + s + "'", \
-                              n.Mark().line + 1, n.Mark().column + 1);                      \
-          }                                                                                 \
-        },                                                                                  \
-        [](const StageParams& p) { return model::to_string(p.model.field); }, help          \
+                              n.Mark().line + 1, n.Mark().column + 1);                          \
+          }                                                                                     \
+        },                                                                                      \
+        [](const StageParams& p) { return model::to_string(p.model.field); }, help              \
   }
 
 const std::vector<ParamKey> model_keys = {
@@ -167,7 +170,9 @@ const std::vector<ParamKey> model_keys = {
 
 }  // namespace
 
-std::vector<std::string> section_names() { return {"filter", "events", "com", "model"}; }
+std::vector<std::string> section_names() {
+  return {"filter", "events", "com", "model"};
+}
 
 const std::vector<ParamKey>& section_keys(const std::string& section) {
   static const std::vector<ParamKey> none;
@@ -200,10 +205,10 @@ void apply_section(StageParams& p, const std::string& section, const YAML::Node&
     if (!key) {
       std::vector<std::string> names;
       for (const auto& k : keys) names.push_back(k.name);
-      throw ConfigError(file, section + "." + name,
-                        "unknown key; did you mean '" + section + "." + closest_key(name, names) +
-                            "'?",
-                        kv.first.Mark().line + 1, kv.first.Mark().column + 1);
+      throw ConfigError(
+          file, section + "." + name,
+          "unknown key; did you mean '" + section + "." + closest_key(name, names) + "'?",
+          kv.first.Mark().line + 1, kv.first.Mark().column + 1);
     }
     key->set(p, kv.second, file);
   }

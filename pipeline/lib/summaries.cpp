@@ -43,27 +43,32 @@ std::string csv_text(const std::string& s) {
 std::string html_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }
 
 // The paper's colours are per dog; any distinct set will do.
 const char* dog_colour(std::size_t i) {
-  static const char* c[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
-                            "#e377c2", "#17becf"};
+  static const char* c[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
+                            "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
   return c[i % 8];
 }
 
 }  // namespace
 
 DogInfo dog_info(const DogConfig& d) {
-  return {d.id, d.breed, d.sex, d.mass_kg, d.hindlimb_m, d.back_m, d.forelimb_m,
-          d.exclude_from_fig4};
+  return {d.id,         d.breed,  d.sex,        d.mass_kg,
+          d.hindlimb_m, d.back_m, d.forelimb_m, d.exclude_from_fig4};
 }
 
 std::vector<Table1Row> table1(const StudySummary& s) {
@@ -103,8 +108,8 @@ std::vector<Fig4Dog> fig4(const StudySummary& s) {
         f.cr.push_back(*t.CR);
       }
     }
-    const bool all_low = !f.er.empty() && std::all_of(f.er.begin(), f.er.end(),
-                                                      [](double e) { return e < 0.5; });
+    const bool all_low =
+        !f.er.empty() && std::all_of(f.er.begin(), f.er.end(), [](double e) { return e < 0.5; });
     if (d.exclude_from_fig4) {
       f.included = false;
       f.reason = "exclude_from_fig4 is set in its dog file";
@@ -142,7 +147,8 @@ StudySummary collect_trial_files(const fs::path& out_dir) {
         const H5::H5File file(f.string(), H5F_ACC_RDONLY);
         const H5::Group root = file.openGroup("/");
         const std::string id = h5::attr_string(root, "dog");
-        if (std::none_of(s.dogs.begin(), s.dogs.end(), [&](const DogInfo& d) { return d.id == id; })) {
+        if (std::none_of(s.dogs.begin(), s.dogs.end(),
+                         [&](const DogInfo& d) { return d.id == id; })) {
           DogInfo d;
           d.id = id;
           d.breed = h5::attr_string(root, "breed");
@@ -211,7 +217,8 @@ SummaryFiles write_summaries(const StudySummary& s, const fs::path& out_dir, boo
   std::string plot_data, plot_cmds;
   std::size_t colour = 0;
   for (const auto& f : f4) {
-    auto fit_row = [&](const char* q, const std::optional<PolyFit>& fit, const std::vector<double>& x) {
+    auto fit_row = [&](const char* q, const std::optional<PolyFit>& fit,
+                       const std::vector<double>& x) {
       fits += f.dog + "," + q + "," + (f.included ? "true" : "false") + "," +
               std::to_string(x.size()) + ",";
       if (fit) {
@@ -221,7 +228,8 @@ SummaryFiles write_summaries(const StudySummary& s, const fs::path& out_dir, boo
         fits += ",,,";
       }
       const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
-      fits += "," + (x.empty() ? std::string() : g6(*lo)) + "," + (x.empty() ? std::string() : g6(*hi)) + "\n";
+      fits += "," + (x.empty() ? std::string() : g6(*lo)) + "," +
+              (x.empty() ? std::string() : g6(*hi)) + "\n";
     };
     fit_row("CR", f.cr_fit, f.froude_cr);
     fit_row("ER", f.er_fit, f.froude);
@@ -275,9 +283,11 @@ SummaryFiles write_summaries(const StudySummary& s, const fs::path& out_dir, boo
                              "set y2label 'Energy recovery ER'\n"
                              "set yrange [0:1.2]\nset y2range [0:1]\nset ytics nomirror\n"
                              "set y2tics\nset grid\nset key outside right top\n"
-                             "plot " + plot_cmds + "\n";
+                             "plot " +
+                             plot_cmds + "\n";
     std::string note;
-    for (const auto& p : render_gnuplot(dir / "fig4", body, 900, 560, note)) files.written.push_back(p);
+    for (const auto& p : render_gnuplot(dir / "fig4", body, 900, 560, note))
+      files.written.push_back(p);
     if (!note.empty()) files.notes.push_back(note);
   }
 
@@ -288,7 +298,8 @@ SummaryFiles write_summaries(const StudySummary& s, const fs::path& out_dir, boo
       if (s.trials[i].dog + "/" + s.trials[i].trial != name || !s.trials[i].ok()) continue;
       std::string note;
       const std::string stem = "fig3_" + s.trials[i].dog + "_" + s.trials[i].trial;
-      for (const auto& p : plot_trial(s.trial_files[i], dir / stem, note)) files.written.push_back(p);
+      for (const auto& p : plot_trial(s.trial_files[i], dir / stem, note))
+        files.written.push_back(p);
       if (!note.empty()) files.notes.push_back(note);
       fig3_made.push_back(stem);
     }
@@ -301,9 +312,11 @@ SummaryFiles write_summaries(const StudySummary& s, const fs::path& out_dir, boo
       "</title>\n<style>body{font-family:sans-serif;max-width:1000px;margin:2em auto}"
       "table{border-collapse:collapse}td,th{border:1px solid #aaa;padding:3px 8px;text-align:right}"
       "th{background:#eee}td.l{text-align:left}</style></head><body>\n<h1>quadwalk study: " +
-      html_escape(s.study) + "</h1>\n<h2>Table 1. Morphology and key kinematic variables</h2>\n<table>"
+      html_escape(s.study) +
+      "</h1>\n<h2>Table 1. Morphology and key kinematic variables</h2>\n<table>"
       "<tr><th>dog</th><th>breed</th><th>sex</th><th>mass (kg)</th><th>hindlimb (m)</th>"
-      "<th>back (m)</th><th>forelimb (m)</th><th>n trials</th><th>&theta;<sub>hind</sub> (&deg;)</th>"
+      "<th>back (m)</th><th>forelimb (m)</th><th>n trials</th><th>&theta;<sub>hind</sub> "
+      "(&deg;)</th>"
       "<th>phase (%)</th></tr>\n";
   for (const auto& r : rows) {
     html += "<tr><td class=l>" + html_escape(r.dog.id) + "</td><td class=l>" +
@@ -314,10 +327,13 @@ SummaryFiles write_summaries(const StudySummary& s, const fs::path& out_dir, boo
             g6(r.theta_hind_sd_deg) + "</td><td>" + g6(r.phase_mean_pct) + " &plusmn; " +
             g6(r.phase_sd_pct) + "</td></tr>\n";
   }
-  html += "</table>\n<p>Mean &plusmn; 1 s.d. over the trials that passed. "
-          "<a href=\"table1.csv\">table1.csv</a>, <a href=\"trials.csv\">trials.csv</a></p>\n";
-  html += "<h2>Fig. 4</h2>\n<img src=\"fig4.svg\" alt=\"Fig. 4 (fig4.svg; see fig4.gp)\" width=900>\n<pre>" +
-          html_escape(caption) + "</pre>\n";
+  html +=
+      "</table>\n<p>Mean &plusmn; 1 s.d. over the trials that passed. "
+      "<a href=\"table1.csv\">table1.csv</a>, <a href=\"trials.csv\">trials.csv</a></p>\n";
+  html +=
+      "<h2>Fig. 4</h2>\n<img src=\"fig4.svg\" alt=\"Fig. 4 (fig4.svg; see fig4.gp)\" "
+      "width=900>\n<pre>" +
+      html_escape(caption) + "</pre>\n";
   for (const auto& stem : fig3_made) {
     html += "<h2>Fig. 3: " + html_escape(stem.substr(5)) + "</h2>\n<img src=\"" + stem +
             ".svg\" alt=\"" + stem + "\" width=900>\n";

@@ -26,10 +26,10 @@ DogInfo dog_info(const DogConfig& dog);
 
 struct StudySummary {
   std::string study;
-  std::vector<DogInfo> dogs;                  // in the study's order
-  std::vector<TrialSummary> trials;           // in batch order
+  std::vector<DogInfo> dogs;                       // in the study's order
+  std::vector<TrialSummary> trials;                // in batch order
   std::vector<std::filesystem::path> trial_files;  // OUT/<dog>/<trial>.h5, same order
-  std::vector<std::string> fig3_trials;       // "dog/trial"
+  std::vector<std::string> fig3_trials;            // "dog/trial"
 };
 
 // One row of table1.csv.
@@ -44,7 +44,7 @@ std::vector<Table1Row> table1(const StudySummary& s);
 struct Fig4Dog {
   std::string dog;
   bool included = true;
-  std::string reason;  // why left out
+  std::string reason;                  // why left out
   std::vector<double> froude, cr, er;  // passed trials (cr may be shorter: trials with a CR)
   std::vector<double> froude_cr;
   std::optional<PolyFit> cr_fit, er_fit;

@@ -57,10 +57,11 @@ std::vector<std::pair<std::string, V*>> extra(S& s) {
 
 const std::vector<std::string>& summary_columns() {
   static const std::vector<std::string> cols = {
-      "dog",   "trial", "status",       "direction",    "V_mps",         "T_s",
-      "phase_pct", "theta_hind_deg", "froude", "ER", "CR", "Ep_amp_obs_J", "Ep_amp_mod_J",
-      "dvx_resid_mps", "dvz_resid_mps", "flags", "plate_mass_kg", "Ek_amp_J",
-      "duty_factor_hind", "duty_factor_fore", "CR_biped", "dE_hind_mod_J", "dE_fore_mod_J"};
+      "dog",      "trial",         "status",         "direction",        "V_mps",
+      "T_s",      "phase_pct",     "theta_hind_deg", "froude",           "ER",
+      "CR",       "Ep_amp_obs_J",  "Ep_amp_mod_J",   "dvx_resid_mps",    "dvz_resid_mps",
+      "flags",    "plate_mass_kg", "Ek_amp_J",       "duty_factor_hind", "duty_factor_fore",
+      "CR_biped", "dE_hind_mod_J", "dE_fore_mod_J"};
   return cols;
 }
 
@@ -71,8 +72,8 @@ std::string summary_csv_header() {
 }
 
 std::string summary_csv_row(const TrialSummary& s) {
-  std::string out = csv_quote(s.dog) + "," + csv_quote(s.trial) + "," + csv_quote(s.status) + "," +
-                    s.direction;
+  std::string out =
+      csv_quote(s.dog) + "," + csv_quote(s.trial) + "," + csv_quote(s.status) + "," + s.direction;
   for (const auto& [name, v] : numeric(s)) out += "," + num(*v);
   out += "," + csv_quote(s.flags);
   for (const auto& [name, v] : extra(s)) out += "," + num(*v);
@@ -84,8 +85,8 @@ nlohmann::ordered_json summary_json(const TrialSummary& s) {
   j["dog"] = s.dog;
   j["trial"] = s.trial;
   j["status"] = s.status;
-  j["direction"] = s.direction.empty() ? nlohmann::ordered_json(nullptr)
-                                       : nlohmann::ordered_json(s.direction);
+  j["direction"] =
+      s.direction.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(s.direction);
   auto put = [&](const std::string& name, const std::optional<double>* v) {
     j[name] = *v ? nlohmann::ordered_json(**v) : nlohmann::ordered_json(nullptr);
   };

@@ -21,7 +21,7 @@ struct TrialSummary {
   // Extra columns (after the interface's).
   std::string flags;  // ';'-separated warnings that did not fail the trial, e.g. "drift"
   std::optional<double> plate_mass_kg, Ek_amp_J, duty_factor_hind, duty_factor_fore;
-  std::optional<double> CR_biped;                     // Eq. 10 with L_hind, theta_hind
+  std::optional<double> CR_biped;                      // Eq. 10 with L_hind, theta_hind
   std::optional<double> dE_hind_mod_J, dE_fore_mod_J;  // model collision losses (Eq. 6)
 
   bool ok() const { return status == "ok"; }

@@ -109,20 +109,20 @@ std::vector<Provenance> expected_provenance(const fs::path& dir, const DogConfig
   for (const auto& [role, name] : dog.markers) events_config += "\nmarkers." + role + "=" + name;
   std::vector<Provenance> p;
   p.push_back(make_provenance("raw", kLoadVersion, "", folder_hash(dir)));
-  p.push_back(make_provenance("filter", kFilterVersion, section_text(P, "filter"), p.back().input_hash));
+  p.push_back(
+      make_provenance("filter", kFilterVersion, section_text(P, "filter"), p.back().input_hash));
   p.push_back(make_provenance("events", kEventsVersion, events_config, p.back().input_hash));
   p.push_back(make_provenance("com", kComVersion,
                               section_text(P, "com") + "mass_kg=" + num_text(dog.mass_kg),
                               p.back().input_hash));
   p.push_back(make_provenance("energetics", kEnergeticsVersion, "mass_kg=" + num_text(dog.mass_kg),
                               p.back().input_hash));
-  p.push_back(make_provenance("model", kModelVersion,
-                              section_text(P, "model") + "mass_bias_p=" + num_text(P.mass_bias_p) +
-                                  "\nmass_kg=" + num_text(dog.mass_kg) +
-                                  "\nhindlimb_m=" + num_text(dog.hindlimb_m) +
-                                  "\nforelimb_m=" + num_text(dog.forelimb_m) +
-                                  "\nback_m=" + num_text(dog.back_m),
-                              p.back().input_hash));
+  p.push_back(make_provenance(
+      "model", kModelVersion,
+      section_text(P, "model") + "mass_bias_p=" + num_text(P.mass_bias_p) +
+          "\nmass_kg=" + num_text(dog.mass_kg) + "\nhindlimb_m=" + num_text(dog.hindlimb_m) +
+          "\nforelimb_m=" + num_text(dog.forelimb_m) + "\nback_m=" + num_text(dog.back_m),
+      p.back().input_hash));
   return p;
 }
 
@@ -210,8 +210,8 @@ void remove_stale_temporaries(const fs::path& dir) {
 }
 
 const std::vector<std::string>& stage_groups() {
-  static const std::vector<std::string> g = {"raw", "filter", "events", "com", "energetics",
-                                             "model"};
+  static const std::vector<std::string> g = {"raw", "filter",     "events",
+                                             "com", "energetics", "model"};
   return g;
 }
 
@@ -224,7 +224,8 @@ std::string trial_name(const fs::path& trial_dir) {
 TrialSummary read_trial_summary(const fs::path& h5_file) {
   h5::quiet_errors();
   const H5::H5File f(h5_file.string(), H5F_ACC_RDONLY);
-  return summary_from_json(nlohmann::json::parse(h5::attr_string(f.openGroup("/"), "summary_json")));
+  return summary_from_json(
+      nlohmann::json::parse(h5::attr_string(f.openGroup("/"), "summary_json")));
 }
 
 TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs::path& out_dir,
@@ -251,7 +252,8 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
       old.emplace(run.h5_file.string(), H5F_ACC_RDONLY);
       const H5::Group old_root = old->openGroup("/");
       if (h5::has_attr(old_root, "run_hash") && h5::attr_string(old_root, "run_hash") == run_hash) {
-        run.summary = summary_from_json(nlohmann::json::parse(h5::attr_string(old_root, "summary_json")));
+        run.summary =
+            summary_from_json(nlohmann::json::parse(h5::attr_string(old_root, "summary_json")));
         run.up_to_date = true;
         run.reused = stage_groups();
         return run;
@@ -324,8 +326,8 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
           for (const auto& problem : P.filter.validate(raw.force_rate_hz, raw.marker_rate_hz)) {
             throw ConfigError(dog.file.string(), "filter", problem);
           }
-          st.filter = run_filter({raw.force_rate_hz, raw.force_N, raw.marker_rate_hz, raw.markers_m},
-                                 P.filter);
+          st.filter = run_filter(
+              {raw.force_rate_hz, raw.force_N, raw.marker_rate_hz, raw.markers_m}, P.filter);
           write_filter(g, *st.filter);
         },
         [&](const H5::Group& g) { st.filter = read_filter(g); });

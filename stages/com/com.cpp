@@ -83,9 +83,10 @@ ComOutput run_com(const ComInput& in, const ComParams& params) {
     const double t = in.H1_s + k * dt;
     fx[static_cast<std::size_t>(k)] = in.direction * force_at(in, 0, t);
     fz[static_cast<std::size_t>(k)] = force_at(in, 2, t);
-    if (std::isnan(fx[static_cast<std::size_t>(k)]) || std::isnan(fz[static_cast<std::size_t>(k)])) {
-      throw NumericsError("com", "force sample missing (NaN) inside the step at t = " +
-                                     std::to_string(t) + " s");
+    if (std::isnan(fx[static_cast<std::size_t>(k)]) ||
+        std::isnan(fz[static_cast<std::size_t>(k)])) {
+      throw NumericsError(
+          "com", "force sample missing (NaN) inside the step at t = " + std::to_string(t) + " s");
     }
   }
   // Sample 0 is repeated at k = n to close the periodic step in the

@@ -20,8 +20,9 @@ void write_com(H5::Group& g, const ComOutput& c) {
   h5::write_scalar(g, "dvz_resid_mps", c.dvz_resid_mps, "m/s");
   h5::set_attr(g, "step_samples", static_cast<long>(c.step_samples));
   h5::set_attr(g, "drift_flag", static_cast<long>(c.drift_flag ? 1 : 0));
-  h5::set_attr(g, "axes", std::string("x forward (direction of travel), z up; t_s = 0 at H1; "
-                                      "z_m relative to its stride mean"));
+  h5::set_attr(g, "axes",
+               std::string("x forward (direction of travel), z up; t_s = 0 at H1; "
+                           "z_m relative to its stride mean"));
 }
 
 ComOutput read_com(const H5::Group& g) {

@@ -9,11 +9,15 @@ H5::StrType vlen_string() {
   return t;
 }
 
-void set_units(H5::DataSet& ds, const std::string& units) { set_attr(ds, "units", units); }
+void set_units(H5::DataSet& ds, const std::string& units) {
+  set_attr(ds, "units", units);
+}
 
 }  // namespace
 
-void quiet_errors() { H5::Exception::dontPrint(); }
+void quiet_errors() {
+  H5::Exception::dontPrint();
+}
 
 H5::Group create_group(H5::Group& parent, const std::string& name) {
   return parent.createGroup(name);

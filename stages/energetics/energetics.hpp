@@ -9,10 +9,10 @@ namespace quadwalk {
 
 struct EnergeticsInput {
   double mass_kg = 0.0;
-  double dt_s = 0.0;          // uniform grid spacing
-  std::vector<double> z_m;    // COM height (any datum), one stride, periodic
-  std::vector<double> vx_mps; // forward velocity
-  std::vector<double> vz_mps; // vertical velocity
+  double dt_s = 0.0;           // uniform grid spacing
+  std::vector<double> z_m;     // COM height (any datum), one stride, periodic
+  std::vector<double> vx_mps;  // forward velocity
+  std::vector<double> vz_mps;  // vertical velocity
 };
 
 struct EnergeticsOutput {

@@ -67,7 +67,8 @@ Gait read_events(const H5::Group& g) {
   for (Foot f : kAllFeet) {
     const std::string name(foot_name(f));
     FootGait& fg = gait.feet[foot_index(f)];
-    fg.contacts = contacts_from(h5::read_vector(g, name + "_on_s"), h5::read_vector(g, name + "_off_s"));
+    fg.contacts =
+        contacts_from(h5::read_vector(g, name + "_on_s"), h5::read_vector(g, name + "_off_s"));
     fg.duty_factor = h5::read_scalar(g, name + "_duty_factor");
     fg.stance_height_m = h5::read_scalar(g, name + "_stance_height_m");
     gait.window_contacts[foot_index(f)] = contacts_from(h5::read_vector(g, name + "_window_on_s"),

@@ -76,9 +76,8 @@ std::size_t CsvTable::require(std::string_view name) const {
   if (i < 0) {
     std::string have;
     for (const auto& c : columns) have += (have.empty() ? "" : ",") + c;
-    throw InputError(file, "missing required column '" + std::string(name) + "' (header has: " +
-                               have + ")",
-                     1);
+    throw InputError(
+        file, "missing required column '" + std::string(name) + "' (header has: " + have + ")", 1);
   }
   return static_cast<std::size_t>(i);
 }
@@ -108,9 +107,9 @@ CsvTable parse_csv_table(std::string_view text, const std::string& file) {
                            static_cast<long>(c + 1));
         }
         if (parse_field(fields[c], probe)) {
-          throw InputError(file, "expected a header line of column names, found the number '" +
-                                     name + "'",
-                           line_no, static_cast<long>(c + 1));
+          throw InputError(
+              file, "expected a header line of column names, found the number '" + name + "'",
+              line_no, static_cast<long>(c + 1));
         }
         if (std::find(table.columns.begin(), table.columns.end(), name) != table.columns.end()) {
           throw InputError(file, "duplicate column name '" + name + "'", line_no,
@@ -132,10 +131,10 @@ CsvTable parse_csv_table(std::string_view text, const std::string& file) {
     for (std::size_t c = 0; c < fields.size(); ++c) {
       double v = 0;
       if (!parse_field(fields[c], v)) {
-        throw InputError(file,
-                         "expected a number (or empty/NaN for missing), got '" +
-                             std::string(fields[c]) + "'",
-                         line_no, static_cast<long>(c + 1), table.columns[c]);
+        throw InputError(
+            file,
+            "expected a number (or empty/NaN for missing), got '" + std::string(fields[c]) + "'",
+            line_no, static_cast<long>(c + 1), table.columns[c]);
       }
       table.values[c].push_back(v);
     }

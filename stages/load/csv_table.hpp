@@ -11,10 +11,10 @@
 namespace quadwalk {
 
 struct CsvTable {
-  std::string file;                  // for error messages
-  std::vector<std::string> columns;  // header names, trimmed
+  std::string file;                         // for error messages
+  std::vector<std::string> columns;         // header names, trimmed
   std::vector<std::vector<double>> values;  // values[column][row]; NaN = missing
-  std::vector<long> line_of_row;     // 1-based file line of each data row
+  std::vector<long> line_of_row;            // 1-based file line of each data row
 
   std::size_t rows() const { return line_of_row.size(); }
   // Column index by exact name, then case-insensitively; -1 if absent.

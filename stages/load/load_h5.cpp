@@ -7,7 +7,8 @@ namespace {
 
 std::vector<double> times(double t0, double rate, Eigen::Index n) {
   std::vector<double> t(static_cast<std::size_t>(n));
-  for (Eigen::Index i = 0; i < n; ++i) t[static_cast<std::size_t>(i)] = t0 + static_cast<double>(i) / rate;
+  for (Eigen::Index i = 0; i < n; ++i)
+    t[static_cast<std::size_t>(i)] = t0 + static_cast<double>(i) / rate;
   return t;
 }
 

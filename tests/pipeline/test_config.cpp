@@ -55,10 +55,9 @@ TEST(DogConfig, ReadsTheBundledDog) {
 
 TEST(DogConfig, StageSectionsOverride) {
   const DogConfig d = load_dog_file(dog_file(
-      "sections", std::string(kGood) +
-                      "filter: {cutoff_hz: 20, reading: fourth_order_design}\n"
-                      "com: {mass_tolerance: 0.05}\n"
-                      "markers: {trunk: T10}\n"));
+      "sections", std::string(kGood) + "filter: {cutoff_hz: 20, reading: fourth_order_design}\n"
+                                       "com: {mass_tolerance: 0.05}\n"
+                                       "markers: {trunk: T10}\n"));
   EXPECT_DOUBLE_EQ(d.params.filter.force_cutoff_hz, 20.0);
   EXPECT_EQ(d.params.filter.reading, FilterReading::fourth_order_design);
   EXPECT_DOUBLE_EQ(d.params.com.mass_tolerance, 0.05);
@@ -75,10 +74,12 @@ TEST(DogConfig, UnknownKeySuggests) {
 }
 
 TEST(DogConfig, WrongTypeNamesLine) {
-  EXPECT_EQ(error_of("type", "id: d\nmass_kg: heavy\nhindlimb_m: 0.4\nback_m: 0.5\nforelimb_m: 0.4\n"),
-            tmp("type") + ":2:10: key 'mass_kg': expected a number, got 'heavy'");
-  EXPECT_EQ(error_of("type_bool", std::string(kGood) + "exclude_from_fig4: maybe\n"),
-            tmp("type_bool") + ":8:20: key 'exclude_from_fig4': expected true or false, got 'maybe'");
+  EXPECT_EQ(
+      error_of("type", "id: d\nmass_kg: heavy\nhindlimb_m: 0.4\nback_m: 0.5\nforelimb_m: 0.4\n"),
+      tmp("type") + ":2:10: key 'mass_kg': expected a number, got 'heavy'");
+  EXPECT_EQ(
+      error_of("type_bool", std::string(kGood) + "exclude_from_fig4: maybe\n"),
+      tmp("type_bool") + ":8:20: key 'exclude_from_fig4': expected true or false, got 'maybe'");
 }
 
 TEST(DogConfig, MissingRequiredKey) {
@@ -87,8 +88,9 @@ TEST(DogConfig, MissingRequiredKey) {
 }
 
 TEST(DogConfig, NonPositiveLengthOrMass) {
-  EXPECT_EQ(error_of("negative", "id: d\nmass_kg: -3\nhindlimb_m: 0.4\nback_m: 0.5\nforelimb_m: 0.4\n"),
-            tmp("negative") + ":2:10: key 'mass_kg': must be a positive number, got -3");
+  EXPECT_EQ(
+      error_of("negative", "id: d\nmass_kg: -3\nhindlimb_m: 0.4\nback_m: 0.5\nforelimb_m: 0.4\n"),
+      tmp("negative") + ":2:10: key 'mass_kg': must be a positive number, got -3");
   EXPECT_EQ(error_of("zero", "id: d\nmass_kg: 3\nhindlimb_m: 0\nback_m: 0.5\nforelimb_m: 0.4\n"),
             tmp("zero") + ":3:13: key 'hindlimb_m': must be a positive number, got 0");
 }

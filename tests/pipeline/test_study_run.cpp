@@ -36,10 +36,9 @@ TinyStudy make_tiny_study(const std::string& name) {
   fs::copy(src / "trial_03", s.root / "trials/dogB/trial_03", fs::copy_options::recursive);
   fs::create_directories(s.root / "trials/dogB/trial_09");
   fs::copy(src / "trial_01/grf.csv", s.root / "trials/dogB/trial_09/grf.csv");
-  const std::string morph =
-      "mass_kg: 21.7\nhindlimb_m: 0.46\nback_m: 0.52\nforelimb_m: 0.47\n";
-  fixture::write_text(s.root / "dogA.yaml", "id: dogA\nbreed: Collie\nsex: male\n" + morph +
-                                                "trials: trials/dogA/*\n");
+  const std::string morph = "mass_kg: 21.7\nhindlimb_m: 0.46\nback_m: 0.52\nforelimb_m: 0.47\n";
+  fixture::write_text(s.root / "dogA.yaml",
+                      "id: dogA\nbreed: Collie\nsex: male\n" + morph + "trials: trials/dogA/*\n");
   fixture::write_text(s.root / "dogB.yaml", "id: dogB\nbreed: Whippet\nsex: female\n" + morph +
                                                 "trials: trials/dogB/*\n");
   s.study_file = s.root / "study.yaml";
@@ -58,10 +57,11 @@ struct Result {
 Result run_cli(const std::string& args) {
   // ctest runs tests in parallel processes: one log per process and call.
   static int calls = 0;
-  const fs::path log = fs::temp_directory_path() / ("quadwalk_test_study_log_" +
-                                                    std::to_string(::getpid()) + "_" +
-                                                    std::to_string(++calls) + ".txt");
-  const std::string cmd = std::string(QUADWALK_BINARY) + " " + args + " > " + log.string() + " 2>&1";
+  const fs::path log =
+      fs::temp_directory_path() / ("quadwalk_test_study_log_" + std::to_string(::getpid()) + "_" +
+                                   std::to_string(++calls) + ".txt");
+  const std::string cmd =
+      std::string(QUADWALK_BINARY) + " " + args + " > " + log.string() + " 2>&1";
   const int rc = std::system(cmd.c_str());
   return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, fixture::read_text(log)};
 }
@@ -74,11 +74,13 @@ std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
     std::string cur;
     bool quoted = false;
     for (char c : line) {
-      if (c == '"') quoted = !quoted;
+      if (c == '"')
+        quoted = !quoted;
       else if (c == ',' && !quoted) {
         f.push_back(cur);
         cur.clear();
-      } else cur += c;
+      } else
+        cur += c;
     }
     f.push_back(cur);
     rows.push_back(f);
@@ -167,8 +169,9 @@ TEST(StudyRun, RerunRecomputesNothingAndCutoffChangeRecomputesFromFilter) {
   }
   EXPECT_EQ(fs::last_write_time(out / "dogA/trial_01.h5"), mtime);
 
-  fixture::write_text(s.study_file, "study: tiny\ndogs: [dogA.yaml, dogB.yaml]\n"
-                                    "defaults:\n  filter: {cutoff_hz: 20}\n");
+  fixture::write_text(s.study_file,
+                      "study: tiny\ndogs: [dogA.yaml, dogB.yaml]\n"
+                      "defaults:\n  filter: {cutoff_hz: 20}\n");
   const Result changed = run_cli(run);
   EXPECT_NE(changed.output.find("dogA/trial_01 ok; recomputed filter,events,com,energetics,model; "
                                 "reused raw"),
@@ -193,8 +196,9 @@ TEST(StudyRun, ConfigurationErrorsExitTwoBeforeAnyWork) {
                       "forelimb_m: 0.47\ntrials: nowhere/*\n");
   r = run_cli("run " + s.study_file.string() + " -o " + (s.root / "out").string());
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("dogA.yaml:6: key 'trials': the glob 'nowhere/*' matches no trial folder"),
-            std::string::npos)
+  EXPECT_NE(
+      r.output.find("dogA.yaml:6: key 'trials': the glob 'nowhere/*' matches no trial folder"),
+      std::string::npos)
       << r.output;
 
   r = run_cli("run " + s.study_file.string() + " --shard 3/2");

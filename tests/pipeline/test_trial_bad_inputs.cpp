@@ -79,7 +79,9 @@ TEST(BadTrial, NonMonotonicTime) {
   const fs::path d = fixture::copy_sample_trial("bad_time");
   set_field(d / "markers.csv", 11, 0, "0.03000");  // line 12, after t = 0.0375 on line 11
   const std::string s = status_of(d);
-  EXPECT_TRUE(contains(s, (d / "markers.csv").string() + ":12:1: field 'time': time is not increasing: 0.030000 s after 0.037500 s"))
+  EXPECT_TRUE(
+      contains(s, (d / "markers.csv").string() +
+                      ":12:1: field 'time': time is not increasing: 0.030000 s after 0.037500 s"))
       << s;
 }
 
@@ -89,8 +91,10 @@ TEST(BadTrial, NonUniformRate) {
   lines.erase(lines.begin() + 100);  // a dropped sample: line 101 now jumps 2 ms
   fixture::write_text(d / "grf.csv", join(lines));
   const std::string s = status_of(d);
-  EXPECT_TRUE(contains(s, (d / "grf.csv").string() + ":101:1: field 'time': non-uniform sampling: interval 0.002000 s differs from the "
-                                 "file's interval 0.001000 s"))
+  EXPECT_TRUE(contains(
+      s, (d / "grf.csv").string() +
+             ":101:1: field 'time': non-uniform sampling: interval 0.002000 s differs from the "
+             "file's interval 0.001000 s"))
       << s;
 }
 

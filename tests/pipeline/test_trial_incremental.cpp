@@ -12,7 +12,9 @@ namespace {
 
 using Names = std::vector<std::string>;
 
-DogConfig dog3() { return load_dog_file(fixture::source_dir() / "config/dogs/dog3.yaml"); }
+DogConfig dog3() {
+  return load_dog_file(fixture::source_dir() / "config/dogs/dog3.yaml");
+}
 
 }  // namespace
 
@@ -96,7 +98,8 @@ TEST(TrialIncremental, ForceRecomputesAll) {
 
 TEST(TrialIncremental, StoredSummaryReadsBack) {
   const fs::path dir = fixture::source_dir() / "sample_trials/dog3/trial_03";
-  const TrialRun run = process_trial(dir, dog3(), fs::temp_directory_path() / "quadwalk_test_incr_read");
+  const TrialRun run =
+      process_trial(dir, dog3(), fs::temp_directory_path() / "quadwalk_test_incr_read");
   const TrialSummary back = read_trial_summary(run.h5_file);
   EXPECT_EQ(summary_csv_row(back), summary_csv_row(run.summary));
   EXPECT_DOUBLE_EQ(*back.ER, *run.summary.ER);

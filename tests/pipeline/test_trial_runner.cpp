@@ -13,7 +13,9 @@ using namespace quadwalk;
 
 namespace {
 
-DogConfig dog3() { return load_dog_file(fixture::source_dir() / "config/dogs/dog3.yaml"); }
+DogConfig dog3() {
+  return load_dog_file(fixture::source_dir() / "config/dogs/dog3.yaml");
+}
 
 }  // namespace
 
@@ -84,7 +86,9 @@ TEST(TrialRunner, ConfigChangeChangesOnlyDownstreamHashes) {
   const TrialRun rb = process_trial(dir, b, fs::temp_directory_path() / "quadwalk_test_hash_b");
   h5::quiet_errors();
   H5::H5File fa(ra.h5_file.string(), H5F_ACC_RDONLY), fb(rb.h5_file.string(), H5F_ACC_RDONLY);
-  auto hash = [](H5::H5File& f, const char* g) { return h5::attr_string(f.openGroup(g), "input_hash"); };
+  auto hash = [](H5::H5File& f, const char* g) {
+    return h5::attr_string(f.openGroup(g), "input_hash");
+  };
   EXPECT_EQ(hash(fa, "raw"), hash(fb, "raw"));
   EXPECT_NE(hash(fa, "filter"), hash(fb, "filter"));
   EXPECT_NE(hash(fa, "com"), hash(fb, "com"));

@@ -9,7 +9,9 @@ namespace fs = std::filesystem;
 
 namespace quadwalk::fixture {
 
-fs::path source_dir() { return QUADWALK_SOURCE_DIR; }
+fs::path source_dir() {
+  return QUADWALK_SOURCE_DIR;
+}
 
 fs::path copy_sample_trial(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("quadwalk_test_" + name);

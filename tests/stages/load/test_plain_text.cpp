@@ -59,8 +59,8 @@ TEST(MarkersCsv, IncompleteMarkerIsAnError) {
 
 TEST(TrialYaml, ReadsMetaIgnoresTruthWarnsUnknown) {
   std::vector<std::string> warnings;
-  const auto m = parse_trial_yaml("dog: dog3\nspeed_label: slow\ntruth: {V_mps: 1.0}\ncolour: red\n",
-                                  "trial.yaml", warnings);
+  const auto m = parse_trial_yaml(
+      "dog: dog3\nspeed_label: slow\ntruth: {V_mps: 1.0}\ncolour: red\n", "trial.yaml", warnings);
   EXPECT_EQ(m.dog, "dog3");
   EXPECT_EQ(m.speed_label, "slow");
   ASSERT_EQ(warnings.size(), 1u);
