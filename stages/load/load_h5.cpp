@@ -29,6 +29,12 @@ void write_raw(H5::Group& g, const Raw& raw) {
   h5::write_vector(g, "marker_time_s", times(raw.marker_t0_s, raw.marker_rate_hz, m), "s");
   h5::write_scalar(g, "marker_rate_hz", raw.marker_rate_hz, "Hz");
   h5::write_scalar(g, "marker_t0_s", raw.marker_t0_s, "s");
+  if (!raw.plate_force_N.empty()) {
+    // Lab files with force plates: each plate's force on the dog and its
+    // centre of pressure, samples x plates x 3.
+    h5::write_array3(g, "plate_force_N", raw.plate_force_N, "N");
+    h5::write_array3(g, "plate_cop_m", raw.plate_cop_m, "m");
+  }
   std::vector<std::string> files, hashes;
   for (const auto& s : raw.sources) {
     files.push_back(s.path);
@@ -50,6 +56,10 @@ Raw read_raw(const H5::Group& g) {
   raw.marker_names = h5::read_strings(g, "marker_names");
   raw.marker_rate_hz = h5::read_scalar(g, "marker_rate_hz");
   raw.marker_t0_s = h5::read_scalar(g, "marker_t0_s");
+  if (g.nameExists("plate_force_N")) {
+    raw.plate_force_N = h5::read_array3(g, "plate_force_N");
+    raw.plate_cop_m = h5::read_array3(g, "plate_cop_m");
+  }
   const auto files = h5::read_strings(g, "source_files");
   const auto hashes = h5::read_strings(g, "source_sha256");
   for (std::size_t i = 0; i < files.size() && i < hashes.size(); ++i) {

@@ -2,6 +2,8 @@
 // The load stage's HDF5 adapter: the /raw group.
 //   force_N (N x 3: Fx, Fy, Fz) [N], force_time_s [s], force_rate_hz [Hz]
 //   markers_m (M x K x 3) [m], marker_names (K), marker_time_s [s], marker_rate_hz [Hz]
+//   plate_force_N, plate_cop_m (samples x plates x 3) [N, m] for lab files
+//   with force plates
 //   source_files, source_sha256; attributes dog, speed_label, notes
 
 #include <H5Cpp.h>

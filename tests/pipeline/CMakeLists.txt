@@ -7,3 +7,5 @@ add_dependencies(test_pipeline quadwalk)
 # The command line: exit statuses and the printed row.
 add_test(NAME cli_trial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trial.sh $<TARGET_FILE:quadwalk>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_trial_out)
+add_test(NAME cli_formats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_formats.sh $<TARGET_FILE:quadwalk>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_formats_out)
