@@ -100,8 +100,14 @@ TrialMeta parse_trial_yaml(std::string_view text, const std::string& file,
                      root.Mark().line + 1);
   }
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
     const long line = kv.first.Mark().line + 1;
+    // A complex or empty key (`? [a, b]`, `: x`) is no key of ours; as<std::string>() would
+    // throw yaml-cpp's BadConversion, which names neither the file nor the line (fuzz finding).
+    if (!kv.first.IsScalar()) {
+      throw InputError(file, "expected a plain text key (dog, speed_label, notes, truth)", line,
+                       kv.first.Mark().column + 1);
+    }
+    const std::string key = kv.first.Scalar();
     auto scalar = [&](std::string& out) {
       if (!kv.second.IsScalar()) {
         throw InputError(file, "expected a text value", line, kv.first.Mark().column + 1, key);
