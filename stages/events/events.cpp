@@ -43,20 +43,6 @@ std::string name(Foot f) {
   return std::string(foot_name(f));
 }
 
-const Eigen::MatrixXd& marker_of(const EventsInput& in, Foot f) {
-  switch (f) {
-    case Foot::LH:
-      return in.LH_m;
-    case Foot::RH:
-      return in.RH_m;
-    case Foot::LF:
-      return in.LF_m;
-    case Foot::RF:
-      return in.RF_m;
-  }
-  return in.LH_m;
-}
-
 void check_input(const EventsInput& in, const EventsParams& params) {
   const auto problems = params.validate();
   if (!problems.empty()) {
@@ -88,7 +74,7 @@ void check_input(const EventsInput& in, const EventsParams& params) {
     }
   };
   check_shape(in.trunk_m, "trunk");
-  for (Foot f : kAllFeet) check_shape(marker_of(in, f), "foot " + name(f));
+  for (Foot f : kAllFeet) check_shape(in.foot_m(f), "foot " + name(f));
 }
 
 // Trunk x at time t, interpolated linearly between the nearest valid samples
@@ -242,6 +228,20 @@ Step select_step(const Gait& g, const EventsInput& in, const EventsParams& p) {
 
 }  // namespace
 
+const Eigen::MatrixXd& EventsInput::foot_m(Foot f) const {
+  switch (f) {
+    case Foot::LH:
+      return LH_m;
+    case Foot::RH:
+      return RH_m;
+    case Foot::LF:
+      return LF_m;
+    case Foot::RF:
+      return RF_m;
+  }
+  return LH_m;
+}
+
 Gait run_events(const EventsInput& in, const EventsParams& params) {
   check_input(in, params);
   Gait g;
@@ -249,7 +249,7 @@ Gait run_events(const EventsInput& in, const EventsParams& params) {
 
   for (Foot f : kAllFeet) {
     const FootContacts fc =
-        detect_contacts(marker_of(in, f), in.marker_rate_hz, in.marker_t0_s, params);
+        detect_contacts(in.foot_m(f), in.marker_rate_hz, in.marker_t0_s, params);
     if (fc.valid_samples == 0) {
       fail("foot " + name(f) + ": marker never seen (all samples missing)");
     }

@@ -50,6 +50,12 @@ struct EventsInput {
   double force_t0_s = 0.0;  // time span covered by the force record
   double force_t_end_s = 0.0;
   double hindlimb_m = 0.0;  // L_hind of the dog (floor to hip, standing)
+
+  // The marker of foot f.
+  const Eigen::MatrixXd& foot_m(Foot f) const;
+  Eigen::MatrixXd& foot_m(Foot f) {
+    return const_cast<Eigen::MatrixXd&>(static_cast<const EventsInput&>(*this).foot_m(f));
+  }
 };
 
 struct FootGait {

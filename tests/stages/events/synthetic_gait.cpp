@@ -101,17 +101,7 @@ void filtfilt_butter2(Eigen::MatrixXd& m, double cutoff_hz, double rate_hz) {
 }
 
 Eigen::MatrixXd& marker(EventsInput& in, Foot f) {
-  switch (f) {
-    case Foot::LH:
-      return in.LH_m;
-    case Foot::RH:
-      return in.RH_m;
-    case Foot::LF:
-      return in.LF_m;
-    case Foot::RF:
-      return in.RF_m;
-  }
-  return in.LH_m;
+  return in.foot_m(f);
 }
 
 SyntheticGait make_gait(const GaitSpec& s) {
