@@ -9,3 +9,7 @@ add_test(NAME cli_trial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trial.sh $<
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_trial_out)
 add_test(NAME cli_formats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_formats.sh $<TARGET_FILE:quadwalk>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_formats_out)
+
+# The bundled study against the paper's Table 1, its truth and Fig. 4 (docs/validation.md).
+quadwalk_test(test_study_acceptance SOURCES test_study_acceptance.cpp trial_fixture.cpp
+  DEPS quadwalk_pipeline)

@@ -1,5 +1,5 @@
 // The bundled sample trial through every stage, against the truth its
-// generator (scripts/make_sample_trials.py) wrote into trial.yaml.
+// generator (quadwalk simulate, config/simulate.yaml) wrote into trial.yaml.
 #include "pipeline/lib/trial_runner.hpp"
 
 #include <H5Cpp.h>
@@ -37,10 +37,12 @@ TEST(TrialRunner, SampleTrialMatchesItsTruth) {
     EXPECT_NEAR(*s.ER, fixture::truth_value(dir, "ER"), 0.03);
     const double ep = fixture::truth_value(dir, "Ep_amp_J");
     EXPECT_NEAR(*s.Ep_amp_obs_J, ep, 0.05 * ep);
-    // The generator adds a 1 N plate offset to the lab Fx: 1 N / m x step,
-    // negative in the direction of travel when the dog walks towards -x.
+    // The generator adds a plate offset to the lab Fx (truth Fx_offset_N,
+    // within +-1 N) and no net horizontal impulse otherwise: offset / m x
+    // step, negative in the direction of travel when the dog walks towards -x.
     const double sign = s.direction == "+x" ? 1.0 : -1.0;
-    EXPECT_NEAR(*s.dvx_resid_mps, sign * 1.0 / 21.7 * T / 2, 0.01);
+    const double offset_N = fixture::truth_value(dir, "Fx_offset_N");
+    EXPECT_NEAR(*s.dvx_resid_mps, sign * offset_N / 21.7 * T / 2, 0.01);
     EXPECT_NEAR(*s.plate_mass_kg, 21.7, 0.05);
     EXPECT_TRUE(fs::exists(run.h5_file));
     // Eq. 9 from the row's own amplitudes.
