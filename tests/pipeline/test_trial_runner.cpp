@@ -38,7 +38,7 @@ TEST(TrialRunner, SampleTrialMatchesItsTruth) {
     const double ep = fixture::truth_value(dir, "Ep_amp_J");
     EXPECT_NEAR(*s.Ep_amp_obs_J, ep, 0.05 * ep);
     // The generator adds a plate offset to the lab Fx (truth Fx_offset_N,
-    // within +-1 N) and no net horizontal impulse otherwise: offset / m x
+    // magnitude 1-2 N) and no net horizontal impulse otherwise: offset / m x
     // step, negative in the direction of travel when the dog walks towards -x.
     const double sign = s.direction == "+x" ? 1.0 : -1.0;
     const double offset_N = fixture::truth_value(dir, "Fx_offset_N");
