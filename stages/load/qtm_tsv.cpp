@@ -14,6 +14,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 struct Line {
   long number;  // 1-based
   std::vector<std::string_view> fields;
+  std::size_t raw_fields = 0;  // tab-separated fields before trailing empty ones were dropped
 };
 
 std::string_view strip(std::string_view s) {
@@ -40,6 +41,7 @@ std::vector<Line> split_lines(std::string_view text) {
       if (t == std::string_view::npos) break;
       p = t + 1;
     }
+    line.raw_fields = line.fields.size();
     // Rows ending in a tab: the empty last field is not data.
     while (line.fields.size() > 1 && line.fields.back().empty()) line.fields.pop_back();
     if (!(line.fields.size() == 1 && line.fields[0].empty())) out.push_back(std::move(line));
@@ -147,9 +149,11 @@ Markers3d parse_markers_3d(std::string_view text, const std::string& file) {
   m.positions_mm.assign(nm, Eigen::MatrixXd(static_cast<Eigen::Index>(nrows), 3));
   for (std::size_t r = 0; r < nrows; ++r) {
     const Line& l = lines[i + r];
-    if (l.fields.size() < first_col + 3 * nm) {
+    // A row whose last markers are missing ends in empty fields: they were
+    // dropped by split_lines but are there (missing = NaN below).
+    if (l.raw_fields < first_col + 3 * nm) {
       throw InputError(file,
-                       "row has " + std::to_string(l.fields.size()) + " fields, expected " +
+                       "row has " + std::to_string(l.raw_fields) + " fields, expected " +
                            std::to_string(first_col + 3 * nm),
                        l.number);
     }
@@ -161,8 +165,9 @@ Markers3d parse_markers_3d(std::string_view text, const std::string& file) {
       const auto row = static_cast<Eigen::Index>(r);
       for (int a = 0; a < 3; ++a) {
         const std::size_t c = first_col + 3 * k + static_cast<std::size_t>(a);
-        p(row, a) = number(l.fields[c], file, l.number, static_cast<long>(c + 1),
-                           m.names[k] + " " + "XYZ"[a]);
+        const std::string_view field = c < l.fields.size() ? l.fields[c] : std::string_view{};
+        p(row, a) =
+            number(field, file, l.number, static_cast<long>(c + 1), m.names[k] + " " + "XYZ"[a]);
       }
       if (p.row(row).hasNaN() || (p(row, 0) == 0.0 && p(row, 1) == 0.0 && p(row, 2) == 0.0)) {
         p.row(row).setConstant(kNaN);

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -114,6 +116,38 @@ TEST(QtmTsvReal, MarkerExportFacts) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.line(), 12);
     EXPECT_EQ(e.column(), 3);
+  }
+}
+
+TEST(QtmTsvReal, MissingLastMarkerEndsTheRowInEmptyFields) {
+  // An occluded last marker leaves a row ending in tabs: its fields are there
+  // (missing), not absent; a row cut short is still an error.
+  SKIP_WITHOUT_SHARED();
+  const std::string text = read_file_bytes(qtm_dir() / "trial_0013_G2.tsv");
+  std::vector<std::string> lines;
+  std::stringstream ss(text);
+  for (std::string l; std::getline(ss, l);) lines.push_back(l);
+  const std::size_t row = 11;  // line 12, the first data row
+  const std::size_t cut = [&] {
+    std::size_t p = lines[row].size();
+    for (int k = 0; k < 3; ++k) p = lines[row].rfind('\t', p - 1);
+    return p;
+  }();
+  auto rebuild = [&](const std::string& replaced) {
+    std::string out;
+    for (std::size_t i = 0; i < lines.size(); ++i) out += (i == row ? replaced : lines[i]) + "\n";
+    return out;
+  };
+  const qtm::Markers3d m =
+      qtm::parse_markers_3d(rebuild(lines[row].substr(0, cut) + "\t\t\t"), "gap.tsv");
+  EXPECT_TRUE(m.positions_mm[18].row(0).hasNaN());
+  EXPECT_FALSE(m.positions_mm[18].row(1).hasNaN());
+  EXPECT_NEAR(m.positions_mm[0](0, 0), -65.231, 1e-9);
+  try {
+    qtm::parse_markers_3d(rebuild(lines[row].substr(0, cut)), "cut.tsv");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 12);
   }
 }
 
