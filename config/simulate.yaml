@@ -30,7 +30,7 @@ dogs:
     theta_hind_deg: {mean: 25.3, sd: 2.2, speed_corr: 0.7}
     phase_pct: {mean: 16.5, sd: 0.9}
     duty_factor: {at_fr0: 0.72, per_fr: -0.30, fore_extra: 0.02}
-    compliance: {gait: vaulting, cr_at_fr0: 1.05, cr_per_fr: -1.5}
+    compliance: {gait: vaulting, cr_at_fr0: 1.05, cr_per_fr: -1.5, cr_sd: 0.04}
     fore_aft: {kx_at_fr0: 0.35, kx_per_fr: 2.0, hind_propulsion_frac: 0.02}
   - dog_file: dogs/dog2.yaml
     n_trials: 5
@@ -38,7 +38,7 @@ dogs:
     theta_hind_deg: {mean: 26.7, sd: 1.2, speed_corr: 0.7}
     phase_pct: {mean: 12.9, sd: 1.6}
     duty_factor: {at_fr0: 0.72, per_fr: -0.30, fore_extra: 0.02}
-    compliance: {gait: vaulting, cr_at_fr0: 1.05, cr_per_fr: -1.5}
+    compliance: {gait: vaulting, cr_at_fr0: 1.05, cr_per_fr: -1.5, cr_sd: 0.04}
     fore_aft: {kx_at_fr0: 0.35, kx_per_fr: 2.0, hind_propulsion_frac: 0.02}
   - dog_file: dogs/dog3.yaml
     n_trials: 6
@@ -46,7 +46,7 @@ dogs:
     theta_hind_deg: {mean: 23.4, sd: 1.6, speed_corr: 0.7}
     phase_pct: {mean: 11.6, sd: 1.8}
     duty_factor: {at_fr0: 0.72, per_fr: -0.30, fore_extra: 0.02}
-    compliance: {gait: vaulting, cr_at_fr0: 1.05, cr_per_fr: -1.5}
+    compliance: {gait: vaulting, cr_at_fr0: 1.05, cr_per_fr: -1.5, cr_sd: 0.04}
     fore_aft: {kx_at_fr0: 0.35, kx_per_fr: 2.0, hind_propulsion_frac: 0.02}
   - dog_file: dogs/dog4.yaml
     n_trials: 8
@@ -54,7 +54,7 @@ dogs:
     theta_hind_deg: {mean: 25.4, sd: 1.7, speed_corr: 0.7}
     phase_pct: {mean: 9.6, sd: 1.6}
     duty_factor: {at_fr0: 0.72, per_fr: -0.30, fore_extra: 0.02}
-    compliance: {gait: vaulting, cr_at_fr0: 1.05, cr_per_fr: -1.5}
+    compliance: {gait: vaulting, cr_at_fr0: 1.05, cr_per_fr: -1.5, cr_sd: 0.04}
     fore_aft: {kx_at_fr0: 0.35, kx_per_fr: 2.0, hind_propulsion_frac: 0.02}
   - dog_file: dogs/dog5.yaml
     n_trials: 10
@@ -62,5 +62,5 @@ dogs:
     theta_hind_deg: {mean: 18.2, sd: 0.9, speed_corr: 0.7}
     phase_pct: {mean: 15.8, sd: 1.5}
     duty_factor: {at_fr0: 0.72, per_fr: -0.30, fore_extra: 0.02}
-    compliance: {gait: bouncing, cr_at_fr0: 0.8, cr_per_fr: -0.8}
+    compliance: {gait: bouncing, cr_at_fr0: 0.8, cr_per_fr: -0.8, cr_sd: 0.04}
     fore_aft: {kx_at_fr0: 0.3, kx_per_fr: 0.0, hind_propulsion_frac: 0.02}

@@ -67,6 +67,7 @@ std::vector<std::string> DogSimParams::validate() const {
     e.push_back(fmt::format("phase_pct.mean must be in (0, 50), got {}", phase_mean_pct));
   }
   non_negative(e, phase_sd_pct, "phase_pct.sd");
+  non_negative(e, compression_ratio_sd, "compliance.cr_sd");
   for (double fr : {froude_min, froude_max}) {
     const double d = duty_factor(fr);
     if (!(d > 0.5 && d + fore_duty_extra < 0.9)) {

@@ -88,6 +88,10 @@ struct DogSimParams {
   // the limbs keep, CR(Fr); the vertical force shape factor q of every limb
   // is solved so the true Ep amplitude is CR(Fr) times the model's.
   LinearLaw compression_ratio{1.05, -1.5};
+  // Trial-to-trial scatter about that law (s.d. of a Gaussian, drawn after
+  // the kinematics so theta_hind and phase are unchanged): real dogs do not
+  // sit on a line (the paper's Fig. 4 scatters by a few hundredths).
+  double compression_ratio_sd = 0.0;
   // "vaulting" (double-humped limb forces, COM highest in mid-support) or
   // "bouncing" (single-humped, COM lowest; Dog 5).
   std::string gait = "vaulting";

@@ -65,6 +65,11 @@ std::vector<TrialSpec> plan_dog(const std::string& dog_id, const Morph& morph,
     z_theta[i] = rho * z_speed[i] + std::sqrt(1.0 - rho * rho) * z_theta[i];
   }
   standardize(z_theta);
+  // Drawn last, so adding scatter leaves the kinematics as they were.
+  std::vector<double> z_cr(n, 0.0);
+  if (dog.compression_ratio_sd > 0.0) {
+    for (std::size_t i = 0; i < n; ++i) z_cr[i] = rng.normal();
+  }
 
   std::vector<TrialSpec> out;
   for (std::size_t i = 0; i < n; ++i) {
@@ -88,7 +93,8 @@ std::vector<TrialSpec> plan_dog(const std::string& dog_id, const Morph& morph,
     s.measurement = study.measurement;
     s.feet = study.feet;
     s.seed = mix_seed(seed, mix_seed(hash_text(dog_id), i + 1));
-    s.cr_target = std::max(0.2, dog.compression_ratio(froude[i]));
+    s.cr_target =
+        std::max(0.2, dog.compression_ratio(froude[i]) + dog.compression_ratio_sd * z_cr[i]);
     s.shape_q = solve_shape_factor(s, s.cr_target * model_Ep_amp(s), dog.gait == "vaulting");
     out.push_back(s);
   }

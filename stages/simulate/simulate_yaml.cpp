@@ -154,7 +154,8 @@ StudySimParams load_generator_file(const std::filesystem::path& path) {
                                   g.gait = r.get<std::string>(y, k3, "vaulting or bouncing");
                                 }},
                                {"cr_at_fr0", d(g.compression_ratio.at_fr0)},
-                               {"cr_per_fr", d(g.compression_ratio.per_fr)}});
+                               {"cr_per_fr", d(g.compression_ratio.per_fr)},
+                               {"cr_sd", d(g.compression_ratio_sd)}});
                       }},
                      {"fore_aft", [&](const YAML::Node& x, const std::string& kk) {
                         r.map(x, kk,

@@ -59,7 +59,12 @@ const Study& bundled_study() {
     opt.out_dir = st.out;
     opt.jobs = 2;
     const BatchResult r = run_batch(jobs, opt);
-    EXPECT_EQ(r.failed, 0);
+    std::string failures;
+    for (const auto& run : r.runs) {
+      if (!run.summary.ok())
+        failures += run.summary.dog + "/" + run.summary.trial + " " + run.summary.status + "\n";
+    }
+    EXPECT_EQ(r.failed, 0) << failures;
     st.summary.study = cfg.study;
     for (const auto& d : cfg.dogs) st.summary.dogs.push_back(dog_info(d));
     for (std::size_t i = 0; i < jobs.size(); ++i) {

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.687  # LH contact starting the analysed step
   H2_s: 1.2206195
   F1_s: 0.8553457
-  ER: 0.445106675  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 6.77954538
-  Ek_amp_J: 2.16630476
+  ER: 0.431066191  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 7.07403771
+  Ek_amp_J: 2.16608991
   Ep_amp_mod_J: 7.74599976  # stiff-limbed 4-bar model, default settings
-  CR: 0.875231809  # Eq. 9
-  CR_target: 0.875230289  # the compliance law
-  shape_q: 0.236481678  # vertical force shape factor of every limb
+  CR: 0.913250443  # Eq. 9
+  CR_target: 0.913248813  # the compliance law
+  shape_q: 0.245262687  # vertical force shape factor of every limb
   fore_aft_kx: 0.583026282
   Fx_offset_N: -1.06882085  # plate offsets, lab axes
   Fz_offset_N: -0.167791931

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.56  # LH contact starting the analysed step
   H2_s: 0.977737687
   F1_s: 0.699323424
-  ER: 0.542946219  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 5.33103121
-  Ek_amp_J: 2.18561708
+  ER: 0.513285827  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 5.78994998
+  Ek_amp_J: 2.18339529
   Ep_amp_mod_J: 6.74712202  # stiff-limbed 4-bar model, default settings
-  CR: 0.790119283  # Eq. 9
-  CR_target: 0.790117644  # the compliance law
-  shape_q: 0.339071913  # vertical force shape factor of every limb
+  CR: 0.858136248  # Eq. 9
+  CR_target: 0.858133875  # the compliance law
+  shape_q: 0.364870112  # vertical force shape factor of every limb
   fore_aft_kx: 0.696509807
   Fx_offset_N: -1.53542224  # plate offsets, lab axes
   Fz_offset_N: 0.197624415

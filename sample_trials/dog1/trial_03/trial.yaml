@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.527  # LH contact starting the analysed step
   H2_s: 0.914833909
   F1_s: 0.666081374
-  ER: 0.591392673  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 5.0342583
-  Ek_amp_J: 2.50172587
+  ER: 0.575049403  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 5.26612446
+  Ek_amp_J: 2.51453233
   Ep_amp_mod_J: 6.96400394  # stiff-limbed 4-bar model, default settings
-  CR: 0.722897107  # Eq. 9
-  CR_target: 0.722896009  # the compliance law
-  shape_q: 0.431352637  # vertical force shape factor of every limb
+  CR: 0.756192057  # Eq. 9
+  CR_target: 0.756190522  # the compliance law
+  shape_q: 0.449568318  # vertical force shape factor of every limb
   fore_aft_kx: 0.786138655
   Fx_offset_N: -1.02565334  # plate offsets, lab axes
   Fz_offset_N: 0.232672877

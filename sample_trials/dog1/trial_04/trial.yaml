@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.471  # LH contact starting the analysed step
   H2_s: 0.808382034
   F1_s: 0.585118293
-  ER: 0.691097425  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 4.39530187
-  Ek_amp_J: 3.31480146
+  ER: 0.690641726  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 4.40489728
+  Ek_amp_J: 3.31552826
   Ep_amp_mod_J: 6.84216971  # stiff-limbed 4-bar model, default settings
-  CR: 0.642384223  # Eq. 9
-  CR_target: 0.64238339  # the compliance law
-  shape_q: 0.482174149  # vertical force shape factor of every limb
+  CR: 0.643786616  # Eq. 9
+  CR_target: 0.643785807  # the compliance law
+  shape_q: 0.483084644  # vertical force shape factor of every limb
   fore_aft_kx: 0.893488813
   Fx_offset_N: 1.83603497  # plate offsets, lab axes
   Fz_offset_N: 0.297088683

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.446  # LH contact starting the analysed step
   H2_s: 0.760993019
   F1_s: 0.548830017
-  ER: 0.644862593  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 4.15140378
-  Ek_amp_J: 4.87673508
+  ER: 0.644653252  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 4.21040147
+  Ek_amp_J: 4.88609401
   Ep_amp_mod_J: 7.58999729  # stiff-limbed 4-bar model, default settings
-  CR: 0.546957215  # Eq. 9
-  CR_target: 0.546955855  # the compliance law
-  shape_q: 0.537076573  # vertical force shape factor of every limb
+  CR: 0.5547303  # Eq. 9
+  CR_target: 0.554729464  # the compliance law
+  shape_q: 0.543336816  # vertical force shape factor of every limb
   fore_aft_kx: 1.02072553
   Fx_offset_N: -1.32969313  # plate offsets, lab axes
   Fz_offset_N: 0.226335514

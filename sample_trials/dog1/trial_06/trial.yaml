@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.48  # LH contact starting the analysed step
   H2_s: 0.825067139
   F1_s: 0.586174835
-  ER: 0.59641105  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 5.28181509
-  Ek_amp_J: 8.61320868
+  ER: 0.58043728  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 4.67949518
+  Ek_amp_J: 8.48797738
   Ep_amp_mod_J: 11.2113255  # stiff-limbed 4-bar model, default settings
-  CR: 0.471114239  # Eq. 9
-  CR_target: 0.471113284  # the compliance law
-  shape_q: 0.566579808  # vertical force shape factor of every limb
+  CR: 0.417390001  # Eq. 9
+  CR_target: 0.417389317  # the compliance law
+  shape_q: 0.517579016  # vertical force shape factor of every limb
   fore_aft_kx: 1.12184896
   Fx_offset_N: -1.11554475  # plate offsets, lab axes
   Fz_offset_N: 0.254191099

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.685  # LH contact starting the analysed step
   H2_s: 1.21698367
   F1_s: 0.804041938
-  ER: 0.564118003  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 7.36301684
-  Ek_amp_J: 3.03763677
+  ER: 0.569484922  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 7.26525543
+  Ek_amp_J: 3.03841914
   Ep_amp_mod_J: 8.67672943  # stiff-limbed 4-bar model, default settings
-  CR: 0.848593574  # Eq. 9
-  CR_target: 0.848592059  # the compliance law
-  shape_q: 0.262240695  # vertical force shape factor of every limb
+  CR: 0.837326493  # Eq. 9
+  CR_target: 0.837325168  # the compliance law
+  shape_q: 0.259459233  # vertical force shape factor of every limb
   fore_aft_kx: 0.618543921
   Fx_offset_N: -1.45149741  # plate offsets, lab axes
   Fz_offset_N: -0.269744001

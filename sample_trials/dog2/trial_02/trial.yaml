@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.612  # LH contact starting the analysed step
   H2_s: 1.07745497
   F1_s: 0.726883852
-  ER: 0.710373737  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 7.15309668
-  Ek_amp_J: 4.18292737
+  ER: 0.696763847  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 7.37859335
+  Ek_amp_J: 4.18287087
   Ep_amp_mod_J: 9.51485371  # stiff-limbed 4-bar model, default settings
-  CR: 0.751782098  # Eq. 9
-  CR_target: 0.751780954  # the compliance law
-  shape_q: 0.368626482  # vertical force shape factor of every limb
+  CR: 0.775481534  # Eq. 9
+  CR_target: 0.775480572  # the compliance law
+  shape_q: 0.37821099  # vertical force shape factor of every limb
   fore_aft_kx: 0.747625394
   Fx_offset_N: 1.02978237  # plate offsets, lab axes
   Fz_offset_N: -0.155323225

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.535  # LH contact starting the analysed step
   H2_s: 0.930823377
   F1_s: 0.652346171
-  ER: 0.763096401  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 5.25274926
-  Ek_amp_J: 3.64486935
+  ER: 0.736440617  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 5.70270242
+  Ek_amp_J: 3.64354901
   Ep_amp_mod_J: 7.73582132  # stiff-limbed 4-bar model, default settings
-  CR: 0.679016362  # Eq. 9
-  CR_target: 0.67901477  # the compliance law
-  shape_q: 0.457215901  # vertical force shape factor of every limb
+  CR: 0.737181248  # Eq. 9
+  CR_target: 0.737179923  # the compliance law
+  shape_q: 0.490932047  # vertical force shape factor of every limb
   fore_aft_kx: 0.844646973
   Fx_offset_N: 1.92824487  # plate offsets, lab axes
   Fz_offset_N: 0.249804672

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.5  # LH contact starting the analysed step
   H2_s: 0.864040983
   F1_s: 0.6044541
-  ER: 0.761322819  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 4.99660691
-  Ek_amp_J: 6.11043789
+  ER: 0.760667429  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 5.22511322
+  Ek_amp_J: 6.13345599
   Ep_amp_mod_J: 9.13732141  # stiff-limbed 4-bar model, default settings
-  CR: 0.546834973  # Eq. 9
-  CR_target: 0.546834051  # the compliance law
-  shape_q: 0.548258779  # vertical force shape factor of every limb
+  CR: 0.571842993  # Eq. 9
+  CR_target: 0.571841963  # the compliance law
+  shape_q: 0.568720943  # vertical force shape factor of every limb
   fore_aft_kx: 1.02088793
   Fx_offset_N: -1.04531718  # plate offsets, lab axes
   Fz_offset_N: -0.175568847

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.476  # LH contact starting the analysed step
   H2_s: 0.81806195
   F1_s: 0.556733151
-  ER: 0.700740561  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 4.7989224
-  Ek_amp_J: 8.83421532
+  ER: 0.657558336  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 4.32350664
+  Ek_amp_J: 8.77123079
   Ep_amp_mod_J: 10.383927  # stiff-limbed 4-bar model, default settings
-  CR: 0.46214909  # Eq. 9
-  CR_target: 0.462148081  # the compliance law
-  shape_q: 0.555989795  # vertical force shape factor of every limb
+  CR: 0.416365278  # Eq. 9
+  CR_target: 0.416364322  # the compliance law
+  shape_q: 0.51595415  # vertical force shape factor of every limb
   fore_aft_kx: 1.13380256
   Fx_offset_N: 1.94809599  # plate offsets, lab axes
   Fz_offset_N: -0.267445755

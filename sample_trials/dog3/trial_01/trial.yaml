@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.696  # LH contact starting the analysed step
   H2_s: 1.23776377
   F1_s: 0.840304558
-  ER: 0.419228468  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 3.66214382
-  Ek_amp_J: 1.0670584
+  ER: 0.439565627  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 3.43733239
+  Ek_amp_J: 1.06803709
   Ep_amp_mod_J: 3.94449508  # stiff-limbed 4-bar model, default settings
-  CR: 0.928418908  # Eq. 9
-  CR_target: 0.928417872  # the compliance law
-  shape_q: 0.164933646  # vertical force shape factor of every limb
+  CR: 0.871425193  # Eq. 9
+  CR_target: 0.871424218  # the compliance law
+  shape_q: 0.157013163  # vertical force shape factor of every limb
   fore_aft_kx: 0.512109503
   Fx_offset_N: 1.44500493  # plate offsets, lab axes
   Fz_offset_N: -0.160173576

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.638  # LH contact starting the analysed step
   H2_s: 1.12704313
   F1_s: 0.76149002
-  ER: 0.549100694  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 4.75861543
-  Ek_amp_J: 1.9505712
+  ER: 0.558334659  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 4.64620653
+  Ek_amp_J: 1.95110058
   Ep_amp_mod_J: 5.62104483  # stiff-limbed 4-bar model, default settings
-  CR: 0.846571335  # Eq. 9
-  CR_target: 0.84656984  # the compliance law
-  shape_q: 0.255876011  # vertical force shape factor of every limb
+  CR: 0.826573469  # Eq. 9
+  CR_target: 0.826571882  # the compliance law
+  shape_q: 0.251055165  # vertical force shape factor of every limb
   fore_aft_kx: 0.621240214
   Fx_offset_N: 1.73625777  # plate offsets, lab axes
   Fz_offset_N: -0.178971797

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.546  # LH contact starting the analysed step
   H2_s: 0.951229018
   F1_s: 0.638565213
-  ER: 0.729857216  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 4.47812923
-  Ek_amp_J: 2.76993721
+  ER: 0.7450286  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 4.32376997
+  Ek_amp_J: 2.76974372
   Ep_amp_mod_J: 5.97269457  # stiff-limbed 4-bar model, default settings
-  CR: 0.74976699  # Eq. 9
-  CR_target: 0.749765363  # the compliance law
-  shape_q: 0.343376112  # vertical force shape factor of every limb
+  CR: 0.723922832  # Eq. 9
+  CR_target: 0.723921447  # the compliance law
+  shape_q: 0.334037406  # vertical force shape factor of every limb
   fore_aft_kx: 0.750312849
   Fx_offset_N: -1.77906679  # plate offsets, lab axes
   Fz_offset_N: 0.262156733

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.45  # LH contact starting the analysed step
   H2_s: 0.768200563
   F1_s: 0.526452829
-  ER: 0.866283313  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 3.11277464
-  Ek_amp_J: 2.87708924
+  ER: 0.856184019  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 3.30311212
+  Ek_amp_J: 2.88183714
   Ep_amp_mod_J: 4.85770795  # stiff-limbed 4-bar model, default settings
-  CR: 0.640790817  # Eq. 9
-  CR_target: 0.640789826  # the compliance law
-  shape_q: 0.428718524  # vertical force shape factor of every limb
+  CR: 0.679973384  # Eq. 9
+  CR_target: 0.679972336  # the compliance law
+  shape_q: 0.449238085  # vertical force shape factor of every limb
   fore_aft_kx: 0.895613566
   Fx_offset_N: 1.39116264  # plate offsets, lab axes
   Fz_offset_N: 0.20748782

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.428  # LH contact starting the analysed step
   H2_s: 0.726631457
   F1_s: 0.476777369
-  ER: 0.8567406  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 3.30045838
-  Ek_amp_J: 4.27167566
+  ER: 0.834622878  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 3.13461319
+  Ek_amp_J: 4.26178307
   Ep_amp_mod_J: 5.7256764  # stiff-limbed 4-bar model, default settings
-  CR: 0.576431175  # Eq. 9
-  CR_target: 0.576429989  # the compliance law
-  shape_q: 0.455626935  # vertical force shape factor of every limb
+  CR: 0.547466007  # Eq. 9
+  CR_target: 0.54746486  # the compliance law
+  shape_q: 0.438838378  # vertical force shape factor of every limb
   fore_aft_kx: 0.981426681
   Fx_offset_N: -1.61797277  # plate offsets, lab axes
   Fz_offset_N: -0.288286363

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.424  # LH contact starting the analysed step
   H2_s: 0.718949467
   F1_s: 0.495111243
-  ER: 0.731165365  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 2.81427528
-  Ek_amp_J: 4.83176934
+  ER: 0.757700128  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 2.99277247
+  Ek_amp_J: 4.85008558
   Ep_amp_mod_J: 5.87966281  # stiff-limbed 4-bar model, default settings
-  CR: 0.478645694  # Eq. 9
-  CR_target: 0.478644586  # the compliance law
-  shape_q: 0.520372115  # vertical force shape factor of every limb
+  CR: 0.509004098  # Eq. 9
+  CR_target: 0.509002753  # the compliance law
+  shape_q: 0.544234166  # vertical force shape factor of every limb
   fore_aft_kx: 1.11180722
   Fx_offset_N: -1.11291412  # plate offsets, lab axes
   Fz_offset_N: 0.268880498

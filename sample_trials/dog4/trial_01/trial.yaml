@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.617  # LH contact starting the analysed step
   H2_s: 1.08743874
   F1_s: 0.70358997
-  ER: 0.577967471  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 4.12327275
-  Ek_amp_J: 1.72033909
+  ER: 0.58624235  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 4.04183417
+  Ek_amp_J: 1.72089423
   Ep_amp_mod_J: 4.82549262  # stiff-limbed 4-bar model, default settings
-  CR: 0.854477061  # Eq. 9
-  CR_target: 0.85447563  # the compliance law
-  shape_q: 0.241365507  # vertical force shape factor of every limb
+  CR: 0.837600322  # Eq. 9
+  CR_target: 0.837598937  # the compliance law
+  shape_q: 0.237677001  # vertical force shape factor of every limb
   fore_aft_kx: 0.610699159
   Fx_offset_N: 1.16974257  # plate offsets, lab axes
   Fz_offset_N: 0.256573108

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.535  # LH contact starting the analysed step
   H2_s: 0.930571496
   F1_s: 0.609990443
-  ER: 0.679720076  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 3.50717202
-  Ek_amp_J: 1.88331242
+  ER: 0.703240095  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 3.32307859
+  Ek_amp_J: 1.88440837
   Ep_amp_mod_J: 4.42332148  # stiff-limbed 4-bar model, default settings
-  CR: 0.792882007  # Eq. 9
-  CR_target: 0.792880584  # the compliance law
-  shape_q: 0.301033342  # vertical force shape factor of every limb
+  CR: 0.751263186  # Eq. 9
+  CR_target: 0.751262068  # the compliance law
+  shape_q: 0.288722896  # vertical force shape factor of every limb
   fore_aft_kx: 0.692825888
   Fx_offset_N: 1.50124882  # plate offsets, lab axes
   Fz_offset_N: -0.255677477

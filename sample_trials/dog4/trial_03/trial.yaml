@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.502  # LH contact starting the analysed step
   H2_s: 0.867112394
   F1_s: 0.557753237
-  ER: 0.774807652  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 3.54213467
-  Ek_amp_J: 2.30320562
+  ER: 0.794891794  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 3.38806379
+  Ek_amp_J: 2.30361309
   Ep_amp_mod_J: 4.73847787  # stiff-limbed 4-bar model, default settings
-  CR: 0.747525845  # Eq. 9
-  CR_target: 0.747524222  # the compliance law
-  shape_q: 0.338818381  # vertical force shape factor of every limb
+  CR: 0.715010998  # Eq. 9
+  CR_target: 0.715009668  # the compliance law
+  shape_q: 0.327391825  # vertical force shape factor of every limb
   fore_aft_kx: 0.753301037
   Fx_offset_N: -1.93703338  # plate offsets, lab axes
   Fz_offset_N: -0.174745548

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.445  # LH contact starting the analysed step
   H2_s: 0.759088208
   F1_s: 0.490719805
-  ER: 0.915988778  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 2.98786882
-  Ek_amp_J: 2.69568536
+  ER: 0.93110023  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 2.78103203
+  Ek_amp_J: 2.69229505
   Ep_amp_mod_J: 4.47679116  # stiff-limbed 4-bar model, default settings
-  CR: 0.667413046  # Eq. 9
-  CR_target: 0.667411405  # the compliance law
-  shape_q: 0.401156082  # vertical force shape factor of every limb
+  CR: 0.621211027  # Eq. 9
+  CR_target: 0.621209772  # the compliance law
+  shape_q: 0.37999872  # vertical force shape factor of every limb
   fore_aft_kx: 0.860118127
   Fx_offset_N: -1.79205649  # plate offsets, lab axes
   Fz_offset_N: -0.293980783

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.45  # LH contact starting the analysed step
   H2_s: 0.76803166
   F1_s: 0.513733797
-  ER: 0.891571616  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 2.98755985
-  Ek_amp_J: 3.53976276
+  ER: 0.891688341  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 2.98861491
+  Ek_amp_J: 3.53981546
   Ep_amp_mod_J: 5.07820629  # stiff-limbed 4-bar model, default settings
-  CR: 0.588310061  # Eq. 9
-  CR_target: 0.588309163  # the compliance law
-  shape_q: 0.462791016  # vertical force shape factor of every limb
+  CR: 0.588517822  # Eq. 9
+  CR_target: 0.588516929  # the compliance law
+  shape_q: 0.462914827  # vertical force shape factor of every limb
   fore_aft_kx: 0.965587782
   Fx_offset_N: 1.76065712  # plate offsets, lab axes
   Fz_offset_N: 0.201237967

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.454  # LH contact starting the analysed step
   H2_s: 0.775755713
   F1_s: 0.519118388
-  ER: 0.827280799  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 3.1099532
-  Ek_amp_J: 4.27930266
+  ER: 0.880119492  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 3.50375397
+  Ek_amp_J: 4.30771728
   Ep_amp_mod_J: 5.68405909  # stiff-limbed 4-bar model, default settings
-  CR: 0.547135973  # Eq. 9
-  CR_target: 0.54713516  # the compliance law
-  shape_q: 0.488892973  # vertical force shape factor of every limb
+  CR: 0.616417583  # Eq. 9
+  CR_target: 0.616416235  # the compliance law
+  shape_q: 0.535649234  # vertical force shape factor of every limb
   fore_aft_kx: 1.02048645
   Fx_offset_N: 1.11308605  # plate offsets, lab axes
   Fz_offset_N: -0.266722718

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.419  # LH contact starting the analysed step
   H2_s: 0.709291521
   F1_s: 0.482835133
-  ER: 0.723743572  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 2.42358877
-  Ek_amp_J: 4.21952457
+  ER: 0.679428232  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 2.18631001
+  Ek_amp_J: 4.19503515
   Ep_amp_mod_J: 5.0334112  # stiff-limbed 4-bar model, default settings
-  CR: 0.481500254  # Eq. 9
-  CR_target: 0.481499376  # the compliance law
-  shape_q: 0.520799829  # vertical force shape factor of every limb
+  CR: 0.434359507  # Eq. 9
+  CR_target: 0.434358516  # the compliance law
+  shape_q: 0.484533963  # vertical force shape factor of every limb
   fore_aft_kx: 1.10800083
   Fx_offset_N: -1.40415138  # plate offsets, lab axes
   Fz_offset_N: 0.269122114

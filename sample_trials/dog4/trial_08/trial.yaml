@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.419  # LH contact starting the analysed step
   H2_s: 0.708608728
   F1_s: 0.488915107
-  ER: 0.624542038  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 2.25610395
-  Ek_amp_J: 4.91730158
+  ER: 0.590062534  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 2.063059
+  Ek_amp_J: 4.88395108
   Ep_amp_mod_J: 5.36694909  # stiff-limbed 4-bar model, default settings
-  CR: 0.420369918  # Eq. 9
-  CR_target: 0.420369209  # the compliance law
-  shape_q: 0.550643984  # vertical force shape factor of every limb
+  CR: 0.384400703  # Eq. 9
+  CR_target: 0.384399933  # the compliance law
+  shape_q: 0.518296817  # vertical force shape factor of every limb
   fore_aft_kx: 1.18950772
   Fx_offset_N: 1.3339559  # plate offsets, lab axes
   Fz_offset_N: 0.243612541

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.353  # LH contact starting the analysed step
   H2_s: 0.583141362
   F1_s: 0.426925081
-  ER: 0.0139576871  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 0.754655161
-  Ek_amp_J: 0.180726046
+  ER: 0.0137791076  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 0.736719464
+  Ek_amp_J: 0.180167351
   Ep_amp_mod_J: 1.24927521  # stiff-limbed 4-bar model, default settings
-  CR: 0.604074391  # Eq. 9
-  CR_target: 0.604072991  # the compliance law
-  shape_q: -0.154464609  # vertical force shape factor of every limb
+  CR: 0.58971751  # Eq. 9
+  CR_target: 0.589716333  # the compliance law
+  shape_q: -0.148617026  # vertical force shape factor of every limb
   fore_aft_kx: 0.3
   Fx_offset_N: -1.70637932  # plate offsets, lab axes
   Fz_offset_N: -0.152501453

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.332  # LH contact starting the analysed step
   H2_s: 0.542557155
   F1_s: 0.386136167
-  ER: 0.00535054263  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 0.741437838
-  Ek_amp_J: 0.211433569
+  ER: 0.00579153301  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 0.761454498
+  Ek_amp_J: 0.211986944
   Ep_amp_mod_J: 1.25277343  # stiff-limbed 4-bar model, default settings
-  CR: 0.591837137  # Eq. 9
-  CR_target: 0.591835844  # the compliance law
-  shape_q: -0.120874311  # vertical force shape factor of every limb
+  CR: 0.607815015  # Eq. 9
+  CR_target: 0.607813741  # the compliance law
+  shape_q: -0.126960534  # vertical force shape factor of every limb
   fore_aft_kx: 0.3
   Fx_offset_N: -1.95100513  # plate offsets, lab axes
   Fz_offset_N: 0.258172608

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.343  # LH contact starting the analysed step
   H2_s: 0.563790237
   F1_s: 0.417164091
-  ER: 0.0195668666  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 0.752111763
-  Ek_amp_J: 0.181847415
+  ER: 0.021573362  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 0.847386616
+  Ek_amp_J: 0.185756795
   Ep_amp_mod_J: 1.32283161  # stiff-limbed 4-bar model, default settings
-  CR: 0.568561983  # Eq. 9
-  CR_target: 0.568560755  # the compliance law
-  shape_q: -0.178807985  # vertical force shape factor of every limb
+  CR: 0.6405854  # Eq. 9
+  CR_target: 0.640584005  # the compliance law
+  shape_q: -0.213933329  # vertical force shape factor of every limb
   fore_aft_kx: 0.3
   Fx_offset_N: 1.18497332  # plate offsets, lab axes
   Fz_offset_N: -0.213504742

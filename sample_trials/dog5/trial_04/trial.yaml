@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.347  # LH contact starting the analysed step
   H2_s: 0.571497511
   F1_s: 0.425619723
-  ER: 0.0224867089  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 0.788833506
-  Ek_amp_J: 0.186036787
+  ER: 0.0228073092  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 0.819641247
+  Ek_amp_J: 0.186904739
   Ep_amp_mod_J: 1.42863211  # stiff-limbed 4-bar model, default settings
-  CR: 0.552160002  # Eq. 9
-  CR_target: 0.552158858  # the compliance law
-  shape_q: -0.199825172  # vertical force shape factor of every limb
+  CR: 0.573724505  # Eq. 9
+  CR_target: 0.573723331  # the compliance law
+  shape_q: -0.211635118  # vertical force shape factor of every limb
   fore_aft_kx: 0.3
   Fx_offset_N: -1.04927365  # plate offsets, lab axes
   Fz_offset_N: 0.219641243

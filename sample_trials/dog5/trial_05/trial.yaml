@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.321  # LH contact starting the analysed step
   H2_s: 0.522001989
   F1_s: 0.385019221
-  ER: 0.0212140405  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 0.69745452
-  Ek_amp_J: 0.188425123
+  ER: 0.0208723396  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 0.654768135
+  Ek_amp_J: 0.187649869
   Ep_amp_mod_J: 1.30986087  # stiff-limbed 4-bar model, default settings
-  CR: 0.532464581  # Eq. 9
-  CR_target: 0.532463684  # the compliance law
-  shape_q: -0.165534488  # vertical force shape factor of every limb
+  CR: 0.499876094  # Eq. 9
+  CR_target: 0.499875247  # the compliance law
+  shape_q: -0.14760347  # vertical force shape factor of every limb
   fore_aft_kx: 0.3
   Fx_offset_N: 1.70084098  # plate offsets, lab axes
   Fz_offset_N: -0.260264486

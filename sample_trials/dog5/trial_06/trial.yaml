@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.321  # LH contact starting the analysed step
   H2_s: 0.521802197
   F1_s: 0.376541464
-  ER: 0.0156085684  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 0.780052675
-  Ek_amp_J: 0.247665274
+  ER: 0.0149775897  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 0.741013654
+  Ek_amp_J: 0.247065974
   Ep_amp_mod_J: 1.51681208  # stiff-limbed 4-bar model, default settings
-  CR: 0.514271139  # Eq. 9
-  CR_target: 0.514269782  # the compliance law
-  shape_q: -0.134491547  # vertical force shape factor of every limb
+  CR: 0.488533593  # Eq. 9
+  CR_target: 0.488532443  # the compliance law
+  shape_q: -0.120468386  # vertical force shape factor of every limb
   fore_aft_kx: 0.3
   Fx_offset_N: -1.40968474  # plate offsets, lab axes
   Fz_offset_N: 0.169218832

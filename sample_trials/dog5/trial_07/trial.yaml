@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.321  # LH contact starting the analysed step
   H2_s: 0.522032292
   F1_s: 0.38056417
-  ER: 0.0209855655  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 0.778566619
-  Ek_amp_J: 0.24498937
+  ER: 0.023537041  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 0.864076786
+  Ek_amp_J: 0.246953924
   Ep_amp_mod_J: 1.58237633  # stiff-limbed 4-bar model, default settings
-  CR: 0.492023678  # Eq. 9
-  CR_target: 0.492022715  # the compliance law
-  shape_q: -0.144964467  # vertical force shape factor of every limb
+  CR: 0.546062761  # Eq. 9
+  CR_target: 0.546061668  # the compliance law
+  shape_q: -0.177401332  # vertical force shape factor of every limb
   fore_aft_kx: 0.3
   Fx_offset_N: 1.12911635  # plate offsets, lab axes
   Fz_offset_N: 0.282444778

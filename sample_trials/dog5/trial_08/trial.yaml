@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.314  # LH contact starting the analysed step
   H2_s: 0.508305478
   F1_s: 0.378405468
-  ER: 0.0290873704  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 0.690577289
-  Ek_amp_J: 0.196063411
+  ER: 0.0291165527  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 0.697493422
+  Ek_amp_J: 0.196048312
   Ep_amp_mod_J: 1.45010793  # stiff-limbed 4-bar model, default settings
-  CR: 0.47622475  # Eq. 9
-  CR_target: 0.476223764  # the compliance law
-  shape_q: -0.174905223  # vertical force shape factor of every limb
+  CR: 0.480994143  # Eq. 9
+  CR_target: 0.48099309  # the compliance law
+  shape_q: -0.178187477  # vertical force shape factor of every limb
   fore_aft_kx: 0.3
   Fx_offset_N: -1.62859655  # plate offsets, lab axes
   Fz_offset_N: -0.189565596

@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.31  # LH contact starting the analysed step
   H2_s: 0.500875834
   F1_s: 0.373548142
-  ER: 0.0312853619  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 0.673671242
-  Ek_amp_J: 0.195114417
+  ER: 0.0313605818  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 0.649630951
+  Ek_amp_J: 0.195492446
   Ep_amp_mod_J: 1.46089846  # stiff-limbed 4-bar model, default settings
-  CR: 0.461134884  # Eq. 9
-  CR_target: 0.461133918  # the compliance law
-  shape_q: -0.173013758  # vertical force shape factor of every limb
+  CR: 0.444679058  # Eq. 9
+  CR_target: 0.444678307  # the compliance law
+  shape_q: -0.160995071  # vertical force shape factor of every limb
   fore_aft_kx: 0.3
   Fx_offset_N: 1.52153024  # plate offsets, lab axes
   Fz_offset_N: 0.236589756

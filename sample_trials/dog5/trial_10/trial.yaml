@@ -14,13 +14,13 @@ truth:  # what the generator put in; the noise-free values
   H1_s: 0.301  # LH contact starting the analysed step
   H2_s: 0.483604437
   F1_s: 0.363046201
-  ER: 0.0363430898  # Eq. 8 over the noise-free stride
-  Ep_amp_J: 0.616307269
-  Ek_amp_J: 0.179368755
+  ER: 0.0363665592  # Eq. 8 over the noise-free stride
+  Ep_amp_J: 0.612752282
+  Ek_amp_J: 0.179471497
   Ep_amp_mod_J: 1.40443261  # stiff-limbed 4-bar model, default settings
-  CR: 0.438830076  # Eq. 9
-  CR_target: 0.438829104  # the compliance law
-  shape_q: -0.173967157  # vertical force shape factor of every limb
+  CR: 0.436298814  # Eq. 9
+  CR_target: 0.43629797  # the compliance law
+  shape_q: -0.171955241  # vertical force shape factor of every limb
   fore_aft_kx: 0.3
   Fx_offset_N: 1.83650889  # plate offsets, lab axes
   Fz_offset_N: 0.272859951
