@@ -221,3 +221,26 @@ TEST(StudyRun, ShardsThenSummarizeEqualOneRun) {
         << f;
   }
 }
+
+TEST(StudyRun, WithoutGnuplotTablesDataAndScriptsAreStillWritten) {
+  const TinyStudy s = make_tiny_study("nognuplot");
+  const fs::path out = s.root / "out";
+  // No gnuplot on this PATH (std::system's /bin/sh is found by its full path).
+  const Result r = run_cli("run " + s.study_file.string() + " -o " + out.string() + " -j 1");
+  ASSERT_TRUE(fs::exists(out / "summary/fig4.png"));  // with gnuplot, as installed here
+  fs::remove_all(out);
+  const std::string cmd = "env PATH=/nonexistent " + std::string(QUADWALK_BINARY) + " run " +
+                          s.study_file.string() + " -o " + out.string() + " -j 1 > " +
+                          (s.root / "log.txt").string() + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 1);  // the broken trial; everything else went on
+  const std::string log = fixture::read_text(s.root / "log.txt");
+  EXPECT_NE(log.find("gnuplot not found: figure data and scripts written"), std::string::npos)
+      << log;
+  for (const char* f : {"trials.csv", "table1.csv", "fig4_fits.csv", "fig4_data.csv", "fig4.gp",
+                        "fig3_dogA_trial_01.gp", "report.html"}) {
+    EXPECT_TRUE(fs::exists(out / "summary" / f)) << f;
+  }
+  EXPECT_FALSE(fs::exists(out / "summary/fig4.png"));
+  (void)r;
+}
