@@ -121,7 +121,13 @@ def qtm_3d(frames=None, freq=None, rows=None):
         "\t".join(["Frame", "Time"] + ["%s %s" % (m, a) for m in marker_names for a in "XYZ"]),
     ]
     for i, r in enumerate(rows):
-        out.append("\t".join([str(i + 1), "%.5f" % r[0]] + [num("%.3f", v * 1000) for v in r[1:]]))
+        vals = []
+        for k in range(len(marker_names)):
+            xyz = r[1 + 3 * k:4 + 3 * k]
+            # QTM writes a gap as the triple (0, 0, 0).
+            vals += ["0.000"] * 3 if any(math.isnan(v) for v in xyz) else [
+                "%.3f" % (v * 1000) for v in xyz]
+        out.append("\t".join([str(i + 1), "%.5f" % r[0]] + vals))
     return unlines(out)
 
 
