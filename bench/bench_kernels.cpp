@@ -114,24 +114,30 @@ void BM_PlainSosInterleaved(benchmark::State& state) {
 }
 BENCHMARK(BM_PlainSosInterleaved)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The memory-bandwidth bound of an in-place forward + backward pass over 3 x 1e6 doubles
-// (48 MB of traffic): the same loads and stores as the filter, one multiply-add each.
+// The memory-bandwidth bound of an in-place forward + backward pass over 3 channels (the same
+// loads and stores as the filter, one multiply-add each): 3 x 1e6 samples (24 MB, the filter
+// benchmark's size, which may sit in the last-level cache) and 3 x 1e7 (240 MB, main memory).
 void BM_BandwidthBound(benchmark::State& state) {
-  Eigen::MatrixXd x = force_like(kSamples);
+  const Eigen::Index n = state.range(0);
+  Eigen::MatrixXd x = Eigen::MatrixXd::Constant(n, kChannels, 1.0);
   for (auto _ : state) {
     for (int c = 0; c < kChannels; ++c) {
       double* p = x.col(c).data();
-      for (Eigen::Index i = 0; i < kSamples; ++i) p[i] = p[i] * 0.999 + 0.001;
-      for (Eigen::Index i = kSamples - 1; i >= 0; --i) p[i] = p[i] * 0.999 + 0.001;
+      for (Eigen::Index i = 0; i < n; ++i) p[i] = p[i] * 0.999 + 0.001;
+      for (Eigen::Index i = n - 1; i >= 0; --i) p[i] = p[i] * 0.999 + 0.001;
     }
     benchmark::DoNotOptimize(x.data());
     benchmark::ClobberMemory();
   }
-  state.SetItemsProcessed(state.iterations() * kSamples * kChannels);
-  state.SetBytesProcessed(state.iterations() * kSamples * kChannels * 2 * 2 * 8);
+  state.SetItemsProcessed(state.iterations() * n * kChannels);
+  state.SetBytesProcessed(state.iterations() * n * kChannels * 2 * 2 * 8);
   state.SetLabel("in-place read+write, fwd+bwd: the bandwidth bound in samples/s");
 }
-BENCHMARK(BM_BandwidthBound)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BandwidthBound)
+    ->Arg(kSamples)
+    ->Arg(10 * kSamples)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // A real trial, loaded and run to the COM stage once, for the per-stage benchmarks.
 struct Trial {

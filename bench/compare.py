@@ -85,7 +85,7 @@ report("filter: 3 x 1e6 samples (filtfilt vs ZeroLagFilter)", t_scipy, t_qw,
 jobs = baseline.study_trials(args.study)
 dog, trial = jobs[0]
 t_base1 = best(lambda: baseline.process_trial(dog, trial, os.path.join(tmp, "one")), args.repeat)
-t_qw1, _ = gbench("BM_TrialChain/real_time")
+t_qw1, _ = gbench("BM_TrialChain")
 report("one trial, all stages + HDF5 (in process)", t_base1, t_qw1,
        "(%s)" % os.path.basename(trial))
 

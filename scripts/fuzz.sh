@@ -60,6 +60,8 @@ maxlen() {
 run_one() {
   local t=$1
   local art=$BUILD/artifacts/$t
+  # Only this run's findings count (an earlier run's, once fixed, live in tests/fuzz/regressions).
+  rm -rf "$art"
   mkdir -p "$art" "$BUILD/logs"
   # -timeout: one input taking > 10 s is a hang; -rss_limit_mb: > 2 GB is an
   # out-of-memory finding (huge declared sizes must be refused, not allocated).

@@ -8,11 +8,13 @@ add_test(NAME bad_inputs_batch
 set_tests_properties(bad_inputs_batch PROPERTIES TIMEOUT 300)
 
 # SIGKILL of `quadwalk run` at 24 points, each followed by a resume: summaries identical to a
-# clean run's.
+# clean run's. The sanitizer build (scripts/sanitize.sh) runs fewer points: there the test is
+# about memory errors on the kill/resume paths, and every run is several times slower.
+set(QUADWALK_CRASH_POINTS 24 CACHE STRING "kill points of the crash_safety test")
 add_test(NAME crash_safety
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/crash_safety.py
                  $<TARGET_FILE:quadwalk> ${PROJECT_SOURCE_DIR}/config/study.yaml
-                 ${CMAKE_CURRENT_BINARY_DIR}/crash_safety)
+                 ${CMAKE_CURRENT_BINARY_DIR}/crash_safety ${QUADWALK_CRASH_POINTS})
 set_tests_properties(crash_safety PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 
 # Every input that once crashed or hung a reader (tests/fuzz/regressions/<target>/), replayed
