@@ -4,8 +4,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
+#include <cstdint>
 #include <cstring>
 #include <map>
 
@@ -65,12 +67,45 @@ TrialRun crashed(const BatchJob& job, const std::string& why) {
   return r;
 }
 
+// One long-lived worker process: it takes job indices on one pipe and answers each with a
+// length-prefixed report on another, until it reads kNoMoreJobs. A worker per trial (the first
+// design) paid fork, HDF5 start-up, dynamic symbol binding and a fresh heap (page faults) on
+// every trial: -j 2 ran the bundled study 2.4x slower than -j 1. A crash still costs only the
+// trial the worker was on: the parent reports it and starts a new worker.
+constexpr std::uint64_t kNoMoreJobs = ~std::uint64_t{0};
+
 struct Worker {
-  std::size_t job = 0;
   pid_t pid = -1;
-  int fd = -1;
+  int job_fd = -1;     // parent -> worker: job indices
+  int report_fd = -1;  // worker -> parent: reports
+  bool busy = false;
+  std::size_t job = 0;
   std::string buffer;
 };
+
+bool write_exact(int fd, const void* p, std::size_t n) {
+  const char* c = static_cast<const char*>(p);
+  std::size_t done = 0;
+  while (done < n) {
+    const ssize_t k = ::write(fd, c + done, n - done);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) return false;
+    done += static_cast<std::size_t>(k);
+  }
+  return true;
+}
+
+bool read_exact(int fd, void* p, std::size_t n) {
+  char* c = static_cast<char*>(p);
+  std::size_t done = 0;
+  while (done < n) {
+    const ssize_t k = ::read(fd, c + done, n - done);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) return false;
+    done += static_cast<std::size_t>(k);
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -108,77 +143,157 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
     return result;
   }
 
-  std::map<int, Worker> active;  // by pipe fd
+  // A worker that died makes writes to its job pipe fail with EPIPE instead of killing us.
+  struct sigaction ignore {
+  }, previous{};
+  ignore.sa_handler = SIG_IGN;
+  ::sigaction(SIGPIPE, &ignore, &previous);
+
+  std::map<int, Worker> workers;  // by report fd
   std::size_t next = 0;
-  auto start = [&](std::size_t i) {
-    int fds[2];
-    if (::pipe(fds) != 0) {
-      finish(i, crashed(jobs[i], std::string("cannot create a pipe: ") + std::strerror(errno)));
-      return;
+  auto spawn = [&]() -> bool {
+    int jobs_pipe[2], report_pipe[2];
+    if (::pipe(jobs_pipe) != 0) return false;
+    if (::pipe(report_pipe) != 0) {
+      ::close(jobs_pipe[0]);
+      ::close(jobs_pipe[1]);
+      return false;
     }
     const pid_t pid = ::fork();
     if (pid < 0) {
-      ::close(fds[0]);
-      ::close(fds[1]);
-      finish(i, crashed(jobs[i], std::string("cannot fork: ") + std::strerror(errno)));
-      return;
+      for (int fd : {jobs_pipe[0], jobs_pipe[1], report_pipe[0], report_pipe[1]}) ::close(fd);
+      return false;
     }
     if (pid == 0) {
-      ::close(fds[0]);
-      std::string report;
-      try {
-        report = encode(run_one(jobs[i], options));
-      } catch (const std::exception& e) {
-        report = encode(crashed(jobs[i], e.what()));
+      ::close(jobs_pipe[1]);
+      ::close(report_pipe[0]);
+      for (const auto& [fd, w] : workers) {  // the other workers' pipes are not ours
+        ::close(w.job_fd);
+        ::close(w.report_fd);
       }
-      write_all(fds[1], report);
-      ::close(fds[1]);
+      std::uint64_t i = 0;
+      while (read_exact(jobs_pipe[0], &i, sizeof i) && i != kNoMoreJobs && i < jobs.size()) {
+        std::string report;
+        try {
+          report = encode(run_one(jobs[i], options));
+        } catch (const std::exception& e) {
+          report = encode(crashed(jobs[i], e.what()));
+        }
+        const std::uint64_t n = report.size();
+        if (!write_exact(report_pipe[1], &n, sizeof n)) break;
+        write_all(report_pipe[1], report);
+      }
       ::_exit(0);  // the child must not run the parent's atexit handlers
     }
-    ::close(fds[1]);
-    active[fds[0]] = Worker{i, pid, fds[0], {}};
+    ::close(jobs_pipe[0]);
+    ::close(report_pipe[1]);
+    workers[report_pipe[0]] = Worker{pid, jobs_pipe[1], report_pipe[0], false, 0, {}};
+    return true;
+  };
+  // Gives the worker the next job, or tells it to stop when none is left.
+  auto feed = [&](Worker& w) {
+    while (next < jobs.size()) {
+      const std::uint64_t i = next++;
+      if (write_exact(w.job_fd, &i, sizeof i)) {
+        w.busy = true;
+        w.job = i;
+        return;
+      }
+      // The worker is gone; its exit is seen on the report pipe. Put the job back.
+      --next;
+      break;
+    }
+    const std::uint64_t stop = kNoMoreJobs;
+    (void)write_exact(w.job_fd, &stop, sizeof stop);
+    w.busy = false;
   };
 
-  while (next < jobs.size() || !active.empty()) {
-    while (next < jobs.size() && static_cast<int>(active.size()) < options.jobs) start(next++);
-    if (active.empty()) continue;
+  const std::size_t n_workers =
+      std::min(jobs.size(), static_cast<std::size_t>(std::max(1, options.jobs)));
+  for (std::size_t k = 0; k < n_workers; ++k) {
+    if (!spawn()) {
+      if (workers.empty()) {
+        // Not even one worker: say why for every trial.
+        for (std::size_t i = 0; i < jobs.size(); ++i) {
+          finish(i, crashed(jobs[i],
+                            std::string("cannot start a worker process: ") + std::strerror(errno)));
+        }
+        ::sigaction(SIGPIPE, &previous, nullptr);
+        return result;
+      }
+      break;
+    }
+  }
+  for (auto& [fd, w] : workers) feed(w);
+
+  while (!workers.empty()) {
     std::vector<pollfd> pfds;
-    for (const auto& [fd, w] : active) pfds.push_back({fd, POLLIN, 0});
+    for (const auto& [fd, w] : workers) pfds.push_back({fd, POLLIN, 0});
     if (::poll(pfds.data(), pfds.size(), -1) < 0) {
       if (errno == EINTR) continue;
       throw std::runtime_error(std::string("poll failed: ") + std::strerror(errno));
     }
     for (const pollfd& p : pfds) {
       if (!(p.revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      Worker& w = active[p.fd];
+      Worker& w = workers[p.fd];
       char buf[65536];
       const ssize_t n = ::read(p.fd, buf, sizeof buf);
+      if (n < 0 && errno == EINTR) continue;
       if (n > 0) {
         w.buffer.append(buf, static_cast<std::size_t>(n));
+        // Every complete report in the buffer: finish its trial, hand out the next job.
+        while (w.busy && w.buffer.size() >= sizeof(std::uint64_t)) {
+          std::uint64_t len = 0;
+          std::memcpy(&len, w.buffer.data(), sizeof len);
+          if (w.buffer.size() < sizeof len + len) break;
+          TrialRun run;
+          try {
+            run = decode(w.buffer.substr(sizeof len, len));
+          } catch (const std::exception& e) {
+            run = crashed(jobs[w.job], std::string("worker report unreadable: ") + e.what());
+          }
+          w.buffer.erase(0, sizeof len + len);
+          w.busy = false;
+          finish(w.job, std::move(run));
+          feed(w);
+        }
         continue;
       }
-      if (n < 0 && errno == EINTR) continue;
-      // EOF: the child is done.
+      // EOF: the worker has exited (told to stop) or died.
       ::close(p.fd);
+      ::close(w.job_fd);
       int status = 0;
       while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
       }
-      TrialRun run;
-      if (WIFSIGNALED(status)) {
-        run = crashed(jobs[w.job], "worker crashed (signal " + std::to_string(WTERMSIG(status)) +
+      const bool was_busy = w.busy;
+      const std::size_t job = w.job;
+      workers.erase(p.fd);
+      if (was_busy) {
+        TrialRun run;
+        if (WIFSIGNALED(status)) {
+          run = crashed(jobs[job], "worker crashed (signal " + std::to_string(WTERMSIG(status)) +
                                        ") while processing this trial");
-      } else {
-        try {
-          run = decode(w.buffer);
-        } catch (const std::exception& e) {
-          run = crashed(jobs[w.job], std::string("worker report unreadable: ") + e.what());
+        } else {
+          run = crashed(jobs[job], "worker exited (status " + std::to_string(WEXITSTATUS(status)) +
+                                       ") while processing this trial");
+        }
+        finish(job, std::move(run));
+      }
+      // Replace a lost worker while trials remain.
+      if (next < jobs.size() && workers.size() < n_workers && spawn()) {
+        for (auto& [fd, nw] : workers) {
+          if (!nw.busy && next < jobs.size()) feed(nw);
         }
       }
-      const std::size_t job = w.job;
-      active.erase(p.fd);
-      finish(job, std::move(run));
+      if (workers.empty() && next < jobs.size()) {
+        for (; next < jobs.size(); ++next) {
+          finish(next, crashed(jobs[next], std::string("cannot start a worker process: ") +
+                                               std::strerror(errno)));
+        }
+      }
     }
   }
+  ::sigaction(SIGPIPE, &previous, nullptr);
   return result;
 }
 
