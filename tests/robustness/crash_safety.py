@@ -15,6 +15,7 @@ Figures are not drawn (--no-figures): they are gnuplot's output, not quadwalk's,
 dominate the time. Standard library only.
 """
 
+import ctypes
 import filecmp
 import os
 import random
@@ -48,13 +49,21 @@ def killed_run(out, delay_s):
     if not finished:
         os.killpg(p.pid, signal.SIGKILL)
     p.wait()
-    # The workers are in the same group; wait until none is left.
-    for _ in range(200):
+    # The workers are in the same group and, their parent killed, are re-parented to this
+    # process (a child subreaper, set below): reap them, as a shell or init would, until the
+    # whole group is gone. (A zombie still answers kill(pid, 0), so a resume would think its
+    # temporary file's writer alive.)
+    for _ in range(500):
+        try:
+            while os.waitpid(-1, os.WNOHANG)[0] > 0:
+                pass
+        except ChildProcessError:
+            pass
         try:
             os.killpg(p.pid, 0)
-            time.sleep(0.01)
         except ProcessLookupError:
             break
+        time.sleep(0.005)
     h5 = tmp = 0
     for dirpath, _, files in os.walk(out):
         h5 += sum(f.endswith(".h5") for f in files)
@@ -63,6 +72,8 @@ def killed_run(out, delay_s):
     return finished, h5, tmp, summary
 
 
+# PR_SET_CHILD_SUBREAPER: orphaned workers of a killed run become our children, so we reap them.
+ctypes.CDLL(None, use_errno=True).prctl(36, 1, 0, 0, 0)
 shutil.rmtree(WORK, ignore_errors=True)
 os.makedirs(WORK)
 clean_dir = os.path.join(WORK, "clean")
