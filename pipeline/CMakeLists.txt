@@ -2,7 +2,7 @@
 file(GLOB QUADWALK_PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/*.cpp)
 quadwalk_library(quadwalk_pipeline SOURCES ${QUADWALK_PIPELINE_SOURCES}
   DEPS quadwalk_load quadwalk_filter quadwalk_events quadwalk_com quadwalk_energetics quadwalk_model quadwalk_simulate
-       hdf5::hdf5_cpp hdf5::hdf5 yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
+       quadwalk_hdf5 yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 
 # The binary: one subcommand per file in cli/.
 file(GLOB QUADWALK_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

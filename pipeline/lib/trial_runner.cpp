@@ -36,14 +36,15 @@ namespace fs = std::filesystem;
 namespace quadwalk {
 namespace {
 
-// Bump a stage's version when its numerics change, so stored results are
-// recognised as stale.
-constexpr long kLoadVersion = 1;
-constexpr long kFilterVersion = 1;
-constexpr long kEventsVersion = 1;
-constexpr long kComVersion = 1;
-constexpr long kEnergeticsVersion = 1;
-constexpr long kModelVersion = 1;
+// Bump a stage's version when its numerics or its group's layout change, so stored results
+// are recognised as stale (and never read back with the wrong layout).
+// 2: scalar results moved from scalar datasets to group attributes (every stage at once).
+constexpr long kLoadVersion = 2;
+constexpr long kFilterVersion = 2;
+constexpr long kEventsVersion = 2;
+constexpr long kComVersion = 2;
+constexpr long kEnergeticsVersion = 2;
+constexpr long kModelVersion = 2;
 
 // Shortest text that reads back to the same double: canonical for hashing.
 std::string num_text(double v) {
@@ -79,7 +80,7 @@ double mean_of(double a, double b) {
 // SHA-256 over the names and bytes of every input file in the trial folder
 // (sorted by name; hidden files and outputs excluded): any edit of any input
 // makes the whole chain stale.
-std::string folder_hash(const fs::path& dir) {
+std::string folder_hash(const fs::path& dir, FileCache& cache) {
   std::vector<fs::path> files;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
@@ -93,7 +94,7 @@ std::string folder_hash(const fs::path& dir) {
   for (const auto& f : files) {
     all += f.filename().string() + " ";
     try {
-      all += sha256_hex(read_file_bytes(f));
+      all += cache.sha256(f);
     } catch (const InputError&) {
       all += "unreadable";
     }
@@ -103,12 +104,13 @@ std::string folder_hash(const fs::path& dir) {
 }
 
 // The provenance every stage group would get for these inputs and settings.
-std::vector<Provenance> expected_provenance(const fs::path& dir, const DogConfig& dog) {
+std::vector<Provenance> expected_provenance(const fs::path& dir, const DogConfig& dog,
+                                            FileCache& files) {
   const StageParams& P = dog.params;
   std::string events_config = section_text(P, "events") + "hindlimb_m=" + num_text(dog.hindlimb_m);
   for (const auto& [role, name] : dog.markers) events_config += "\nmarkers." + role + "=" + name;
   std::vector<Provenance> p;
-  p.push_back(make_provenance("raw", kLoadVersion, "", folder_hash(dir)));
+  p.push_back(make_provenance("raw", kLoadVersion, "", folder_hash(dir, files)));
   p.push_back(
       make_provenance("filter", kFilterVersion, section_text(P, "filter"), p.back().input_hash));
   p.push_back(make_provenance("events", kEventsVersion, events_config, p.back().input_hash));
@@ -241,7 +243,8 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
   fs::create_directories(out_dir, ec);
   run.h5_file = out_dir / (s.trial + ".h5");
   const fs::path tmp = out_dir / (s.trial + temp_suffix());
-  const std::vector<Provenance> expected = expected_provenance(trial_dir, dog);
+  FileCache files;  // each input read and hashed once, for the provenance and the loader
+  const std::vector<Provenance> expected = expected_provenance(trial_dir, dog, files);
   const std::string run_hash = expected.back().input_hash;
 
   // What the existing file already holds.
@@ -269,7 +272,7 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
 
   std::optional<H5::H5File> file;
   try {
-    file.emplace(tmp.string(), H5F_ACC_TRUNC);
+    file.emplace(h5::create_file(tmp.string()));
   } catch (const H5::Exception& e) {
     s.status = "failed: cannot create " + tmp.string() + ": " + e.getDetailMsg();
     return run;
@@ -313,7 +316,7 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
     stage(
         0,
         [&](H5::Group& g) {
-          st.raw = load_trial_folder(trial_dir);
+          st.raw = load_trial_folder(trial_dir, &files);
           for (const auto& w : st.raw->warnings) run.log.push_back(w);
           write_raw(g, *st.raw);
         },

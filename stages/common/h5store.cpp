@@ -1,5 +1,8 @@
 #include "stages/common/h5store.hpp"
 
+#include <stdexcept>
+#include <utility>
+
 namespace quadwalk::h5 {
 namespace {
 
@@ -13,10 +16,56 @@ void set_units(H5::DataSet& ds, const std::string& units) {
   set_attr(ds, "units", units);
 }
 
+// Datasets whose raw data fits in the object header are stored compact: no separate raw-data
+// block, no sieve-buffer flush at close (one write syscall per dataset otherwise). HDF5 limits
+// compact data to 64 KiB; readers see no difference. Time stamps are not recorded, so the
+// same inputs and configuration give byte-identical files.
+constexpr hsize_t kCompactMaxBytes = 16 * 1024;
+
+const H5::DSetCreatPropList& creation_plist(hsize_t bytes) {
+  static const H5::DSetCreatPropList compact = [] {
+    H5::DSetCreatPropList p;
+    p.setLayout(H5D_COMPACT);
+    H5Pset_obj_track_times(p.getId(), false);
+    return p;
+  }();
+  static const H5::DSetCreatPropList contiguous = [] {
+    H5::DSetCreatPropList p;
+    H5Pset_obj_track_times(p.getId(), false);
+    return p;
+  }();
+  return bytes <= kCompactMaxBytes ? compact : contiguous;
+}
+
+H5::DataSet create_dataset(H5::Group& g, const std::string& name, const H5::DataType& type,
+                           const H5::DataSpace& space, hsize_t bytes) {
+  return g.createDataSet(name, type, space, creation_plist(bytes));
+}
+
 }  // namespace
+
+bool name_carries_units(const std::string& name, const std::string& units) {
+  // The suffix each unit is written with in quadwalk's names (V_mps, T_s, phase_pct, ...).
+  static const std::pair<const char*, const char*> kSuffix[] = {
+      {"s", "_s"},       {"m", "_m"},         {"m/s", "_mps"},   {"m/s^2", "_mps2"},
+      {"J", "_J"},       {"W", "_W"},         {"N", "_N"},       {"kg", "_kg"},
+      {"Hz", "_hz"},     {"rad", "_rad"},     {"deg", "_deg"},   {"%", "_pct"},
+      {"kg m^2", "_kgm2"}};
+  if (units == "1") return true;  // dimensionless: froude, energy_recovery, *_duty_factor
+  for (const auto& [u, suffix] : kSuffix) {
+    if (units != u) continue;
+    const std::string sfx(suffix);
+    return name.size() > sfx.size() && name.compare(name.size() - sfx.size(), sfx.size(), sfx) == 0;
+  }
+  return false;
+}
 
 void quiet_errors() {
   H5::Exception::dontPrint();
+}
+
+H5::H5File create_file(const std::string& path) {
+  return H5::H5File(path, H5F_ACC_TRUNC);
 }
 
 H5::Group create_group(H5::Group& parent, const std::string& name) {
@@ -27,7 +76,8 @@ void write_vector(H5::Group& g, const std::string& name, const std::vector<doubl
                   const std::string& units) {
   const hsize_t dims[1] = {v.size()};
   H5::DataSpace space(1, dims);
-  H5::DataSet ds = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space);
+  H5::DataSet ds =
+      create_dataset(g, name, H5::PredType::NATIVE_DOUBLE, space, v.size() * sizeof(double));
   if (!v.empty()) ds.write(v.data(), H5::PredType::NATIVE_DOUBLE);
   set_units(ds, units);
 }
@@ -36,7 +86,8 @@ void write_matrix(H5::Group& g, const std::string& name, const Eigen::MatrixXd& 
                   const std::string& units) {
   const hsize_t dims[2] = {static_cast<hsize_t>(m.rows()), static_cast<hsize_t>(m.cols())};
   H5::DataSpace space(2, dims);
-  H5::DataSet ds = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space);
+  H5::DataSet ds = create_dataset(g, name, H5::PredType::NATIVE_DOUBLE, space,
+                                  static_cast<hsize_t>(m.size()) * sizeof(double));
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rm = m;
   if (rm.size() > 0) ds.write(rm.data(), H5::PredType::NATIVE_DOUBLE);
   set_units(ds, units);
@@ -57,7 +108,8 @@ void write_array3(H5::Group& g, const std::string& name, const std::vector<Eigen
     }
   }
   H5::DataSpace space(3, dims);
-  H5::DataSet ds = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space);
+  H5::DataSet ds =
+      create_dataset(g, name, H5::PredType::NATIVE_DOUBLE, space, buf.size() * sizeof(double));
   if (!buf.empty()) ds.write(buf.data(), H5::PredType::NATIVE_DOUBLE);
   set_units(ds, units);
 }
@@ -86,16 +138,21 @@ std::vector<Eigen::MatrixXd> read_array3(const H5::Group& g, const std::string& 
 }
 
 void write_scalar(H5::Group& g, const std::string& name, double value, const std::string& units) {
-  H5::DataSet ds = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR));
-  ds.write(&value, H5::PredType::NATIVE_DOUBLE);
-  set_units(ds, units);
+  // A scalar result is an attribute of its stage group, not a dataset: an HDF5 dataset costs
+  // an object header, a link and its own `units` attribute, and the ~45 scalars of a trial
+  // were ~15% of its run time (docs/performance.md). The name carries the units instead.
+  if (!name_carries_units(name, units)) {
+    throw std::logic_error("h5::write_scalar: name '" + name + "' does not end with the suffix of " +
+                           "its units '" + units + "'");
+  }
+  set_attr(g, name, value);
 }
 
 void write_strings(H5::Group& g, const std::string& name, const std::vector<std::string>& v) {
   const hsize_t dims[1] = {v.size()};
   H5::DataSpace space(1, dims);
   const H5::StrType t = vlen_string();
-  H5::DataSet ds = g.createDataSet(name, t, space);
+  H5::DataSet ds = create_dataset(g, name, t, space, 16 * v.size());
   std::vector<const char*> ptrs;
   for (const auto& s : v) ptrs.push_back(s.c_str());
   if (ptrs.empty()) return;
@@ -148,10 +205,7 @@ Eigen::MatrixXd read_matrix(const H5::Group& g, const std::string& name) {
 }
 
 double read_scalar(const H5::Group& g, const std::string& name) {
-  H5::DataSet ds = g.openDataSet(name);
-  double v = 0;
-  ds.read(&v, H5::PredType::NATIVE_DOUBLE);
-  return v;
+  return attr_double(g, name);
 }
 
 std::vector<std::string> read_strings(const H5::Group& g, const std::string& name) {

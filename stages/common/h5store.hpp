@@ -1,6 +1,7 @@
 #pragma once
 // Small helpers over the HDF5 C++ API for the trial files: every numeric
-// dataset carries a `units` attribute; strings are variable-length UTF-8.
+// dataset carries a `units` attribute, every scalar result is a group
+// attribute whose name ends with its units; strings are variable-length UTF-8.
 // HDF5 is not thread-safe in Debian's build: callers serialise all use.
 
 #include <H5Cpp.h>
@@ -15,6 +16,9 @@ namespace quadwalk::h5 {
 // Silences HDF5's automatic error-stack printing; call once at start-up.
 void quiet_errors();
 
+// Creates (truncates) a trial file in the layout all writers share.
+H5::H5File create_file(const std::string& path);
+
 H5::Group create_group(H5::Group& parent, const std::string& name);
 
 void write_vector(H5::Group& g, const std::string& name, const std::vector<double>& v,
@@ -27,7 +31,12 @@ void write_matrix(H5::Group& g, const std::string& name, const Eigen::MatrixXd& 
 void write_array3(H5::Group& g, const std::string& name, const std::vector<Eigen::MatrixXd>& items,
                   const std::string& units);
 std::vector<Eigen::MatrixXd> read_array3(const H5::Group& g, const std::string& name);
+// A scalar result, stored as a double attribute of the group whose name ends with its units'
+// suffix (V_mps, T_s, phase_pct; none for "1", dimensionless); std::logic_error when the name
+// and `units` disagree (a programming error, caught by the tests).
 void write_scalar(H5::Group& g, const std::string& name, double value, const std::string& units);
+// True when `name` ends with the suffix quadwalk writes `units` with (see write_scalar).
+bool name_carries_units(const std::string& name, const std::string& units);
 void write_strings(H5::Group& g, const std::string& name, const std::vector<std::string>& v);
 
 void set_attr(H5::H5Object& obj, const std::string& name, const std::string& value);

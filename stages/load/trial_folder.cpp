@@ -1,10 +1,9 @@
 #include "stages/load/trial_folder.hpp"
 
+#include <cstdint>
 #include <fstream>
-#include <sstream>
 
 #include "stages/common/errors.hpp"
-#include "stages/common/sha256.hpp"
 #include "stages/load/lab_trial.hpp"
 #include "stages/load/plain_text.hpp"
 
@@ -25,13 +24,26 @@ std::string read_file_bytes(const std::filesystem::path& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), "cannot open file for reading");
-  std::ostringstream buf;
-  buf << in.rdbuf();
+  // One read into a string of the file's size (a stringstream copy cost as much as parsing).
+  std::string bytes;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec) {
+    bytes.resize(static_cast<std::size_t>(size));
+    in.read(bytes.data(), static_cast<std::streamsize>(size));
+    bytes.resize(static_cast<std::size_t>(in.gcount()));
+  }
+  // Whatever is left (a file that grew, or one whose size is unknown, e.g. a pipe).
+  char chunk[65536];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    bytes.append(chunk, static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) throw InputError(path.string(), "read error");
-  return std::move(buf).str();
+  return bytes;
 }
 
-Raw load_trial_folder(const std::filesystem::path& dir) {
+Raw load_trial_folder(const std::filesystem::path& dir, FileCache* files) {
+  FileCache own;
+  FileCache& cache = files ? *files : own;
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) {
     throw InputError(dir.string(),
@@ -49,10 +61,10 @@ Raw load_trial_folder(const std::filesystem::path& dir) {
   if (!lab.empty()) {
     raw = load_lab_files(lab);
   } else {
-    const std::string grf_text = read_file_bytes(grf_path);
-    const std::string markers_text = read_file_bytes(markers_path);
-    raw.sources.push_back({grf_path.string(), sha256_hex(grf_text)});
-    raw.sources.push_back({markers_path.string(), sha256_hex(markers_text)});
+    const std::string& grf_text = cache.bytes(grf_path);
+    const std::string& markers_text = cache.bytes(markers_path);
+    raw.sources.push_back({grf_path.string(), cache.sha256(grf_path)});
+    raw.sources.push_back({markers_path.string(), cache.sha256(markers_path)});
 
     ForceRecord force = parse_grf_csv(grf_text, grf_path.string());
     raw.force_rate_hz = force.rate_hz;
@@ -68,8 +80,8 @@ Raw load_trial_folder(const std::filesystem::path& dir) {
 
   const std::filesystem::path meta_path = dir / "trial.yaml";
   if (std::filesystem::exists(meta_path, ec)) {
-    const std::string meta_text = read_file_bytes(meta_path);
-    raw.sources.push_back({meta_path.string(), sha256_hex(meta_text)});
+    const std::string& meta_text = cache.bytes(meta_path);
+    raw.sources.push_back({meta_path.string(), cache.sha256(meta_path)});
     raw.meta = parse_trial_yaml(meta_text, meta_path.string(), raw.warnings);
   }
   return raw;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "stages/load/file_cache.hpp"
 #include "stages/load/raw.hpp"
 
 namespace quadwalk {
@@ -13,6 +14,7 @@ namespace quadwalk {
 // The whole file as bytes; InputError naming the path if it cannot be read.
 std::string read_file_bytes(const std::filesystem::path& path);
 
-Raw load_trial_folder(const std::filesystem::path& dir);
+// `files` (optional) supplies bytes and digests already read for this trial.
+Raw load_trial_folder(const std::filesystem::path& dir, FileCache* files = nullptr);
 
 }  // namespace quadwalk

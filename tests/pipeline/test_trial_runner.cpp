@@ -5,6 +5,9 @@
 #include <H5Cpp.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include "stages/common/h5store.hpp"
 #include "tests/pipeline/trial_fixture.hpp"
 
@@ -61,7 +64,7 @@ TEST(TrialRunner, HdfFileHasEveryStageWithUnitsAndProvenance) {
     SCOPED_TRACE(g);
     H5::Group grp = f.openGroup(g);
     EXPECT_EQ(h5::attr_string(grp, "stage"), g);
-    EXPECT_EQ(h5::attr_long(grp, "stage_version"), 1);
+    EXPECT_EQ(h5::attr_long(grp, "stage_version"), 2);
     EXPECT_EQ(h5::attr_string(grp, "config_hash").size(), 64u);
     EXPECT_EQ(h5::attr_string(grp, "input_hash").size(), 64u);
   }
@@ -70,6 +73,10 @@ TEST(TrialRunner, HdfFileHasEveryStageWithUnitsAndProvenance) {
   EXPECT_EQ(h5::read_units(f.openGroup("energetics"), "P_com_W"), "W");
   EXPECT_EQ(h5::attr_string(f.openGroup("events"), "direction"), "-x");
   EXPECT_EQ(h5::attr_string(f.openGroup("/"), "status"), "ok");
+  // Scalar results are attributes of their group, named with their units (write_scalar).
+  EXPECT_DOUBLE_EQ(h5::attr_double(f.openGroup("events"), "V_mps"), *run.summary.V_mps);
+  EXPECT_DOUBLE_EQ(h5::attr_double(f.openGroup("energetics"), "energy_recovery"), *run.summary.ER);
+  EXPECT_DOUBLE_EQ(h5::attr_double(com, "plate_mass_kg"), *run.summary.plate_mass_kg);
   // The raw group records each source file's SHA-256.
   const auto hashes = h5::read_strings(f.openGroup("raw"), "source_sha256");
   EXPECT_EQ(hashes.size(), 3u);
@@ -94,4 +101,25 @@ TEST(TrialRunner, ConfigChangeChangesOnlyDownstreamHashes) {
   EXPECT_EQ(hash(fa, "raw"), hash(fb, "raw"));
   EXPECT_NE(hash(fa, "filter"), hash(fb, "filter"));
   EXPECT_NE(hash(fa, "com"), hash(fb, "com"));
+}
+
+// No time stamps or other run-dependent bytes: the same inputs and configuration give the
+// same file, byte for byte (a stored result can be checked by recomputing it).
+TEST(TrialRunner, SameInputsGiveByteIdenticalFiles) {
+  const fs::path dir = fixture::source_dir() / "sample_trials/dog3/trial_01";
+  const fs::path a = fs::temp_directory_path() / "quadwalk_test_runner_repro_a";
+  const fs::path b = fs::temp_directory_path() / "quadwalk_test_runner_repro_b";
+  TrialOptions force;
+  force.force = true;
+  const TrialRun ra = process_trial(dir, dog3(), a, force);
+  const TrialRun rb = process_trial(dir, dog3(), b, force);
+  ASSERT_EQ(ra.summary.status, "ok");
+  ASSERT_EQ(rb.summary.status, "ok");
+  auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string fa = bytes(ra.h5_file), fb = bytes(rb.h5_file);
+  EXPECT_GT(fa.size(), 100000u);
+  EXPECT_TRUE(fa == fb) << "files differ: " << ra.h5_file << " " << rb.h5_file;
 }

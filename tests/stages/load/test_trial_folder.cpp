@@ -41,6 +41,27 @@ TEST(TrialFolder, LoadsAndHashes) {
   EXPECT_FALSE(raw.marker_index("LH").has_value());
 }
 
+// The loader parses exactly the bytes the cache holds (and hashed): a file changed on disk
+// after the provenance read it is neither re-read nor re-hashed for this trial.
+TEST(TrialFolder, ParsesAndRecordsTheCachedBytes) {
+  const fs::path d = make_dir("cache");
+  const std::string grf = "time,Fx,Fy,Fz\n0,0,0,100\n0.001,0,0,101\n";
+  write(d / "grf.csv", grf);
+  write(d / "markers.csv", "time,trunk_x,trunk_y,trunk_z\n0,0,0,0.5\n0.004,0.004,0,0.5\n");
+  FileCache cache;
+  EXPECT_EQ(cache.bytes(d / "grf.csv"), grf);
+  EXPECT_EQ(cache.sha256(d / "./grf.csv"), sha256_hex(grf));  // one entry per normalised path
+  write(d / "grf.csv", "time,Fx,Fy,Fz\n0,0,0,200\n0.002,0,0,201\n");  // edited afterwards
+  const Raw raw = load_trial_folder(d, &cache);
+  EXPECT_DOUBLE_EQ(raw.force_rate_hz, 1000.0);
+  EXPECT_DOUBLE_EQ(raw.force_N(0, 2), 100.0);
+  EXPECT_EQ(raw.sources[0].sha256, sha256_hex(grf));
+  // Without the cache the edit is seen.
+  const Raw fresh = load_trial_folder(d);
+  EXPECT_DOUBLE_EQ(fresh.force_rate_hz, 500.0);
+  EXPECT_DOUBLE_EQ(fresh.force_N(0, 2), 200.0);
+}
+
 TEST(TrialFolder, MissingFileNamed) {
   const fs::path d = make_dir("missing");
   write(d / "grf.csv", "time,Fx,Fy,Fz\n0,0,0,100\n0.001,0,0,101\n");
