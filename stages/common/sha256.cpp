@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <cpuid.h>
 #include <immintrin.h>
 #define QUADWALK_SHA_NI 1
 #endif
@@ -123,10 +124,13 @@ using CompressBlocks = void (*)(std::array<std::uint32_t, 8>&, const unsigned ch
 
 CompressBlocks pick_compress() {
 #ifdef QUADWALK_SHA_NI
-  if (__builtin_cpu_supports("sha") && __builtin_cpu_supports("sse4.1") &&
-      __builtin_cpu_supports("ssse3")) {
-    return compress_blocks_shani;
-  }
+  // CPUID directly: clang 14's __builtin_cpu_supports does not know "sha".
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  if (__get_cpuid(1, &a, &b, &c, &d) == 0) return compress_blocks_portable;
+  const bool ssse3 = (c & (1U << 9)) != 0, sse41 = (c & (1U << 19)) != 0;
+  if (__get_cpuid_count(7, 0, &a, &b, &c, &d) == 0) return compress_blocks_portable;
+  const bool sha = (b & (1U << 29)) != 0;
+  if (sha && ssse3 && sse41) return compress_blocks_shani;
 #endif
   return compress_blocks_portable;
 }
