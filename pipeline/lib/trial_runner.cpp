@@ -390,6 +390,7 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
           min.V_mps = st.gait->V_mps;
           min.T_s = st.gait->T_s;
           min.phase_pct = st.gait->phase_pct;
+          min.sample_own_series = false;  // sampled below on the observed time base
           const model::ModelOutput mo = model::run_model(min, P.model);
           model::write_model(g, mo, model::sample_stride(mo, st.com->t_s));
           st.model = model::StoredModel{mo.Ep_amp_mod_J, mo.Erot_amp_J, mo.dE_hind_J, mo.dE_fore_J,

@@ -164,22 +164,49 @@ void write_strings(H5::Group& g, const std::string& name, const std::vector<std:
   ds.write(ptrs.data(), t, H5::DataSpace::ALL, H5::DataSpace::ALL, xfer);
 }
 
+namespace {
+
+// The attribute writers run ~150 times per trial file: they use the C API with one cached
+// string type and one scalar dataspace instead of building both per call.
+hid_t vlen_utf8_type() {
+  static const hid_t t = [] {
+    const hid_t id = H5Tcopy(H5T_C_S1);
+    H5Tset_size(id, H5T_VARIABLE);
+    H5Tset_cset(id, H5T_CSET_UTF8);
+    return id;
+  }();
+  return t;
+}
+
+hid_t scalar_space() {
+  static const hid_t s = H5Screate(H5S_SCALAR);
+  return s;
+}
+
+void write_attr(const H5::H5Object& obj, const std::string& name, hid_t type, const void* value) {
+  const hid_t a = H5Acreate2(obj.getId(), name.c_str(), type, scalar_space(), H5P_DEFAULT,
+                             H5P_DEFAULT);
+  if (a < 0) throw H5::AttributeIException("set_attr", "cannot create attribute '" + name + "'");
+  const herr_t written = H5Awrite(a, type, value);
+  const herr_t closed = H5Aclose(a);
+  if (written < 0 || closed < 0) {
+    throw H5::AttributeIException("set_attr", "cannot write attribute '" + name + "'");
+  }
+}
+
+}  // namespace
+
 void set_attr(H5::H5Object& obj, const std::string& name, const std::string& value) {
-  const H5::StrType t = vlen_string();
-  H5::Attribute a = obj.createAttribute(name, t, H5::DataSpace(H5S_SCALAR));
   const char* p = value.c_str();
-  a.write(t, &p);
+  write_attr(obj, name, vlen_utf8_type(), &p);
 }
 
 void set_attr(H5::H5Object& obj, const std::string& name, double value) {
-  H5::Attribute a =
-      obj.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR));
-  a.write(H5::PredType::NATIVE_DOUBLE, &value);
+  write_attr(obj, name, H5T_NATIVE_DOUBLE, &value);
 }
 
 void set_attr(H5::H5Object& obj, const std::string& name, long value) {
-  H5::Attribute a = obj.createAttribute(name, H5::PredType::NATIVE_LONG, H5::DataSpace(H5S_SCALAR));
-  a.write(H5::PredType::NATIVE_LONG, &value);
+  write_attr(obj, name, H5T_NATIVE_LONG, &value);
 }
 
 std::vector<double> read_vector(const H5::Group& g, const std::string& name) {

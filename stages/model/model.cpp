@@ -109,42 +109,36 @@ ModelOutput run_model(const ModelInput& in, const ModelParams& params) {
   auto velocity = [&](const LinkageState& s, double E) {
     return Eigen::Vector2d(s.dcom * std::sqrt(std::max(0.0, sm.thetadot2(s, E))));
   };
+  // One contact: the foot lands at t_s with the linkage's state either side of it, moving the
+  // COM from energy level E_before to E_after (Eqs 4-6 give gamma, v and the loss dE).
+  auto contact = [&](Foot foot, double t_s, double x0, double theta_hind_rad,
+                     const LinkageState& before, const LinkageState& after, double E_before,
+                     double E_after, double gamma_rad, double v_mps, double dE_J) {
+    ContactEvent c;
+    c.t_s = t_s;
+    c.foot = foot;
+    c.theta_hind_rad = theta_hind_rad;
+    c.x_m = x0 + after.com_m.x();
+    c.z_m = after.com_m.y();
+    c.gamma_rad = gamma_rad;
+    c.v_before_mps = v_mps;
+    c.v_after_mps = v_mps * std::cos(gamma_rad);
+    c.dE_coll_J = dE_J;
+    c.E_before_J = E_before;
+    c.E_after_J = E_after;
+    const Eigen::Vector2d dv = velocity(after, E_after) - velocity(before, E_before);
+    c.dvx_mps = dv.x();
+    c.dvz_mps = dv.y();
+    return c;
+  };
   for (int step = 0; step < 2; ++step) {
     const double t0 = step * t_step, x0 = step * g.step_m;
-    ContactEvent h;
-    h.t_s = t0;
-    h.foot = Foot::hind;
-    h.theta_hind_rad = -g.theta_hind_rad;
-    h.x_m = x0 + sm.hind_after().com_m.x();
-    h.z_m = sm.hind_after().com_m.y();
-    h.gamma_rad = out.gamma_hind_rad;
-    h.v_before_mps = L.v_hind_mps;
-    h.v_after_mps = L.v_hind_mps * std::cos(h.gamma_rad);
-    h.dE_coll_J = L.dE_hind_J;
-    h.E_before_J = L.E_before_hind_J;
-    h.E_after_J = L.E_seg[0];
-    const Eigen::Vector2d dvh =
-        velocity(sm.hind_after(), L.E_seg[0]) - velocity(sm.hind_before(), L.E_before_hind_J);
-    h.dvx_mps = dvh.x();
-    h.dvz_mps = dvh.y();
-    ContactEvent f;
-    f.t_s = t0 + tF;
-    f.foot = Foot::fore;
-    f.theta_hind_rad = g.theta_contact_rad;
-    f.x_m = x0 + sm.fore_after().com_m.x();
-    f.z_m = sm.fore_after().com_m.y();
-    f.gamma_rad = out.gamma_fore_rad;
-    f.v_before_mps = L.v_fore_mps;
-    f.v_after_mps = L.v_fore_mps * std::cos(f.gamma_rad);
-    f.dE_coll_J = L.dE_fore_J;
-    f.E_before_J = L.E_before_fore_J;
-    f.E_after_J = L.E_seg[1];
-    const Eigen::Vector2d dvf =
-        velocity(sm.fore_after(), L.E_seg[1]) - velocity(sm.fore_before(), L.E_before_fore_J);
-    f.dvx_mps = dvf.x();
-    f.dvz_mps = dvf.y();
-    out.contacts.push_back(h);
-    out.contacts.push_back(f);
+    out.contacts.push_back(contact(Foot::hind, t0, x0, -g.theta_hind_rad, sm.hind_before(),
+                                   sm.hind_after(), L.E_before_hind_J, L.E_seg[0],
+                                   out.gamma_hind_rad, L.v_hind_mps, L.dE_hind_J));
+    out.contacts.push_back(contact(Foot::fore, t0 + tF, x0, g.theta_contact_rad, sm.fore_before(),
+                                   sm.fore_after(), L.E_before_fore_J, L.E_seg[1],
+                                   out.gamma_fore_rad, L.v_fore_mps, L.dE_fore_J));
   }
 
   // Amplitudes and the lowest vertical acceleration between contacts, on the continuous model.
@@ -183,7 +177,9 @@ ModelOutput run_model(const ModelInput& in, const ModelParams& params) {
   out.Ek_amp_J = ek_hi - ek_lo;
   out.Erot_amp_J = er_hi - er_lo;
 
-  out.series = sample_stride(out, uniform_time_base(out.T_model_s, params.sample_rate_hz));
+  if (in.sample_own_series) {
+    out.series = sample_stride(out, uniform_time_base(out.T_model_s, params.sample_rate_hz));
+  }
   return out;
 }
 

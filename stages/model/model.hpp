@@ -16,6 +16,10 @@ struct ModelInput {
   double V_mps = 0;      // mean horizontal speed to match
   double T_s = 0;        // stride period
   double phase_pct = 0;  // limb phase (Eq. 3 input; Eq. 1 with PhaseInput::timing)
+  // Fill ModelOutput::series at params.sample_rate_hz. The pipeline samples the model on the
+  // observed stride's time base instead (sample_stride) and turns this off: the unused series
+  // was ~3% of a trial's run time.
+  bool sample_own_series = true;
 };
 
 enum class Foot { hind, fore };
@@ -71,7 +75,7 @@ struct ModelOutput {
   bool energy_kinsol = false;            // KINSOL's Newton answer (else the Brent fallback)
   std::vector<ContactEvent> contacts;    // the stride's four contacts, in time order
   std::array<SegmentTable, 2> segments;  // the first step; the second is it shifted
-  StrideSeries series;                   // at params.sample_rate_hz
+  StrideSeries series;                   // at params.sample_rate_hz (empty unless asked for)
 };
 
 ModelOutput run_model(const ModelInput& in, const ModelParams& params);

@@ -198,6 +198,7 @@ double model_Ep_amp(const TrialSpec& s) {
   in.V_mps = s.V_mps;
   in.T_s = s.T_s;
   in.phase_pct = s.phase_pct;
+  in.sample_own_series = false;  // only the amplitude is needed
   return model::run_model(in, model::ModelParams{}).Ep_amp_mod_J;
 }
 

@@ -45,6 +45,28 @@ TEST(SampleStride, MeanForcesAreWeightAndZeroOverAStride) {
   }
 }
 
+// Without its own series the run gives the same results (the series is sampled last, from
+// them) and the same samples when the caller asks sample_stride for them.
+TEST(SampleStride, OwnSeriesIsOptionalAndChangesNothingElse) {
+  const ModelInput with = input_at(dog3(), 24.8, 13.0, 0.25);
+  ModelInput without = with;
+  without.sample_own_series = false;
+  const ModelOutput a = run_model(with, ModelParams{});
+  const ModelOutput b = run_model(without, ModelParams{});
+  EXPECT_FALSE(a.series.t_s.empty());
+  EXPECT_TRUE(b.series.t_s.empty());
+  EXPECT_EQ(a.Ep_amp_mod_J, b.Ep_amp_mod_J);
+  EXPECT_EQ(a.dE_step_J, b.dE_step_J);
+  EXPECT_EQ(a.az_min_mps2, b.az_min_mps2);
+  ASSERT_EQ(a.contacts.size(), b.contacts.size());
+  for (std::size_t i = 0; i < a.contacts.size(); ++i) {
+    EXPECT_EQ(a.contacts[i].dvz_mps, b.contacts[i].dvz_mps);
+  }
+  const StrideSeries s = sample_stride(b, a.series.t_s);
+  EXPECT_EQ(s.Fz_N, a.series.Fz_N);
+  EXPECT_EQ(s.z_m, a.series.z_m);
+}
+
 TEST(SampleStride, RepeatsEveryStride) {
   const ModelOutput o = run_model(input_at(dog3(), 24.8, 13.0, 0.25), ModelParams{});
   const double T = o.T_model_s;
