@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <cstring>
 #include <map>
+#include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -150,6 +152,7 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
   ::sigaction(SIGPIPE, &ignore, &previous);
 
   std::map<int, Worker> workers;  // by report fd
+  std::vector<pid_t> exiting;     // stopped workers whose exit the kernel is still finishing
   std::size_t next = 0;
   auto spawn = [&]() -> bool {
     int jobs_pipe[2], report_pipe[2];
@@ -183,6 +186,10 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
         if (!write_exact(report_pipe[1], &n, sizeof n)) break;
         write_all(report_pipe[1], report);
       }
+      // Close the report pipe first: the parent sees the end of this worker now rather than
+      // after the kernel has torn down its address space (~8 ms in this VM), which would
+      // otherwise sit on the batch's critical path.
+      ::close(report_pipe[1]);
       ::_exit(0);  // the child must not run the parent's atexit handlers
     }
     ::close(jobs_pipe[0]);
@@ -259,10 +266,17 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
         }
         continue;
       }
-      // EOF: the worker has exited (told to stop) or died.
+      // EOF: the worker has stopped (told to) or died.
       ::close(p.fd);
       ::close(w.job_fd);
       int status = 0;
+      if (!w.busy && next >= jobs.size()) {
+        // Stopped when told to, nothing left to hand out: do not wait for its exit to
+        // finish; it is reaped once the batch is done.
+        if (::waitpid(w.pid, &status, WNOHANG) == 0) exiting.push_back(w.pid);
+        workers.erase(p.fd);
+        continue;
+      }
       while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
       }
       const bool was_busy = w.busy;
@@ -294,6 +308,16 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
     }
   }
   ::sigaction(SIGPIPE, &previous, nullptr);
+  if (!exiting.empty()) {
+    // Reap them off the critical path: a thread that only waits (no HDF5, no allocation
+    // shared with the main thread), started after the last fork.
+    std::thread([pids = std::move(exiting)] {
+      for (const pid_t pid : pids) {
+        while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
+        }
+      }
+    }).detach();
+  }
   return result;
 }
 
