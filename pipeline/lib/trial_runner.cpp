@@ -39,12 +39,13 @@ namespace {
 // Bump a stage's version when its numerics or its group's layout change, so stored results
 // are recognised as stale (and never read back with the wrong layout).
 // 2: scalar results moved from scalar datasets to group attributes (every stage at once).
+// 3: the per-event lists (contacts of each foot, the model's contacts) too (events, model).
 constexpr long kLoadVersion = 2;
 constexpr long kFilterVersion = 2;
-constexpr long kEventsVersion = 2;
+constexpr long kEventsVersion = 3;
 constexpr long kComVersion = 2;
 constexpr long kEnergeticsVersion = 2;
-constexpr long kModelVersion = 2;
+constexpr long kModelVersion = 3;
 
 // Shortest text that reads back to the same double: canonical for hashing.
 std::string num_text(double v) {

@@ -231,6 +231,36 @@ Eigen::MatrixXd read_matrix(const H5::Group& g, const std::string& name) {
   return rm;
 }
 
+void write_list(H5::Group& g, const std::string& name, const std::vector<double>& v,
+                const std::string& units) {
+  if (!name_carries_units(name, units)) {
+    throw std::logic_error("h5::write_list: name '" + name + "' does not end with the suffix of " +
+                           "its units '" + units + "'");
+  }
+  // An empty list has a null dataspace (HDF5 has no zero-length simple attribute).
+  const hsize_t dims[1] = {v.size()};
+  const hid_t space = v.empty() ? H5Screate(H5S_NULL) : H5Screate_simple(1, dims, nullptr);
+  if (space < 0) throw H5::AttributeIException("write_list", "cannot make a dataspace for " + name);
+  const hid_t a = H5Acreate2(g.getId(), name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT,
+                             H5P_DEFAULT);
+  H5Sclose(space);
+  if (a < 0) throw H5::AttributeIException("write_list", "cannot create attribute '" + name + "'");
+  const herr_t written = v.empty() ? 0 : H5Awrite(a, H5T_NATIVE_DOUBLE, v.data());
+  const herr_t closed = H5Aclose(a);
+  if (written < 0 || closed < 0) {
+    throw H5::AttributeIException("write_list", "cannot write attribute '" + name + "'");
+  }
+}
+
+std::vector<double> read_list(const H5::Group& g, const std::string& name) {
+  const H5::Attribute a = g.openAttribute(name);
+  const H5::DataSpace space = a.getSpace();
+  if (space.getSimpleExtentType() == H5S_NULL) return {};
+  std::vector<double> v(static_cast<std::size_t>(space.getSimpleExtentNpoints()));
+  if (!v.empty()) a.read(H5::PredType::NATIVE_DOUBLE, v.data());
+  return v;
+}
+
 double read_scalar(const H5::Group& g, const std::string& name) {
   return attr_double(g, name);
 }

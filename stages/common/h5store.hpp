@@ -35,6 +35,12 @@ std::vector<Eigen::MatrixXd> read_array3(const H5::Group& g, const std::string& 
 // suffix (V_mps, T_s, phase_pct; none for "1", dimensionless); std::logic_error when the name
 // and `units` disagree (a programming error, caught by the tests).
 void write_scalar(H5::Group& g, const std::string& name, double value, const std::string& units);
+// A short list of per-event values (a foot's contact times, the model's contacts), stored as a
+// 1-D double attribute of the group under the same naming rule as write_scalar; an empty list
+// has a null dataspace and reads back empty.
+void write_list(H5::Group& g, const std::string& name, const std::vector<double>& v,
+                const std::string& units);
+std::vector<double> read_list(const H5::Group& g, const std::string& name);
 // True when `name` ends with the suffix quadwalk writes `units` with (see write_scalar).
 bool name_carries_units(const std::string& name, const std::string& units);
 void write_strings(H5::Group& g, const std::string& name, const std::vector<std::string>& v);

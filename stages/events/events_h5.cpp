@@ -14,8 +14,8 @@ void write_events(H5::Group& g, const Gait& gait) {
       on.push_back(c.on_s);
       off.push_back(c.off_s);
     }
-    h5::write_vector(g, name + "_on_s", on, "s");
-    h5::write_vector(g, name + "_off_s", off, "s");
+    h5::write_list(g, name + "_on_s", on, "s");
+    h5::write_list(g, name + "_off_s", off, "s");
     h5::write_scalar(g, name + "_duty_factor", gait.foot(f).duty_factor, "1");
     h5::write_scalar(g, name + "_stance_height_m", gait.foot(f).stance_height_m, "m");
     std::vector<double> won, woff;
@@ -23,8 +23,8 @@ void write_events(H5::Group& g, const Gait& gait) {
       won.push_back(c.on_s);
       woff.push_back(c.off_s);
     }
-    h5::write_vector(g, name + "_window_on_s", won, "s");
-    h5::write_vector(g, name + "_window_off_s", woff, "s");
+    h5::write_list(g, name + "_window_on_s", won, "s");
+    h5::write_list(g, name + "_window_off_s", woff, "s");
   }
   h5::write_scalar(g, "window_start_s", gait.window_start_s, "s");
   h5::write_scalar(g, "window_end_s", gait.window_end_s, "s");
@@ -68,11 +68,11 @@ Gait read_events(const H5::Group& g) {
     const std::string name(foot_name(f));
     FootGait& fg = gait.feet[foot_index(f)];
     fg.contacts =
-        contacts_from(h5::read_vector(g, name + "_on_s"), h5::read_vector(g, name + "_off_s"));
+        contacts_from(h5::read_list(g, name + "_on_s"), h5::read_list(g, name + "_off_s"));
     fg.duty_factor = h5::read_scalar(g, name + "_duty_factor");
     fg.stance_height_m = h5::read_scalar(g, name + "_stance_height_m");
-    gait.window_contacts[foot_index(f)] = contacts_from(h5::read_vector(g, name + "_window_on_s"),
-                                                        h5::read_vector(g, name + "_window_off_s"));
+    gait.window_contacts[foot_index(f)] = contacts_from(h5::read_list(g, name + "_window_on_s"),
+                                                        h5::read_list(g, name + "_window_off_s"));
   }
   gait.H1_s = h5::read_scalar(g, "H1_s");
   gait.H2_s = h5::read_scalar(g, "H2_s");

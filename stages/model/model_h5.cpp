@@ -41,11 +41,11 @@ void write_model(H5::Group& g, const ModelOutput& o, const StrideSeries& s) {
     cv.push_back(c.v_before_mps);
     cd.push_back(c.dE_coll_J);
   }
-  h5::write_vector(g, "contact_t_s", ct, "s");
-  h5::write_vector(g, "contact_is_fore", cf, "1");
-  h5::write_vector(g, "contact_gamma_rad", cg, "rad");
-  h5::write_vector(g, "contact_v_before_mps", cv, "m/s");
-  h5::write_vector(g, "contact_dE_coll_J", cd, "J");
+  h5::write_list(g, "contact_t_s", ct, "s");
+  h5::write_list(g, "contact_is_fore", cf, "1");
+  h5::write_list(g, "contact_gamma_rad", cg, "rad");
+  h5::write_list(g, "contact_v_before_mps", cv, "m/s");
+  h5::write_list(g, "contact_dE_coll_J", cd, "J");
   h5::write_scalar(g, "Ep_amp_mod_J", o.Ep_amp_mod_J, "J");
   h5::write_scalar(g, "Ek_amp_J", o.Ek_amp_J, "J");
   h5::write_scalar(g, "Erot_amp_J", o.Erot_amp_J, "J");

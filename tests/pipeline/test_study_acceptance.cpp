@@ -150,7 +150,7 @@ TEST(StudyAcceptance, EveryTrialMatchesItsTruth) {
       const YAML::Node tc = truth["contacts"][foot];
       for (int col = 0; col < 2; ++col) {
         const std::vector<double> found =
-            h5::read_vector(ev, std::string(foot) + (col == 0 ? "_on_s" : "_off_s"));
+            h5::read_list(ev, std::string(foot) + (col == 0 ? "_on_s" : "_off_s"));
         for (double t : found) {
           if (!std::isfinite(t)) continue;
           double best = 1e9;

@@ -64,7 +64,8 @@ TEST(TrialRunner, HdfFileHasEveryStageWithUnitsAndProvenance) {
     SCOPED_TRACE(g);
     H5::Group grp = f.openGroup(g);
     EXPECT_EQ(h5::attr_string(grp, "stage"), g);
-    EXPECT_EQ(h5::attr_long(grp, "stage_version"), 2);
+    const bool lists = std::string(g) == "events" || std::string(g) == "model";
+    EXPECT_EQ(h5::attr_long(grp, "stage_version"), lists ? 3 : 2);
     EXPECT_EQ(h5::attr_string(grp, "config_hash").size(), 64u);
     EXPECT_EQ(h5::attr_string(grp, "input_hash").size(), 64u);
   }
@@ -77,6 +78,10 @@ TEST(TrialRunner, HdfFileHasEveryStageWithUnitsAndProvenance) {
   EXPECT_DOUBLE_EQ(h5::attr_double(f.openGroup("events"), "V_mps"), *run.summary.V_mps);
   EXPECT_DOUBLE_EQ(h5::attr_double(f.openGroup("energetics"), "energy_recovery"), *run.summary.ER);
   EXPECT_DOUBLE_EQ(h5::attr_double(com, "plate_mass_kg"), *run.summary.plate_mass_kg);
+  // Per-event lists too: the model has two hind and two fore contacts per stride.
+  EXPECT_EQ(h5::read_list(f.openGroup("model"), "contact_is_fore"),
+            (std::vector<double>{0, 1, 0, 1}));
+  EXPECT_FALSE(h5::read_list(f.openGroup("events"), "LH_on_s").empty());
   // The raw group records each source file's SHA-256.
   const auto hashes = h5::read_strings(f.openGroup("raw"), "source_sha256");
   EXPECT_EQ(hashes.size(), 3u);

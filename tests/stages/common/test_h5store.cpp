@@ -79,3 +79,21 @@ TEST(H5Store, SmallDatasetsCompactLargeContiguousBothExact) {
   EXPECT_EQ(h5::read_strings(g, "names"), (std::vector<std::string>{"trunk", "LH"}));
   fs::remove(p);
 }
+
+TEST(H5Store, ListsAreAttributesEmptyIncluded) {
+  h5::quiet_errors();
+  const fs::path p = temp_file("list");
+  {
+    H5::H5File f = h5::create_file(p.string());
+    H5::Group g = f.createGroup("events");
+    h5::write_list(g, "LH_on_s", {0.125, 0.875, 1.5}, "s");
+    h5::write_list(g, "RF_window_on_s", {}, "s");
+    EXPECT_THROW(h5::write_list(g, "LH_off_m", {1.0}, "s"), std::logic_error);
+  }
+  H5::H5File f(p.string(), H5F_ACC_RDONLY);
+  const H5::Group g = f.openGroup("events");
+  EXPECT_EQ(h5::read_list(g, "LH_on_s"), (std::vector<double>{0.125, 0.875, 1.5}));
+  EXPECT_TRUE(h5::read_list(g, "RF_window_on_s").empty());
+  EXPECT_FALSE(g.nameExists("LH_on_s"));
+  fs::remove(p);
+}
