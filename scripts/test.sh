@@ -9,10 +9,10 @@ ctest --test-dir build --output-on-failure -j"$(nproc)"
 
 # The whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer (clang), then a
 # short smoke of every libFuzzer target from the same build (docs/robustness.md).
-# QUADWALK_FUZZ_SECONDS sets the smoke per target (default 15 s to keep CI under ~18 min; the
-# issue asks for 30 s; 0 skips it).
+# QUADWALK_FUZZ_SECONDS sets the smoke per target (default 30 s, as issue 7 asks: six targets
+# two at a time add ~1.5 min; 0 skips it).
 scripts/sanitize.sh
-if [ "${QUADWALK_FUZZ_SECONDS:-15}" != 0 ]; then
+if [ "${QUADWALK_FUZZ_SECONDS:-30}" != 0 ]; then
   FUZZ_PREBUILT=1 FUZZ_BUILD_DIR=build-asan FUZZ_PARALLEL="$(nproc)" \
-    scripts/fuzz.sh "${QUADWALK_FUZZ_SECONDS:-15}"
+    scripts/fuzz.sh "${QUADWALK_FUZZ_SECONDS:-30}"
 fi
