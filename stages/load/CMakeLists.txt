@@ -1,3 +1,3 @@
-quadwalk_library(quadwalk_load SOURCES csv_table.cpp plain_text.cpp trial_folder.cpp file_cache.cpp load_h5.cpp
+quadwalk_library(quadwalk_load SOURCES csv_table.cpp plain_text.cpp trial_folder.cpp file_cache.cpp plausible.cpp load_h5.cpp
   c3d.cpp c3d_forceplate.cpp c3d_writer.cpp qtm_tsv.cpp opensim.cpp lab_trial.cpp
   DEPS quadwalk_common quadwalk_h5store Eigen3::Eigen yaml-cpp)

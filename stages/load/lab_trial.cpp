@@ -1,5 +1,7 @@
 #include "stages/load/lab_trial.hpp"
 
+#include "stages/load/plausible.hpp"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -73,6 +75,9 @@ Raw load_c3d(const fs::path& path, const LabLoadOptions& opt) {
   }
   Raw raw = raw_from_c3d(f, pf);
   raw.sources.push_back({path.string(), sha});
+  check_sampling_rate(raw.marker_rate_hz, RecordKind::markers, path.string(), 0, 0,
+                      "POINT:RATE");
+  check_sampling_rate(raw.force_rate_hz, RecordKind::force, path.string(), 0, 0, "ANALOG:RATE");
   return raw;
 }
 
@@ -173,6 +178,7 @@ Raw load_opensim(const std::vector<fs::path>& files, const LabLoadOptions& opt) 
       const double k = c3d::metres_per_unit(t.units.empty() ? "mm" : t.units);
       if (k == 0.0) throw InputError(file, "Units '" + t.units + "' not known (mm, cm, m)", 3);
       raw.marker_rate_hz = t.rate_hz;
+      check_sampling_rate(t.rate_hz, RecordKind::markers, file, 3, 0, "DataRate");
       raw.marker_t0_s = t.time_s.empty() ? 0.0 : t.time_s.front();
       raw.marker_names = t.names;
       for (const auto& pos : t.positions) raw.markers_m.push_back(from_opensim_axes(pos) * k);
@@ -186,6 +192,7 @@ Raw load_opensim(const std::vector<fs::path>& files, const LabLoadOptions& opt) 
     std::vector<double> t(static_cast<std::size_t>(m.data.rows()));
     for (Eigen::Index i = 0; i < m.data.rows(); ++i) t[static_cast<std::size_t>(i)] = m.data(i, ct);
     raw.force_rate_hz = uniform_rate(t, file, "time column");
+    check_sampling_rate(raw.force_rate_hz, RecordKind::force, file, 0, 0, "time");
     raw.force_t0_s = t.empty() ? 0.0 : t.front();
     raw.force_N = Eigen::MatrixXd::Zero(m.data.rows(), 3);
     for (std::size_t c = 0; c < m.columns.size(); ++c) {

@@ -5,11 +5,13 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 
 #include "stages/common/errors.hpp"
 #include "stages/load/csv_table.hpp"
+#include "stages/load/plausible.hpp"
 
 namespace quadwalk {
 
@@ -18,6 +20,8 @@ ForceRecord parse_grf_csv(std::string_view text, const std::string& file) {
   const std::size_t it = table.require("time");
   const std::size_t cols[3] = {table.require("Fx"), table.require("Fy"), table.require("Fz")};
   const Sampling s = check_uniform_time(table, it);
+  check_sampling_rate(s.rate_hz, RecordKind::force, file, table.line_of_row[1],
+                      static_cast<long>(it + 1), "time");
   ForceRecord rec;
   rec.rate_hz = s.rate_hz;
   rec.t0_s = s.t0_s;
@@ -62,6 +66,26 @@ MarkerRecord parse_markers_csv(std::string_view text, const std::string& file) {
     }
   }
   const Sampling s = check_uniform_time(table, it);
+  check_sampling_rate(s.rate_hz, RecordKind::markers, file, table.line_of_row[1],
+                      static_cast<long>(it + 1), "time");
+  // Positions are in metres (docs/stages/load.md); a coordinate of hundreds of metres is a
+  // file in millimetres, which would otherwise fail much later, at contact detection.
+  for (const auto& name : names) {
+    for (int a = 0; a < 3; ++a) {
+      const auto c = static_cast<std::size_t>(axes[name][static_cast<std::size_t>(a)]);
+      const std::vector<double>& v = table.values[c];
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        if (!(std::abs(v[i]) > kMarkerMaxAbs_m)) continue;  // NaN (missing) passes
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%g", v[i]);
+        throw InputError(file,
+                         std::string("marker position ") + buf +
+                             " m is not plausible (positions are in metres; a lab is tens of "
+                             "metres at most): is the file in millimetres? divide by 1000",
+                         table.line_of_row[i], static_cast<long>(c + 1), table.columns[c]);
+      }
+    }
+  }
   MarkerRecord rec;
   rec.rate_hz = s.rate_hz;
   rec.t0_s = s.t0_s;

@@ -1,5 +1,7 @@
 #include "stages/load/qtm_tsv.hpp"
 
+#include "stages/load/plausible.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -80,6 +82,7 @@ std::size_t read_header(const std::vector<Line>& lines, TsvHeader& h) {
     std::vector<std::string> vals;
     for (std::size_t k = 1; k < f.size(); ++k) vals.emplace_back(f[k]);
     h.entries.emplace_back(std::string(f[0]), std::move(vals));
+    h.line_numbers.push_back(lines[i].number);
   }
   return i;
 }
@@ -91,7 +94,7 @@ double header_number(const TsvHeader& h, std::string_view key, const std::string
     if (required) throw InputError(file, "header key " + std::string(key) + " missing");
     return kNaN;
   }
-  return number(*v, file, 0, 0, std::string(key));
+  return number(*v, file, h.line(key), 2, std::string(key));
 }
 
 }  // namespace
@@ -101,6 +104,13 @@ const std::string* TsvHeader::find(std::string_view key) const {
     if (k == key) return v.empty() ? nullptr : &v.front();
   }
   return nullptr;
+}
+
+long TsvHeader::line(std::string_view key) const {
+  for (std::size_t i = 0; i < entries.size() && i < line_numbers.size(); ++i) {
+    if (entries[i].first == key) return line_numbers[i];
+  }
+  return 0;
 }
 
 const std::vector<std::string>* TsvHeader::values(std::string_view key) const {
@@ -124,7 +134,12 @@ Markers3d parse_markers_3d(std::string_view text, const std::string& file) {
   Markers3d m;
   std::size_t i = read_header(lines, m.header);
   m.rate_hz = header_number(m.header, "FREQUENCY", file, true);
-  if (!(m.rate_hz > 0.0)) throw InputError(file, "FREQUENCY must be positive", 0, 0, "FREQUENCY");
+  if (!(m.rate_hz > 0.0)) {
+    throw InputError(file, "FREQUENCY must be positive", m.header.line("FREQUENCY"), 2,
+                     "FREQUENCY");
+  }
+  check_sampling_rate(m.rate_hz, RecordKind::markers, file, m.header.line("FREQUENCY"), 2,
+                      "FREQUENCY");
   const double nf = header_number(m.header, "NO_OF_FRAMES", file, false);
   if (const auto* names = m.header.values("MARKER_NAMES")) m.names = *names;
   if (m.names.empty()) throw InputError(file, "header key MARKER_NAMES missing or empty");
@@ -176,8 +191,10 @@ Markers3d parse_markers_3d(std::string_view text, const std::string& file) {
   }
   m.frames = static_cast<long>(nrows);
   if (std::isfinite(nf) && std::lround(nf) != m.frames) {
-    throw InputError(file, "NO_OF_FRAMES is " + std::to_string(std::lround(nf)) + " but " +
-                               std::to_string(m.frames) + " data rows follow (truncated?)");
+    throw InputError(file,
+                     "NO_OF_FRAMES is " + std::to_string(std::lround(nf)) + " but " +
+                         std::to_string(m.frames) + " data rows follow (truncated?)",
+                     m.header.line("NO_OF_FRAMES"), 2, "NO_OF_FRAMES");
   }
   if (m.time_s.empty()) {
     for (std::size_t r = 0; r < nrows; ++r) {
@@ -194,7 +211,12 @@ PlateForce parse_force(std::string_view text, const std::string& file) {
   PlateForce pf;
   std::size_t i = read_header(lines, pf.header);
   pf.rate_hz = header_number(pf.header, "FREQUENCY", file, true);
-  if (!(pf.rate_hz > 0.0)) throw InputError(file, "FREQUENCY must be positive", 0, 0, "FREQUENCY");
+  if (!(pf.rate_hz > 0.0)) {
+    throw InputError(file, "FREQUENCY must be positive", pf.header.line("FREQUENCY"), 2,
+                     "FREQUENCY");
+  }
+  check_sampling_rate(pf.rate_hz, RecordKind::force, file, pf.header.line("FREQUENCY"), 2,
+                      "FREQUENCY");
   const double ns = header_number(pf.header, "NO_OF_SAMPLES", file, false);
   const double fs = header_number(pf.header, "FIRST_SAMPLE", file, false);
   pf.first_sample = std::isfinite(fs) ? std::lround(fs) : 1;
@@ -259,8 +281,10 @@ PlateForce parse_force(std::string_view text, const std::string& file) {
     }
   }
   if (std::isfinite(ns) && std::lround(ns) != static_cast<long>(nrows)) {
-    throw InputError(file, "NO_OF_SAMPLES is " + std::to_string(std::lround(ns)) + " but " +
-                               std::to_string(nrows) + " data rows follow (truncated?)");
+    throw InputError(file,
+                     "NO_OF_SAMPLES is " + std::to_string(std::lround(ns)) + " but " +
+                         std::to_string(nrows) + " data rows follow (truncated?)",
+                     pf.header.line("NO_OF_SAMPLES"), 2, "NO_OF_SAMPLES");
   }
   return pf;
 }

@@ -17,9 +17,12 @@ namespace quadwalk::qtm {
 // Header lines "KEY<TAB>value<TAB>value...", in file order.
 struct TsvHeader {
   std::vector<std::pair<std::string, std::vector<std::string>>> entries;
+  std::vector<long> line_numbers;  // 1-based line of each entry in the file (for messages)
   // First value of KEY, or nullptr.
   const std::string* find(std::string_view key) const;
   const std::vector<std::string>* values(std::string_view key) const;
+  // The line KEY is on, or 0 when absent.
+  long line(std::string_view key) const;
 };
 
 struct Markers3d {

@@ -220,7 +220,7 @@ plain_case("grf_nan_storm", grf=lambda t: map_rows(t, lambda i, f: f[:1] + ["nan
            expect=[r"(?i)grf|force|Fz|nan|missing|gap"], why="1300 ms of the force record NaN")
 plain_case("grf_absurd_rate",
            grf=lambda t: map_rows(t, lambda i, f: ["%.9f" % ((i - 1) * 1e-7)] + f[1:]),
-           expect=[r"force record 0\.00-0\.00 s does not cover"],
+           expect=[r"grf\.csv:3:1: field 'time'", r"1e\+07 Hz", r"not plausible", r"seconds"],
            why="time step 0.1 us: a 10 MHz force plate")
 plain_case("grf_time_backwards", grf=lambda t: set_field(t, 500, 0, "0.100"),
            expect=[r"grf\.csv:501", r"(?i)time"], why="one time stamp out of order")
@@ -255,11 +255,11 @@ plain_case("markers_missing_marker",
            expect=[r"markers\.csv", r"RF"], why="no RF marker columns")
 plain_case("markers_wrong_units",
            markers=lambda t: map_rows(t, lambda i, f: f[:1] + [("%.2f" % (1000 * float(v))) if v.strip() else "" for v in f[1:]]),
-           expect=[r"(?i)units|mm|metre|speed|theta|height|contact|implausible"],
+           expect=[r"markers\.csv:\d+:\d+: field '\w+_[xyz]'", r"not plausible", r"millimetres"],
            why="marker positions in mm, not m")
 plain_case("markers_absurd_rate",
            markers=lambda t: map_rows(t, lambda i, f: ["%.6f" % ((i - 1) * 10.0)] + f[1:]),
-           expect=[r"marker_cutoff_hz", r"Nyquist", r"0\.1 Hz sampling"],
+           expect=[r"markers\.csv:3:1: field 'time'", r"0\.1 Hz", r"not plausible"],
            why="one marker frame every 10 s (0.1 Hz)")
 plain_case("trial_yaml_broken", yaml=lambda t: t + "notes: [unclosed\n",
            expect=[r"trial\.yaml:\d+", r"(?i)yaml"], why="trial.yaml not valid YAML")
@@ -297,12 +297,12 @@ lab_case("qtm_truncated", {"walk.tsv": q3[: int(len(q3) * 0.7)].rsplit("\t", 2)[
                            "walk_f_1.tsv": qtm_force()},
          expect=[r"walk\.tsv:\d+"], why="the 3D export cut mid-row")
 lab_case("qtm_wrong_type", {"walk.tsv": qtm_3d(freq="fast"), "walk_f_1.tsv": qtm_force()},
-         expect=[r"walk\.tsv", r"FREQUENCY", r"fast"], why="FREQUENCY fast")
+         expect=[r"walk\.tsv:\d+:2: field 'FREQUENCY'", r"fast"], why="FREQUENCY fast")
 lab_case("qtm_huge_declared_frames", {"walk.tsv": qtm_3d(frames=2000000000),
                                       "walk_f_1.tsv": qtm_force()},
          expect=[r"walk\.tsv", r"NO_OF_FRAMES|frames|rows"], why="NO_OF_FRAMES 2e9, 408 rows")
 lab_case("qtm_absurd_rate", {"walk.tsv": qtm_3d(), "walk_f_1.tsv": qtm_force(freq="0.001")},
-         expect=[r"cutoff_hz", r"Nyquist", r"0\.001 Hz sampling"],
+         expect=[r"walk_f_1\.tsv:2:2: field 'FREQUENCY'", r"0\.001 Hz", r"not plausible"],
          why="the force export's FREQUENCY is 0.001 Hz")
 lab_case("qtm_missing_plate", {"walk.tsv": qtm_3d()},
          expect=[r"walk\.tsv", r"(?i)force export"], why="a 3D export with no force export")

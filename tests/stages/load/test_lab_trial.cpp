@@ -352,3 +352,30 @@ TEST(LabTrial, C3dWithoutPlatesRefused) {
     EXPECT_NE(e.message().find("no force plates"), std::string::npos) << e.what();
   }
 }
+
+// A header fault is named by its line and the value's column (2: after the key), like a data
+// fault; the plausibility of FREQUENCY is checked there too (stages/load/plausible.hpp).
+std::string qtm_header_with_frequency(const std::string& freq) {
+  return "NO_OF_FRAMES\t2\nNO_OF_CAMERAS\t8\nNO_OF_MARKERS\t1\nFREQUENCY\t" + freq +
+         "\nNO_OF_ANALOG\t0\nANALOG_FREQUENCY\t0\nDESCRIPTION\t--\n"
+         "TIME_STAMP\t2024-01-01, 10:00:00\t0.0\nDATA_INCLUDED\t3D\nMARKER_NAMES\ttrunk\n"
+         "Frame\tTime\ttrunk X\ttrunk Y\ttrunk Z\n"
+         "1\t0.00000\t100.0\t10.0\t500.0\n2\t0.01000\t101.0\t10.0\t500.0\n";
+}
+
+TEST(QtmTsvHeader, FaultsNameTheirLine) {
+  EXPECT_DOUBLE_EQ(qtm::parse_markers_3d(qtm_header_with_frequency("100"), "ok.tsv").rate_hz,
+                   100.0);
+  for (const char* freq : {"fast", "0.5"}) {
+    SCOPED_TRACE(freq);
+    try {
+      qtm::parse_markers_3d(qtm_header_with_frequency(freq), "walk.tsv");
+      FAIL() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "walk.tsv");
+      EXPECT_EQ(e.line(), 4);
+      EXPECT_EQ(e.column(), 2);
+      EXPECT_EQ(e.field(), "FREQUENCY");
+    }
+  }
+}

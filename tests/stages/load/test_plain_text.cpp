@@ -33,9 +33,9 @@ TEST(MarkersCsv, GroupsAxesByName) {
   const auto r = parse_markers_csv(
       "time,trunk_x,trunk_y,trunk_z,LH_x,LH_y,LH_z\n"
       "0,1,2,3,4,5,6\n"
-      "0.25,1.5,2,3,,5,6\n",
+      "0.01,1.5,2,3,,5,6\n",
       "markers.csv");
-  EXPECT_DOUBLE_EQ(r.rate_hz, 4.0);
+  EXPECT_DOUBLE_EQ(r.rate_hz, 100.0);
   ASSERT_EQ(r.names.size(), 2u);
   EXPECT_EQ(r.names[0], "trunk");
   EXPECT_EQ(r.names[1], "LH");
@@ -75,5 +75,41 @@ TEST(TrialYaml, BadYamlNamesLine) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "trial.yaml");
     EXPECT_GT(e.line(), 0);
+  }
+}
+
+// Numbers that parse but cannot be a dog on a plate are reported where they are, with the
+// likely cause (stages/load/plausible.hpp).
+TEST(PlainTextPlausibility, ForceRateInMicrosecondsNamed) {
+  try {
+    parse_grf_csv("time,Fx,Fy,Fz\n0,0,0,100\n0.0000001,0,0,101\n0.0000002,0,0,102\n", "grf.csv");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.column(), 1);
+    EXPECT_EQ(e.field(), "time");
+    EXPECT_NE(e.message().find("1e+07 Hz"), std::string::npos) << e.message();
+    EXPECT_NE(e.message().find("seconds"), std::string::npos) << e.message();
+  }
+}
+
+TEST(PlainTextPlausibility, MarkerRateLimitsAreInclusive) {
+  // 5 Hz (0.2 s) is the lowest marker rate accepted, 4 Hz is refused.
+  EXPECT_NO_THROW(parse_markers_csv("time,a_x,a_y,a_z\n0,0,0,0.5\n0.2,0,0,0.5\n", "m.csv"));
+  EXPECT_THROW(parse_markers_csv("time,a_x,a_y,a_z\n0,0,0,0.5\n0.25,0,0,0.5\n", "m.csv"),
+               InputError);
+}
+
+TEST(PlainTextPlausibility, MarkersInMillimetresNamed) {
+  try {
+    parse_markers_csv("time,trunk_x,trunk_y,trunk_z\n0,0.5,0.1,0.6\n0.01,512.5,100,600\n",
+                      "markers.csv");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.column(), 2);
+    EXPECT_EQ(e.field(), "trunk_x");
+    EXPECT_NE(e.message().find("512.5"), std::string::npos) << e.message();
+    EXPECT_NE(e.message().find("millimetres"), std::string::npos) << e.message();
   }
 }
