@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/stages/load/real_files.hpp"
+
 #include <cmath>
 #include <filesystem>
 
@@ -14,21 +16,11 @@
 
 namespace fs = std::filesystem;
 using namespace quadwalk;
+using quadwalk::testing::c3d_org;
+using quadwalk::testing::shared_data;
 using namespace quadwalk::c3d;
 
 namespace {
-
-fs::path c3d_org(const std::string& name) {
-  return fs::path(QUADWALK_SOURCE_DIR) / "tests" / "data" / "c3d-org" / name;
-}
-fs::path shared_data() {
-  return fs::path(QUADWALK_SHARED_DIR) / "real_data";
-}
-
-#define SKIP_WITHOUT_SHARED()                           \
-  if (!fs::is_directory(shared_data()))                 \
-  GTEST_SKIP() << "not run: " << shared_data().string() \
-               << " is absent (the real files that may not be copied into the project)"
 
 std::vector<double> values(const C3dFile& f, const char* g, const char* n) {
   const Parameter* p = f.find(g, n);

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/stages/load/real_files.hpp"
+
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -15,16 +17,11 @@
 
 namespace fs = std::filesystem;
 using namespace quadwalk;
+using quadwalk::testing::c3d_org;
+using quadwalk::testing::shared_data;
 using namespace quadwalk::c3d;
 
 namespace {
-
-fs::path c3d_org(const std::string& name) {
-  return fs::path(QUADWALK_SOURCE_DIR) / "tests" / "data" / "c3d-org" / name;
-}
-fs::path shared_data() {
-  return fs::path(QUADWALK_SHARED_DIR) / "real_data";
-}
 
 bool has_warning(const std::vector<std::string>& ws, const std::string& part) {
   for (const auto& w : ws) {
@@ -205,9 +202,7 @@ TEST(ForcePlateReal, Type3FourPlatesFromPaddedTable) {
 }
 
 TEST(ForcePlateReal, QualisysZeroCalMatrixAndChannels58To69) {
-  if (!fs::is_directory(shared_data())) {
-    GTEST_SKIP() << "not run: " << shared_data().string() << " is absent";
-  }
+  SKIP_WITHOUT_SHARED();
   const C3dFile f = read_c3d(shared_data() / "ezc3d-testFiles" / "Qualisys.c3d");
   const auto d = describe_plates(f);
   ASSERT_EQ(d.size(), 2u);

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/stages/load/real_files.hpp"
+
 #include <sstream>
 
 #include <cmath>
@@ -20,23 +22,16 @@
 
 namespace fs = std::filesystem;
 using namespace quadwalk;
+using quadwalk::testing::shared_data;
 
 namespace {
 
-fs::path shared_data() {
-  return fs::path(QUADWALK_SHARED_DIR) / "real_data";
-}
 fs::path qtm_dir() {
   return shared_data() / "qtm-tsv";
 }
 fs::path osim_dir() {
   return shared_data() / "opensim-models";
 }
-
-#define SKIP_WITHOUT_SHARED()                           \
-  if (!fs::is_directory(shared_data()))                 \
-  GTEST_SKIP() << "not run: " << shared_data().string() \
-               << " is absent (real files that may not be copied into the project)"
 
 fs::path make_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("quadwalk_test_lab_" + name);
