@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <optional>
 
@@ -194,6 +195,19 @@ std::string temp_suffix() {
   return std::string(".h5.tmp-") + host + "-" + std::to_string(::getpid());
 }
 
+bool process_alive(pid_t pid) {
+  if (::kill(pid, 0) != 0 && errno == ESRCH) return false;
+  // kill(pid, 0) also succeeds for a zombie (a writer killed but not yet reaped by its
+  // parent, e.g. a batch worker whose parent was killed with it): it writes nothing more.
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return true;  // no /proc: trust kill()
+  const auto close = line.rfind(')');          // "pid (comm) state ...": comm may hold ')'
+  if (close == std::string::npos || close + 2 >= line.size()) return true;
+  const char state = line[close + 2];
+  return state != 'Z' && state != 'X';
+}
+
 void remove_stale_temporaries(const fs::path& dir) {
   char host[256] = {0};
   if (::gethostname(host, sizeof host - 1) != 0) return;
@@ -208,7 +222,7 @@ void remove_stale_temporaries(const fs::path& dir) {
     const long pid = std::strtol(pid_text.c_str(), &end, 10);
     if (end == pid_text.c_str() || *end != 0 || pid <= 0) continue;
     // Only files whose writer is gone: another live run may be writing.
-    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) fs::remove(e.path(), ec);
+    if (!process_alive(static_cast<pid_t>(pid))) fs::remove(e.path(), ec);
   }
 }
 

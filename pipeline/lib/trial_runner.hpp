@@ -12,6 +12,8 @@
 // back); the first stale stage and everything after it are recomputed. A
 // file whose final hash matches is left untouched.
 
+#include <sys/types.h>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -53,8 +55,10 @@ TrialRun process_trial(const std::filesystem::path& trial_dir, const DogConfig& 
 // can tell their own leftovers from another live run's).
 std::string temp_suffix();
 // Removes temporary trial files in `dir` left by dead processes of this host
-// (a batch killed mid-write).
+// (a batch killed mid-write); a zombie (exited, not yet reaped) counts as dead.
 void remove_stale_temporaries(const std::filesystem::path& dir);
+// True while `pid` runs on this host (false when it is gone or a zombie).
+bool process_alive(pid_t pid);
 
 // The summary row stored in a trial file (root attribute summary_json).
 TrialSummary read_trial_summary(const std::filesystem::path& h5_file);

@@ -1,0 +1,62 @@
+// remove_stale_temporaries: a temporary trial file is removed only when the process that was
+// writing it is gone (exited, or a zombie nobody has reaped yet); a live writer's file stays.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "pipeline/lib/trial_runner.hpp"
+
+namespace fs = std::filesystem;
+using namespace quadwalk;
+
+namespace {
+
+// ".h5.tmp-<host>-" as temp_suffix() writes it, without the pid.
+std::string prefix() {
+  const std::string s = temp_suffix();
+  return s.substr(0, s.rfind('-') + 1);
+}
+
+fs::path touch(const fs::path& dir, const std::string& name) {
+  std::ofstream(dir / name) << "partial";
+  return dir / name;
+}
+
+}  // namespace
+
+TEST(StaleTemporaries, OnlyDeadWritersFilesGo) {
+  const fs::path dir = fs::temp_directory_path() / "quadwalk_test_stale";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+
+  const pid_t exited = ::fork();  // exits and is reaped: gone
+  if (exited == 0) ::_exit(0);
+  ASSERT_GT(exited, 0);
+  ASSERT_EQ(::waitpid(exited, nullptr, 0), exited);
+
+  const pid_t zombie = ::fork();  // exits, not reaped until the end: a zombie
+  if (zombie == 0) ::_exit(0);
+  ASSERT_GT(zombie, 0);
+  // Wait until it has exited (the state turns to Z), without reaping it.
+  for (int i = 0; i < 2000 && process_alive(zombie); ++i) ::usleep(1000);
+  EXPECT_FALSE(process_alive(zombie));
+  EXPECT_TRUE(process_alive(::getpid()));
+
+  const fs::path live = touch(dir, "t1" + prefix() + std::to_string(::getpid()));
+  const fs::path dead = touch(dir, "t2" + prefix() + std::to_string(exited));
+  const fs::path undead = touch(dir, "t3" + prefix() + std::to_string(zombie));
+  const fs::path other_host = touch(dir, "t4.h5.tmp-elsewhere-" + std::to_string(exited));
+  const fs::path finished = touch(dir, "t5.h5");
+
+  remove_stale_temporaries(dir);
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_FALSE(fs::exists(undead));
+  EXPECT_TRUE(fs::exists(other_host));  // another host's run: not ours to judge
+  EXPECT_TRUE(fs::exists(finished));
+  ASSERT_EQ(::waitpid(zombie, nullptr, 0), zombie);
+  fs::remove_all(dir);
+}
