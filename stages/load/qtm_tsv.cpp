@@ -97,6 +97,16 @@ double header_number(const TsvHeader& h, std::string_view key, const std::string
   return number(*v, file, h.line(key), 2, std::string(key));
 }
 
+// FREQUENCY: present, a number, positive and plausible for the record (plausible.hpp); each
+// fault named at its line.
+double header_rate(const TsvHeader& h, RecordKind kind, const std::string& file) {
+  const double rate = header_number(h, "FREQUENCY", file, true);
+  const long line = h.line("FREQUENCY");
+  if (!(rate > 0.0)) throw InputError(file, "FREQUENCY must be positive", line, 2, "FREQUENCY");
+  check_sampling_rate(rate, kind, file, line, 2, "FREQUENCY");
+  return rate;
+}
+
 }  // namespace
 
 const std::string* TsvHeader::find(std::string_view key) const {
@@ -133,13 +143,7 @@ Markers3d parse_markers_3d(std::string_view text, const std::string& file) {
   const std::vector<Line> lines = split_lines(text);
   Markers3d m;
   std::size_t i = read_header(lines, m.header);
-  m.rate_hz = header_number(m.header, "FREQUENCY", file, true);
-  if (!(m.rate_hz > 0.0)) {
-    throw InputError(file, "FREQUENCY must be positive", m.header.line("FREQUENCY"), 2,
-                     "FREQUENCY");
-  }
-  check_sampling_rate(m.rate_hz, RecordKind::markers, file, m.header.line("FREQUENCY"), 2,
-                      "FREQUENCY");
+  m.rate_hz = header_rate(m.header, RecordKind::markers, file);
   const double nf = header_number(m.header, "NO_OF_FRAMES", file, false);
   if (const auto* names = m.header.values("MARKER_NAMES")) m.names = *names;
   if (m.names.empty()) throw InputError(file, "header key MARKER_NAMES missing or empty");
@@ -210,13 +214,7 @@ PlateForce parse_force(std::string_view text, const std::string& file) {
   const std::vector<Line> lines = split_lines(text);
   PlateForce pf;
   std::size_t i = read_header(lines, pf.header);
-  pf.rate_hz = header_number(pf.header, "FREQUENCY", file, true);
-  if (!(pf.rate_hz > 0.0)) {
-    throw InputError(file, "FREQUENCY must be positive", pf.header.line("FREQUENCY"), 2,
-                     "FREQUENCY");
-  }
-  check_sampling_rate(pf.rate_hz, RecordKind::force, file, pf.header.line("FREQUENCY"), 2,
-                      "FREQUENCY");
+  pf.rate_hz = header_rate(pf.header, RecordKind::force, file);
   const double ns = header_number(pf.header, "NO_OF_SAMPLES", file, false);
   const double fs = header_number(pf.header, "FIRST_SAMPLE", file, false);
   pf.first_sample = std::isfinite(fs) ? std::lround(fs) : 1;
