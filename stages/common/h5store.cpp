@@ -60,6 +60,18 @@ bool name_carries_units(const std::string& name, const std::string& units) {
   return false;
 }
 
+namespace {
+
+// Attributes have no attributes, so a scalar's or a list's units live in its name.
+void require_units_in_name(const char* writer, const std::string& name, const std::string& units) {
+  if (!name_carries_units(name, units)) {
+    throw std::logic_error(std::string(writer) + ": name '" + name +
+                           "' does not end with the suffix of its units '" + units + "'");
+  }
+}
+
+}  // namespace
+
 void quiet_errors() {
   H5::Exception::dontPrint();
 }
@@ -141,10 +153,7 @@ void write_scalar(H5::Group& g, const std::string& name, double value, const std
   // A scalar result is an attribute of its stage group, not a dataset: an HDF5 dataset costs
   // an object header, a link and its own `units` attribute, and the ~45 scalars of a trial
   // were ~15% of its run time (docs/performance.md). The name carries the units instead.
-  if (!name_carries_units(name, units)) {
-    throw std::logic_error("h5::write_scalar: name '" + name + "' does not end with the suffix of " +
-                           "its units '" + units + "'");
-  }
+  require_units_in_name("h5::write_scalar", name, units);
   set_attr(g, name, value);
 }
 
@@ -233,10 +242,7 @@ Eigen::MatrixXd read_matrix(const H5::Group& g, const std::string& name) {
 
 void write_list(H5::Group& g, const std::string& name, const std::vector<double>& v,
                 const std::string& units) {
-  if (!name_carries_units(name, units)) {
-    throw std::logic_error("h5::write_list: name '" + name + "' does not end with the suffix of " +
-                           "its units '" + units + "'");
-  }
+  require_units_in_name("h5::write_list", name, units);
   // An empty list has a null dataspace (HDF5 has no zero-length simple attribute).
   const hsize_t dims[1] = {v.size()};
   const hid_t space = v.empty() ? H5Screate(H5S_NULL) : H5Screate_simple(1, dims, nullptr);
