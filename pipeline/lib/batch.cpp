@@ -309,8 +309,8 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
   }
   ::sigaction(SIGPIPE, &previous, nullptr);
   if (!exiting.empty()) {
-    // Reap them off the critical path: a thread that only waits (no HDF5, no allocation
-    // shared with the main thread), started after the last fork.
+    // Reap them off the critical path: a thread that only waits for these pids (no HDF5),
+    // started after this batch's last fork; if the process ends first, init reaps them.
     std::thread([pids = std::move(exiting)] {
       for (const pid_t pid : pids) {
         while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
