@@ -1,9 +1,9 @@
 #pragma once
 // The model stage's HDF5 adapter: the /model group. Series over one stride
 // from hind contact (t_s, hind_angle_rad, x_m, z_m, vx/vz, ax/az, Fx_N,
-// Fz_N, Ep_J, Ek_J, Erot_J, P_com_W, body_angle_rad), the contacts
+// Fz_N, Ep_J, Ek_J, Erot_J, P_com_W, body_angle_rad) as datasets; the contacts
 // (contact_t_s, contact_is_fore, contact_gamma_rad, contact_v_before_mps,
-// contact_dE_coll_J) and the scalars (Ep_amp_mod_J, Ek_amp_J, Erot_amp_J,
+// contact_dE_coll_J: list attributes) and the scalar attributes (Ep_amp_mod_J, Ek_amp_J, Erot_amp_J,
 // E_total_J, theta_hind_rad, theta_fore_rad, phase_geom_pct,
 // phase_time_pct, dE_hind_J, dE_fore_J, dE_step_J, az_min_mps2), with the
 // strategy and integrator as attributes.
