@@ -7,9 +7,13 @@
 #include <iostream>
 
 #include "pipeline/cli/commands.hpp"
+#include "pipeline/lib/heap.hpp"
 #include "stages/common/errors.hpp"
 
 int main(int argc, char** argv) {
+  // Populate the heap up front: page faults are this tool's largest fixed cost on VMs
+  // (pipeline/lib/heap.hpp, docs/performance.md).
+  quadwalk::prepare_heap();
   CLI::App app{"quadwalk: forceplate mechanics of quadrupedal walking (Usherwood et al.)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "quadwalk 0.1.0");

@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pipeline/lib/heap.hpp"
 #include "stages/common/errors.hpp"
 
 namespace fs = std::filesystem;
@@ -168,6 +169,7 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
       return false;
     }
     if (pid == 0) {
+      prepare_worker_heap();
       ::close(jobs_pipe[1]);
       ::close(report_pipe[0]);
       for (const auto& [fd, w] : workers) {  // the other workers' pipes are not ours

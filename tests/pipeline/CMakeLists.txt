@@ -5,6 +5,9 @@ quadwalk_test(test_pipeline SOURCES test_config.cpp test_summary.cpp test_trial_
 target_compile_definitions(test_pipeline PRIVATE QUADWALK_BINARY="$<TARGET_FILE:quadwalk>")
 add_dependencies(test_pipeline quadwalk)
 
+# The heap warm-up (pipeline/lib/heap.hpp): its own binary, as it changes the allocator.
+quadwalk_test(test_heap SOURCES test_heap.cpp DEPS quadwalk_pipeline)
+
 # The command line: exit statuses and the printed row.
 add_test(NAME cli_trial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trial.sh $<TARGET_FILE:quadwalk>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_trial_out)
