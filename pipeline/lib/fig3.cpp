@@ -37,18 +37,17 @@ std::vector<fs::path> plot_trial(const fs::path& h5_file, const fs::path& stem, 
   for (std::size_t at = title.find('_'); at != std::string::npos; at = title.find('_', at + 2)) {
     title.replace(at, 1, "\\_");
   }
-  const auto t = h5::read_vector(com, "t_s");
-  std::string body =
-      data_block("obs", {t, minus_mean(h5::read_vector(en, "Ep_J")),
-                         minus_mean(h5::read_vector(en, "Ek_J")), h5::read_vector(com, "ax_mps2"),
-                         h5::read_vector(com, "az_mps2"), h5::read_vector(en, "P_com_W")});
+  const h5::Table cs = h5::read_table(com, "series");
+  const h5::Table es = h5::read_table(en, "series");
+  std::string body = data_block(
+      "obs", {cs.column("t_s"), minus_mean(es.column("Ep_J")), minus_mean(es.column("Ek_J")),
+              cs.column("ax_mps2"), cs.column("az_mps2"), es.column("P_com_W")});
   const bool model = f.nameExists("model");
   if (model) {
-    const H5::Group m = f.openGroup("model");
-    body +=
-        data_block("mod", {h5::read_vector(m, "t_s"), minus_mean(h5::read_vector(m, "Ep_J")),
-                           minus_mean(h5::read_vector(m, "Ek_J")), h5::read_vector(m, "ax_mps2"),
-                           h5::read_vector(m, "az_mps2"), h5::read_vector(m, "P_com_W")});
+    const h5::Table ms = h5::read_table(f.openGroup("model"), "series");
+    body += data_block(
+        "mod", {ms.column("t_s"), minus_mean(ms.column("Ep_J")), minus_mean(ms.column("Ek_J")),
+                ms.column("ax_mps2"), ms.column("az_mps2"), ms.column("P_com_W")});
   }
   // Foot-contact bars: one row per foot, time relative to H1, clipped to the stride.
   std::vector<double> bar_y, bar_on, bar_off;
@@ -84,9 +83,8 @@ std::vector<fs::path> plot_trial(const fs::path& h5_file, const fs::path& stem, 
       "set yrange [-20:20]\n" + panel(4, "a_x (m s^{-2})", "C") + panel(5, "a_z (m s^{-2})", "D");
   // The model's power has spikes at the contacts (a step change of energy
   // over one sample): scale the panel to the observed power so both show.
-  const auto p_obs = h5::read_vector(en, "P_com_W");
   double p_max = 1.0;
-  for (double v : p_obs) p_max = std::max(p_max, std::abs(v));
+  for (double v : es.column("P_com_W")) p_max = std::max(p_max, std::abs(v));
   body += "set yrange [" + std::to_string(-2.5 * p_max) + ":" + std::to_string(2.5 * p_max) +
           "]\n" + panel(6, "P_{COM} (W)", "E");
   body +=

@@ -41,12 +41,13 @@ namespace {
 // are recognised as stale (and never read back with the wrong layout).
 // 2: scalar results moved from scalar datasets to group attributes (every stage at once).
 // 3: the per-event lists (contacts of each foot, the model's contacts) too (events, model).
+// 3 (com, energetics), 4 (model): the series became one table per group (h5::write_table).
 constexpr long kLoadVersion = 2;
 constexpr long kFilterVersion = 2;
 constexpr long kEventsVersion = 3;
-constexpr long kComVersion = 2;
-constexpr long kEnergeticsVersion = 2;
-constexpr long kModelVersion = 3;
+constexpr long kComVersion = 3;
+constexpr long kEnergeticsVersion = 3;
+constexpr long kModelVersion = 4;
 
 // Shortest text that reads back to the same double: canonical for hashing.
 std::string num_text(double v) {

@@ -5,14 +5,15 @@
 namespace quadwalk {
 
 void write_com(H5::Group& g, const ComOutput& c) {
-  h5::write_vector(g, "t_s", c.t_s, "s");
-  h5::write_vector(g, "ax_mps2", c.ax_mps2, "m/s^2");
-  h5::write_vector(g, "az_mps2", c.az_mps2, "m/s^2");
-  h5::write_vector(g, "vx_mps", c.vx_mps, "m/s");
-  h5::write_vector(g, "vz_mps", c.vz_mps, "m/s");
-  h5::write_vector(g, "z_m", c.z_m, "m");
-  h5::write_vector(g, "Fx_N", c.Fx_N, "N");
-  h5::write_vector(g, "Fz_N", c.Fz_N, "N");
+  h5::write_table(g, "series",
+                  {{"t_s", &c.t_s, "s"},
+                   {"ax_mps2", &c.ax_mps2, "m/s^2"},
+                   {"az_mps2", &c.az_mps2, "m/s^2"},
+                   {"vx_mps", &c.vx_mps, "m/s"},
+                   {"vz_mps", &c.vz_mps, "m/s"},
+                   {"z_m", &c.z_m, "m"},
+                   {"Fx_N", &c.Fx_N, "N"},
+                   {"Fz_N", &c.Fz_N, "N"}});
   h5::write_scalar(g, "dt_s", c.dt_s, "s");
   h5::write_scalar(g, "plate_mass_kg", c.plate_mass_kg, "kg");
   h5::write_scalar(g, "mass_kg", c.mass_kg, "kg");
@@ -27,14 +28,15 @@ void write_com(H5::Group& g, const ComOutput& c) {
 
 ComOutput read_com(const H5::Group& g) {
   ComOutput c;
-  c.t_s = h5::read_vector(g, "t_s");
-  c.ax_mps2 = h5::read_vector(g, "ax_mps2");
-  c.az_mps2 = h5::read_vector(g, "az_mps2");
-  c.vx_mps = h5::read_vector(g, "vx_mps");
-  c.vz_mps = h5::read_vector(g, "vz_mps");
-  c.z_m = h5::read_vector(g, "z_m");
-  c.Fx_N = h5::read_vector(g, "Fx_N");
-  c.Fz_N = h5::read_vector(g, "Fz_N");
+  const h5::Table series = h5::read_table(g, "series");
+  c.t_s = series.column("t_s");
+  c.ax_mps2 = series.column("ax_mps2");
+  c.az_mps2 = series.column("az_mps2");
+  c.vx_mps = series.column("vx_mps");
+  c.vz_mps = series.column("vz_mps");
+  c.z_m = series.column("z_m");
+  c.Fx_N = series.column("Fx_N");
+  c.Fz_N = series.column("Fz_N");
   c.dt_s = h5::read_scalar(g, "dt_s");
   c.plate_mass_kg = h5::read_scalar(g, "plate_mass_kg");
   c.mass_kg = h5::read_scalar(g, "mass_kg");

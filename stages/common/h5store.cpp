@@ -47,10 +47,9 @@ H5::DataSet create_dataset(H5::Group& g, const std::string& name, const H5::Data
 bool name_carries_units(const std::string& name, const std::string& units) {
   // The suffix each unit is written with in quadwalk's names (V_mps, T_s, phase_pct, ...).
   static const std::pair<const char*, const char*> kSuffix[] = {
-      {"s", "_s"},       {"m", "_m"},         {"m/s", "_mps"},   {"m/s^2", "_mps2"},
-      {"J", "_J"},       {"W", "_W"},         {"N", "_N"},       {"kg", "_kg"},
-      {"Hz", "_hz"},     {"rad", "_rad"},     {"deg", "_deg"},   {"%", "_pct"},
-      {"kg m^2", "_kgm2"}};
+      {"s", "_s"},     {"m", "_m"},   {"m/s", "_mps"},    {"m/s^2", "_mps2"}, {"J", "_J"},
+      {"W", "_W"},     {"N", "_N"},   {"kg", "_kg"},      {"Hz", "_hz"},      {"rad", "_rad"},
+      {"deg", "_deg"}, {"%", "_pct"}, {"kg m^2", "_kgm2"}};
   if (units == "1") return true;  // dimensionless: froude, energy_recovery, *_duty_factor
   for (const auto& [u, suffix] : kSuffix) {
     if (units != u) continue;
@@ -193,8 +192,8 @@ hid_t scalar_space() {
 }
 
 void write_attr(const H5::H5Object& obj, const std::string& name, hid_t type, const void* value) {
-  const hid_t a = H5Acreate2(obj.getId(), name.c_str(), type, scalar_space(), H5P_DEFAULT,
-                             H5P_DEFAULT);
+  const hid_t a =
+      H5Acreate2(obj.getId(), name.c_str(), type, scalar_space(), H5P_DEFAULT, H5P_DEFAULT);
   if (a < 0) throw H5::AttributeIException("set_attr", "cannot create attribute '" + name + "'");
   const herr_t written = H5Awrite(a, type, value);
   const herr_t closed = H5Aclose(a);
@@ -204,6 +203,127 @@ void write_attr(const H5::H5Object& obj, const std::string& name, hid_t type, co
 }
 
 }  // namespace
+
+void write_table(H5::Group& g, const std::string& name, const std::vector<Column>& columns) {
+  if (columns.empty()) throw std::logic_error("h5::write_table: " + name + " has no columns");
+  const std::size_t rows = columns.front().values->size();
+  const std::size_t k = columns.size();
+  for (std::size_t j = 0; j < k; ++j) {
+    const Column& c = columns[j];
+    require_units_in_name("h5::write_table", c.name, c.units);
+    if (c.values->size() != rows) {
+      throw std::logic_error("h5::write_table: column '" + c.name + "' of " + name + " has " +
+                             std::to_string(c.values->size()) + " rows, '" + columns.front().name +
+                             "' " + std::to_string(rows));
+    }
+    for (std::size_t i = 0; i < j; ++i) {
+      if (columns[i].name == c.name) {
+        throw std::logic_error("h5::write_table: column '" + c.name + "' twice in " + name);
+      }
+    }
+  }
+  // Memory and file use the same packed type, so the write needs no conversion (and no
+  // conversion buffer).
+  const std::size_t record = k * sizeof(double);
+  const hid_t type = H5Tcreate(H5T_COMPOUND, record);
+  if (type < 0) throw H5::DataTypeIException("write_table", "cannot make the type of " + name);
+  bool ok = true;
+  for (std::size_t j = 0; j < k; ++j) {
+    ok = ok && H5Tinsert(type, columns[j].name.c_str(), j * sizeof(double), H5T_NATIVE_DOUBLE) >= 0;
+  }
+  std::vector<double> buf(rows * k);
+  for (std::size_t j = 0; j < k; ++j) {
+    const std::vector<double>& v = *columns[j].values;
+    for (std::size_t i = 0; i < rows; ++i) buf[i * k + j] = v[i];
+  }
+  const hsize_t dims[1] = {rows};
+  const hid_t space = H5Screate_simple(1, dims, nullptr);
+  const hid_t ds = ok && space >= 0 ? H5Dcreate2(g.getId(), name.c_str(), type, space, H5P_DEFAULT,
+                                                 creation_plist(rows * record).getId(), H5P_DEFAULT)
+                                    : -1;
+  const herr_t written =
+      ds < 0 ? -1 : (rows == 0 ? 0 : H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()));
+  // The units, in field order, as one attribute: a 1-D array of strings.
+  herr_t units_written = -1;
+  if (ds >= 0) {
+    std::vector<const char*> units;
+    for (const Column& c : columns) units.push_back(c.units.c_str());
+    const hsize_t n[1] = {k};
+    const hid_t us = H5Screate_simple(1, n, nullptr);
+    const hid_t a = H5Acreate2(ds, "units", vlen_utf8_type(), us, H5P_DEFAULT, H5P_DEFAULT);
+    units_written = a < 0 ? -1 : H5Awrite(a, vlen_utf8_type(), units.data());
+    if (a >= 0 && H5Aclose(a) < 0) units_written = -1;
+    H5Sclose(us);
+  }
+  const herr_t closed = ds < 0 ? -1 : H5Dclose(ds);
+  if (space >= 0) H5Sclose(space);
+  H5Tclose(type);
+  if (!ok || written < 0 || units_written < 0 || closed < 0) {
+    throw H5::DataSetIException("write_table", "cannot write table '" + name + "'");
+  }
+}
+
+const std::vector<double>& Table::column(std::string_view name) const {
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    if (names[j] == name) return columns[j];
+  }
+  throw H5::DataSetIException("read_table", dataset + " has no column '" + std::string(name) + "'");
+}
+
+Table read_table(const H5::Group& g, const std::string& name) {
+  Table t;
+  t.dataset = g.getObjName() + "/" + name;
+  const H5::DataSet ds = g.openDataSet(name);
+  const hid_t file_type = H5Dget_type(ds.getId());
+  const bool compound = file_type >= 0 && H5Tget_class(file_type) == H5T_COMPOUND;
+  const int k = compound ? H5Tget_nmembers(file_type) : -1;
+  if (k <= 0) {
+    if (file_type >= 0) H5Tclose(file_type);
+    throw H5::DataSetIException("read_table", t.dataset + " is not a table of named columns");
+  }
+  // Read every field as a native double, packed in file order (HDF5 converts by name).
+  const auto nk = static_cast<std::size_t>(k);
+  const hid_t mem = H5Tcreate(H5T_COMPOUND, nk * sizeof(double));
+  bool ok = mem >= 0;
+  for (unsigned j = 0; ok && j < static_cast<unsigned>(k); ++j) {
+    char* field = H5Tget_member_name(file_type, j);
+    ok = field != nullptr && H5Tinsert(mem, field, j * sizeof(double), H5T_NATIVE_DOUBLE) >= 0;
+    if (field != nullptr) {
+      t.names.emplace_back(field);
+      H5free_memory(field);
+    }
+  }
+  H5Tclose(file_type);
+  const auto rows = static_cast<std::size_t>(ds.getSpace().getSimpleExtentNpoints());
+  std::vector<double> buf(rows * nk);
+  // A conversion buffer the size of the data (HDF5's default is 1 MiB, zeroed per read).
+  const hid_t xfer = H5Pcreate(H5P_DATASET_XFER);
+  ok = ok && xfer >= 0 &&
+       H5Pset_buffer(xfer, std::max<std::size_t>(rows * nk * 8, 4096), nullptr, nullptr) >= 0;
+  ok = ok && (rows == 0 || H5Dread(ds.getId(), mem, H5S_ALL, H5S_ALL, xfer, buf.data()) >= 0);
+  if (xfer >= 0) H5Pclose(xfer);
+  if (mem >= 0) H5Tclose(mem);
+  if (!ok) throw H5::DataSetIException("read_table", "cannot read table " + t.dataset);
+  t.columns.assign(nk, std::vector<double>(rows));
+  for (std::size_t i = 0; i < rows; ++i) {
+    for (std::size_t j = 0; j < nk; ++j) t.columns[j][i] = buf[i * nk + j];
+  }
+  if (ds.attrExists("units")) {
+    const H5::Attribute a = ds.openAttribute("units");
+    const auto n = static_cast<std::size_t>(a.getSpace().getSimpleExtentNpoints());
+    std::vector<char*> ptrs(n, nullptr);
+    const H5::StrType st = vlen_string();
+    if (n > 0) a.read(st, ptrs.data());
+    for (char* p : ptrs) {
+      t.units.emplace_back(p ? p : "");
+      H5free_memory(p);
+    }
+  }
+  if (t.units.size() != nk) {
+    throw H5::DataSetIException("read_table", t.dataset + " has no units for each of its columns");
+  }
+  return t;
+}
 
 void set_attr(H5::H5Object& obj, const std::string& name, const std::string& value) {
   const char* p = value.c_str();
@@ -247,8 +367,8 @@ void write_list(H5::Group& g, const std::string& name, const std::vector<double>
   const hsize_t dims[1] = {v.size()};
   const hid_t space = v.empty() ? H5Screate(H5S_NULL) : H5Screate_simple(1, dims, nullptr);
   if (space < 0) throw H5::AttributeIException("write_list", "cannot make a dataspace for " + name);
-  const hid_t a = H5Acreate2(g.getId(), name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT,
-                             H5P_DEFAULT);
+  const hid_t a =
+      H5Acreate2(g.getId(), name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
   H5Sclose(space);
   if (a < 0) throw H5::AttributeIException("write_list", "cannot create attribute '" + name + "'");
   const herr_t written = v.empty() ? 0 : H5Awrite(a, H5T_NATIVE_DOUBLE, v.data());

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace quadwalk::h5 {
@@ -44,6 +45,32 @@ std::vector<double> read_list(const H5::Group& g, const std::string& name);
 // True when `name` ends with the suffix quadwalk writes `units` with (see write_scalar).
 bool name_carries_units(const std::string& name, const std::string& units);
 void write_strings(H5::Group& g, const std::string& name, const std::vector<std::string>& v);
+
+// One column of a table: a series named with its units' suffix (as write_scalar), e.g.
+// {"vx_mps", &c.vx_mps, "m/s"}.
+struct Column {
+  std::string name;
+  const std::vector<double>* values = nullptr;
+  std::string units;
+};
+// Equal-length series of one stage as one table: a compound dataset with one float64 field per
+// column, in order, and a `units` attribute listing each field's units. One HDF5 object
+// instead of one dataset (and one attribute) per series: the series were half of a trial
+// file's objects (docs/performance.md). h5py: f["com/series"]["vx_mps"]; MATLAB's h5read gives
+// a struct with one field per column. std::logic_error for a programming error (unequal
+// lengths, a repeated name, a name without its units' suffix).
+void write_table(H5::Group& g, const std::string& name, const std::vector<Column>& columns);
+
+// A table read back whole: columns by name, with their units.
+struct Table {
+  std::string dataset;  // group path and name, for messages
+  std::vector<std::string> names;
+  std::vector<std::string> units;
+  std::vector<std::vector<double>> columns;
+  // The column called `name`; H5::DataSetIException naming the table when it has none.
+  const std::vector<double>& column(std::string_view name) const;
+};
+Table read_table(const H5::Group& g, const std::string& name);
 
 void set_attr(H5::H5Object& obj, const std::string& name, const std::string& value);
 void set_attr(H5::H5Object& obj, const std::string& name, double value);

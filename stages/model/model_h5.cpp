@@ -18,21 +18,23 @@ std::vector<double> com_power_W(const StrideSeries& s) {
 }
 
 void write_model(H5::Group& g, const ModelOutput& o, const StrideSeries& s) {
-  h5::write_vector(g, "t_s", s.t_s, "s");
-  h5::write_vector(g, "hind_angle_rad", s.hind_angle_rad, "rad");
-  h5::write_vector(g, "x_m", s.x_m, "m");
-  h5::write_vector(g, "z_m", s.z_m, "m");
-  h5::write_vector(g, "vx_mps", s.vx_mps, "m/s");
-  h5::write_vector(g, "vz_mps", s.vz_mps, "m/s");
-  h5::write_vector(g, "ax_mps2", s.ax_mps2, "m/s^2");
-  h5::write_vector(g, "az_mps2", s.az_mps2, "m/s^2");
-  h5::write_vector(g, "Fx_N", s.Fx_N, "N");
-  h5::write_vector(g, "Fz_N", s.Fz_N, "N");
-  h5::write_vector(g, "Ep_J", s.Ep_J, "J");
-  h5::write_vector(g, "Ek_J", s.Ek_J, "J");
-  h5::write_vector(g, "Erot_J", s.Erot_J, "J");
-  h5::write_vector(g, "P_com_W", com_power_W(s), "W");
-  h5::write_vector(g, "body_angle_rad", s.body_angle_rad, "rad");
+  const std::vector<double> P_com_W = com_power_W(s);
+  h5::write_table(g, "series",
+                  {{"t_s", &s.t_s, "s"},
+                   {"hind_angle_rad", &s.hind_angle_rad, "rad"},
+                   {"body_angle_rad", &s.body_angle_rad, "rad"},
+                   {"x_m", &s.x_m, "m"},
+                   {"z_m", &s.z_m, "m"},
+                   {"vx_mps", &s.vx_mps, "m/s"},
+                   {"vz_mps", &s.vz_mps, "m/s"},
+                   {"ax_mps2", &s.ax_mps2, "m/s^2"},
+                   {"az_mps2", &s.az_mps2, "m/s^2"},
+                   {"Fx_N", &s.Fx_N, "N"},
+                   {"Fz_N", &s.Fz_N, "N"},
+                   {"Ep_J", &s.Ep_J, "J"},
+                   {"Ek_J", &s.Ek_J, "J"},
+                   {"Erot_J", &s.Erot_J, "J"},
+                   {"P_com_W", &P_com_W, "W"}});
   std::vector<double> ct, cg, cv, cd, cf;
   for (const auto& c : o.contacts) {
     ct.push_back(c.t_s);

@@ -7,6 +7,7 @@
 
 #include <fstream>
 #include <iterator>
+#include <map>
 
 #include "stages/common/h5store.hpp"
 #include "tests/pipeline/trial_fixture.hpp"
@@ -64,14 +65,26 @@ TEST(TrialRunner, HdfFileHasEveryStageWithUnitsAndProvenance) {
     SCOPED_TRACE(g);
     H5::Group grp = f.openGroup(g);
     EXPECT_EQ(h5::attr_string(grp, "stage"), g);
-    const bool lists = std::string(g) == "events" || std::string(g) == "model";
-    EXPECT_EQ(h5::attr_long(grp, "stage_version"), lists ? 3 : 2);
+    // The versions of trial_runner.cpp: raw, filter 2; events 3; com, energetics 3; model 4.
+    const std::map<std::string, long> version = {{"raw", 2}, {"filter", 2},     {"events", 3},
+                                                 {"com", 3}, {"energetics", 3}, {"model", 4}};
+    EXPECT_EQ(h5::attr_long(grp, "stage_version"), version.at(g));
     EXPECT_EQ(h5::attr_string(grp, "config_hash").size(), 64u);
     EXPECT_EQ(h5::attr_string(grp, "input_hash").size(), 64u);
   }
   H5::Group com = f.openGroup("com");
-  EXPECT_EQ(h5::read_units(com, "vx_mps"), "m/s");
-  EXPECT_EQ(h5::read_units(f.openGroup("energetics"), "P_com_W"), "W");
+  // The series of a stage are one table; each column's units are listed in field order.
+  const h5::Table cs = h5::read_table(com, "series");
+  EXPECT_EQ(cs.names, (std::vector<std::string>{"t_s", "ax_mps2", "az_mps2", "vx_mps", "vz_mps",
+                                                "z_m", "Fx_N", "Fz_N"}));
+  EXPECT_EQ(cs.units[3], "m/s");
+  EXPECT_EQ(cs.column("t_s").size(), cs.column("Fz_N").size());
+  const h5::Table es = h5::read_table(f.openGroup("energetics"), "series");
+  EXPECT_EQ(es.units.at(3), "W");
+  EXPECT_EQ(es.names.at(3), "P_com_W");
+  EXPECT_EQ(h5::read_table(f.openGroup("model"), "series").names.size(), 15u);
+  // Every other numeric dataset carries `units`.
+  EXPECT_EQ(h5::read_units(f.openGroup("filter"), "force_N"), "N");
   EXPECT_EQ(h5::attr_string(f.openGroup("events"), "direction"), "-x");
   EXPECT_EQ(h5::attr_string(f.openGroup("/"), "status"), "ok");
   // Scalar results are attributes of their group, named with their units (write_scalar).

@@ -32,7 +32,7 @@ TEST(H5Store, NameCarriesUnits) {
   EXPECT_TRUE(h5::name_carries_units("froude", "1"));  // dimensionless: no suffix asked for
   EXPECT_FALSE(h5::name_carries_units("V_s", "m/s"));
   EXPECT_FALSE(h5::name_carries_units("x_m", "m/s"));
-  EXPECT_FALSE(h5::name_carries_units("_s", "s"));  // a suffix alone is not a name
+  EXPECT_FALSE(h5::name_carries_units("_s", "s"));       // a suffix alone is not a name
   EXPECT_FALSE(h5::name_carries_units("F_lbf", "lbf"));  // a unit quadwalk never writes
 }
 
@@ -96,4 +96,99 @@ TEST(H5Store, ListsAreAttributesEmptyIncluded) {
   EXPECT_TRUE(h5::read_list(g, "RF_window_on_s").empty());
   EXPECT_FALSE(g.nameExists("LH_on_s"));
   fs::remove(p);
+}
+
+// A stage's series as one compound dataset: fields in order, named like the columns, each
+// column's units listed in a `units` attribute; checked through the C API as well as through
+// read_table.
+TEST(H5Store, TableIsOneCompoundDatasetWithNamedColumnsAndUnits) {
+  h5::quiet_errors();
+  const fs::path p = temp_file("table");
+  const std::vector<double> t = {0.0, 0.001, 0.002}, v = {1.5, -2.25, 3.0}, z = {0.1, 0.2, -0.3};
+  {
+    H5::H5File f = h5::create_file(p.string());
+    H5::Group g = f.createGroup("com");
+    h5::write_table(g, "series", {{"t_s", &t, "s"}, {"vx_mps", &v, "m/s"}, {"z_m", &z, "m"}});
+  }
+  H5::H5File f(p.string(), H5F_ACC_RDONLY);
+  const H5::Group g = f.openGroup("com");
+  const H5::DataSet ds = g.openDataSet("series");
+  const hid_t type = H5Dget_type(ds.getId());
+  ASSERT_EQ(H5Tget_class(type), H5T_COMPOUND);
+  ASSERT_EQ(H5Tget_nmembers(type), 3);
+  char* second = H5Tget_member_name(type, 1);
+  EXPECT_STREQ(second, "vx_mps");
+  H5free_memory(second);
+  EXPECT_EQ(H5Tget_size(type), 3 * sizeof(double));
+  H5Tclose(type);
+  EXPECT_EQ(ds.getSpace().getSimpleExtentNpoints(), 3);
+  EXPECT_EQ(layout_of(g, "series"), H5D_COMPACT);  // 72 bytes
+
+  const h5::Table table = h5::read_table(g, "series");
+  EXPECT_EQ(table.names, (std::vector<std::string>{"t_s", "vx_mps", "z_m"}));
+  EXPECT_EQ(table.units, (std::vector<std::string>{"s", "m/s", "m"}));
+  EXPECT_EQ(table.column("t_s"), t);
+  EXPECT_EQ(table.column("vx_mps"), v);
+  EXPECT_EQ(table.column("z_m"), z);
+  try {
+    (void)table.column("vz_mps");
+    ADD_FAILURE() << "a missing column must throw";
+  } catch (const H5::Exception& e) {
+    EXPECT_NE(e.getDetailMsg().find("/com/series has no column 'vz_mps'"), std::string::npos)
+        << e.getDetailMsg();
+  }
+}
+
+TEST(H5Store, LargeTableIsContiguousAndReadsBackExactly) {
+  h5::quiet_errors();
+  const fs::path p = temp_file("table_large");
+  std::vector<double> a(3000), b(3000);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    a[i] = static_cast<double>(i) / 7.0;
+    b[i] = -static_cast<double>(i * i);
+  }
+  {
+    H5::H5File f = h5::create_file(p.string());
+    H5::Group g = f.createGroup("model");
+    h5::write_table(g, "series", {{"Ep_J", &a, "J"}, {"P_com_W", &b, "W"}});
+  }
+  H5::H5File f(p.string(), H5F_ACC_RDONLY);
+  const H5::Group g = f.openGroup("model");
+  EXPECT_EQ(layout_of(g, "series"), H5D_CONTIGUOUS);  // 48 KB > the compact limit
+  const h5::Table table = h5::read_table(g, "series");
+  EXPECT_EQ(table.column("Ep_J"), a);
+  EXPECT_EQ(table.column("P_com_W"), b);
+}
+
+TEST(H5Store, TableRefusesUnequalLengthsRepeatedNamesAndNamesWithoutUnits) {
+  h5::quiet_errors();
+  const fs::path p = temp_file("table_bad");
+  H5::H5File f = h5::create_file(p.string());
+  H5::Group g = f.createGroup("com");
+  const std::vector<double> two = {1, 2}, three = {1, 2, 3};
+  EXPECT_THROW(h5::write_table(g, "a", {{"t_s", &two, "s"}, {"z_m", &three, "m"}}),
+               std::logic_error);
+  EXPECT_THROW(h5::write_table(g, "b", {{"t_s", &two, "s"}, {"t_s", &two, "s"}}), std::logic_error);
+  EXPECT_THROW(h5::write_table(g, "c", {{"t_m", &two, "s"}}), std::logic_error);
+  EXPECT_THROW(h5::write_table(g, "d", {}), std::logic_error);
+  // Nothing half-written.
+  EXPECT_FALSE(g.nameExists("a") || g.nameExists("b") || g.nameExists("c") || g.nameExists("d"));
+  // A plain dataset is not a table.
+  h5::write_vector(g, "t_s", two, "s");
+  EXPECT_THROW((void)h5::read_table(g, "t_s"), H5::Exception);
+}
+
+TEST(H5Store, EmptyTableReadsBackEmpty) {
+  h5::quiet_errors();
+  const fs::path p = temp_file("table_empty");
+  const std::vector<double> none;
+  {
+    H5::H5File f = h5::create_file(p.string());
+    H5::Group g = f.createGroup("com");
+    h5::write_table(g, "series", {{"t_s", &none, "s"}, {"vx_mps", &none, "m/s"}});
+  }
+  H5::H5File f(p.string(), H5F_ACC_RDONLY);
+  const h5::Table table = h5::read_table(f.openGroup("com"), "series");
+  EXPECT_EQ(table.names.size(), 2u);
+  EXPECT_TRUE(table.column("vx_mps").empty());
 }
