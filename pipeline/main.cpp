@@ -7,12 +7,13 @@
 #include <iostream>
 
 #include "pipeline/cli/commands.hpp"
+#include "pipeline/lib/exit_now.hpp"
 #include "pipeline/lib/heap.hpp"
 #include "stages/common/errors.hpp"
 
 int main(int argc, char** argv) {
-  // Populate the heap up front: page faults are this tool's largest fixed cost on VMs
-  // (pipeline/lib/heap.hpp, docs/performance.md).
+  // Grow the heap in large steps, populated where trials are processed: page faults are this
+  // tool's largest fixed cost on VMs (pipeline/lib/heap.hpp, docs/performance.md).
   quadwalk::prepare_heap();
   CLI::App app{"quadwalk: forceplate mechanics of quadrupedal walking (Usherwood et al.)"};
   app.require_subcommand(1);
@@ -44,5 +45,6 @@ int main(int argc, char** argv) {
     std::cerr << "quadwalk: " << e.what() << "\n";
     return 1;
   }
-  return exit_code;
+  // Every command has closed its files by now: skip the tear-down (pipeline/lib/exit_now.hpp).
+  quadwalk::exit_now(exit_code);
 }

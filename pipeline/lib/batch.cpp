@@ -142,6 +142,7 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
 
   if (options.jobs <= 1) {
     // In-process: no fork needed for one worker.
+    populate_heap();
     for (std::size_t i = 0; i < jobs.size(); ++i) finish(i, run_one(jobs[i], options));
     return result;
   }
@@ -169,7 +170,7 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
       return false;
     }
     if (pid == 0) {
-      prepare_worker_heap();
+      populate_heap();
       ::close(jobs_pipe[1]);
       ::close(report_pipe[0]);
       for (const auto& [fd, w] : workers) {  // the other workers' pipes are not ours

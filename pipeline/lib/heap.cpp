@@ -32,7 +32,7 @@ bool heap_tuning_supported() {
 
 namespace {
 
-// The free top of the heap right after prepare_heap grew it. The worker trusts the free top
+// The free top of the heap right after prepare_heap grew it. populate_heap trusts the free top
 // only while it lies inside this range and the heap's end has not moved since.
 std::uintptr_t g_grown_begin = 0;
 std::uintptr_t g_grown_end = 0;
@@ -68,6 +68,8 @@ bool free_top(std::uintptr_t& begin, std::uintptr_t& end) {
 
 bool prepare_heap(const HeapOptions& options) {
   if (options.reserve_bytes == 0 || options.reserve_bytes > (std::size_t{1} << 30)) return false;
+  std::uintptr_t begin = 0, end = 0;
+  if (free_top(begin, end) && end - begin >= options.reserve_bytes / 2) return true;  // again
   const int pad = static_cast<int>(options.reserve_bytes);
   // Grow by `pad` at a time, keep up to twice that at the top rather than giving it back
   // after each trial, and serve blocks up to `pad` from the heap (by default blocks over
@@ -76,13 +78,9 @@ bool prepare_heap(const HeapOptions& options) {
       ::mallopt(M_MMAP_THRESHOLD, pad) == 0) {
     return false;
   }
-  std::uintptr_t begin = 0, end = 0;
-  if (free_top(begin, end) && end - begin >= options.reserve_bytes / 2) {
-    // Called again: the heap is already grown.
-    return ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE) == 0;
-  }
-  // Grow the heap now: a block just larger than the free top makes malloc extend the heap by
-  // the block plus `pad`. (volatile: the compiler may drop a block that is freed unused.)
+  // Grow the heap now (address space only; populate_heap brings the pages in): a block just
+  // larger than the free top makes malloc extend the heap by the block plus `pad`.
+  // (volatile: the compiler may drop a block that is freed unused.)
   const std::uintptr_t before = heap_end();
   void* volatile grow = ::malloc(::mallinfo2().keepcost + 1);
   ::free(grow);
@@ -91,15 +89,15 @@ bool prepare_heap(const HeapOptions& options) {
   g_grown_end = after;
   // The main arena grew by brk, so its top chunk ends at the heap's end.
   g_grown_begin = after - ::mallinfo2().keepcost;
-  if (!free_top(begin, end)) return false;
-  return ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE) == 0;
+  return free_top(begin, end);
 }
 
-bool prepare_worker_heap() {
+bool populate_heap() {
   std::uintptr_t begin = 0, end = 0;
   if (!free_top(begin, end)) return false;
   void* p = reinterpret_cast<void*>(begin);
-  // Drop the pages shared with the parent (they hold no data), then populate private ones.
+  // Drop whatever the free top still maps (it holds no data; in a forked worker these pages
+  // are shared with the parent copy-on-write), then populate private pages in one call.
   if (::madvise(p, end - begin, MADV_DONTNEED) != 0) return false;
   return ::madvise(p, end - begin, MADV_POPULATE_WRITE) == 0;
 }
@@ -112,7 +110,7 @@ bool heap_tuning_supported() {
 bool prepare_heap(const HeapOptions&) {
   return false;
 }
-bool prepare_worker_heap() {
+bool populate_heap() {
   return false;
 }
 

@@ -7,6 +7,8 @@ add_dependencies(test_pipeline quadwalk)
 
 # The heap warm-up (pipeline/lib/heap.hpp): its own binary, as it changes the allocator.
 quadwalk_test(test_heap SOURCES test_heap.cpp DEPS quadwalk_pipeline)
+# Ending the process without tear-down (pipeline/lib/exit_now.hpp).
+quadwalk_test(test_exit_now SOURCES test_exit_now.cpp DEPS quadwalk_pipeline)
 
 # The command line: exit statuses and the printed row.
 add_test(NAME cli_trial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trial.sh $<TARGET_FILE:quadwalk>

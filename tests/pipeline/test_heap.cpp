@@ -1,5 +1,5 @@
 // pipeline/lib/heap: the heap warm-up must leave every allocation usable, populate the pages
-// it says it does, and in a forked worker replace only free memory.
+// it says it does (checked with mincore), and in a forked worker replace only free memory.
 
 #include "pipeline/lib/heap.hpp"
 
@@ -45,6 +45,7 @@ TEST(Heap, ZeroReserveChangesNothing) {
 TEST(Heap, ReservesAndPopulatesTheFreeTopWhereSupported) {
   const bool done = prepare_heap({.reserve_bytes = kReserve});
   EXPECT_EQ(done, heap_tuning_supported());
+  EXPECT_EQ(populate_heap(), heap_tuning_supported());
   if (!heap_tuning_supported()) return;  // sanitizer build: its allocator, nothing to check
   const std::size_t keepcost = ::mallinfo2().keepcost;
   ASSERT_GE(keepcost, kReserve);
@@ -69,7 +70,7 @@ TEST(Heap, WorkerHeapKeepsLiveDataAndPopulatesPrivatePages) {
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    const bool prepared = prepare_worker_heap();
+    const bool prepared = populate_heap();
     int bad = prepared == heap_tuning_supported() ? 0 : 1;
     for (std::size_t i = 0; i < live.size(); ++i) {
       if (live[i] != static_cast<double>(i) * 0.5) bad |= 2;
@@ -92,7 +93,7 @@ TEST(Heap, WorkerHeapKeepsLiveDataAndPopulatesPrivatePages) {
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: prepare_worker_heap's result, 2: live data changed, "
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: populate_heap's result, 2: live data changed, "
                                        "4: pages not populated, 8: allocation broken";
   // The parent's data is untouched by the child's madvise.
   for (std::size_t i = 0; i < live.size(); i += 997)
@@ -107,7 +108,7 @@ TEST(Heap, WorkerHeapWithoutPreparedHeapDoesNothingHarmful) {
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     void* volatile moved = ::sbrk(1 << 16);
-    const bool prepared = prepare_worker_heap();
+    const bool prepared = populate_heap();
     ::_exit(moved != reinterpret_cast<void*>(-1) && !prepared ? 0 : 1);
   }
   int status = 0;
