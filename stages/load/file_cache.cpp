@@ -19,4 +19,10 @@ const std::string& FileCache::sha256(const std::filesystem::path& path) {
   return e.sha256;
 }
 
+bool FileCache::exists(const std::filesystem::path& path) const {
+  if (files_.count(path.lexically_normal().string()) != 0) return true;
+  std::error_code ec;
+  return std::filesystem::exists(path, ec);
+}
+
 }  // namespace quadwalk

@@ -16,6 +16,9 @@ class FileCache {
   const std::string& bytes(const std::filesystem::path& path);
   // Lower-case hex SHA-256 of bytes(path).
   const std::string& sha256(const std::filesystem::path& path);
+  // True when the file was read (so it exists as a readable file); else asks the file system.
+  // Saves a system call per input (~5 us each on the benchmark VMs).
+  bool exists(const std::filesystem::path& path) const;
 
  private:
   struct Entry {

@@ -1,7 +1,11 @@
 #include "stages/load/trial_folder.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdint>
-#include <fstream>
 
 #include "stages/common/errors.hpp"
 #include "stages/load/lab_trial.hpp"
@@ -17,27 +21,33 @@ std::optional<std::size_t> Raw::marker_index(const std::string& name) const {
 }
 
 std::string read_file_bytes(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path.string(), "file not found");
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(path.string(), "is a directory, expected a file");
+  // open + fstat + read + close: each system call costs ~5 us on the benchmark VMs, and the
+  // std::filesystem checks plus std::ifstream took eight per file (docs/performance.md).
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    if (errno == ENOENT || errno == ENOTDIR) throw InputError(path.string(), "file not found");
+    throw InputError(path.string(), "cannot open file for reading");
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "cannot open file for reading");
-  // One read into a string of the file's size (a stringstream copy cost as much as parsing).
-  std::string bytes;
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (!ec) {
-    bytes.resize(static_cast<std::size_t>(size));
-    in.read(bytes.data(), static_cast<std::streamsize>(size));
-    bytes.resize(static_cast<std::size_t>(in.gcount()));
+  struct FdCloser {
+    int fd;
+    ~FdCloser() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw InputError(path.string(), "cannot open file for reading");
+  if (S_ISDIR(st.st_mode)) throw InputError(path.string(), "is a directory, expected a file");
+  // One read into a string of the file's size (a stringstream copy cost as much as parsing),
+  // then whatever is left (a file that grew, or one whose size is unknown, e.g. a pipe).
+  std::string bytes(S_ISREG(st.st_mode) ? static_cast<std::size_t>(st.st_size) : 0, '\0');
+  std::size_t have = 0;
+  while (true) {
+    if (have == bytes.size()) bytes.resize(bytes.size() + 65536);
+    const ssize_t n = ::read(fd, bytes.data() + have, bytes.size() - have);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw InputError(path.string(), "read error");
+    if (n == 0) break;
+    have += static_cast<std::size_t>(n);
   }
-  // Whatever is left (a file that grew, or one whose size is unknown, e.g. a pipe).
-  char chunk[65536];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-    bytes.append(chunk, static_cast<std::size_t>(in.gcount()));
-  }
-  if (in.bad()) throw InputError(path.string(), "read error");
+  bytes.resize(have);
   return bytes;
 }
 
@@ -54,8 +64,7 @@ Raw load_trial_folder(const std::filesystem::path& dir, FileCache* files) {
   const std::filesystem::path grf_path = dir / "grf.csv";
   const std::filesystem::path markers_path = dir / "markers.csv";
   // The plain-text pair first; without it, one lab export (docs/formats.md).
-  const bool plain =
-      std::filesystem::exists(grf_path, ec) || std::filesystem::exists(markers_path, ec);
+  const bool plain = cache.exists(grf_path) || cache.exists(markers_path);
   const std::vector<std::filesystem::path> lab =
       plain ? std::vector<std::filesystem::path>{} : find_lab_files(dir);
   if (!lab.empty()) {
@@ -79,7 +88,7 @@ Raw load_trial_folder(const std::filesystem::path& dir, FileCache* files) {
   }
 
   const std::filesystem::path meta_path = dir / "trial.yaml";
-  if (std::filesystem::exists(meta_path, ec)) {
+  if (cache.exists(meta_path)) {
     const std::string& meta_text = cache.bytes(meta_path);
     raw.sources.push_back({meta_path.string(), cache.sha256(meta_path)});
     raw.meta = parse_trial_yaml(meta_text, meta_path.string(), raw.warnings);

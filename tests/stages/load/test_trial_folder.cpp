@@ -1,8 +1,10 @@
 #include "stages/load/trial_folder.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <fstream>
+#include <thread>
 
 #include "stages/common/errors.hpp"
 #include "stages/common/sha256.hpp"
@@ -62,6 +64,18 @@ TEST(TrialFolder, ParsesAndRecordsTheCachedBytes) {
   EXPECT_DOUBLE_EQ(fresh.force_N(0, 2), 200.0);
 }
 
+TEST(FileCache, ExistsForReadFilesWithoutAskingAgain) {
+  const fs::path d = make_dir("cache_exists");
+  write(d / "grf.csv", "x");
+  FileCache cache;
+  EXPECT_TRUE(cache.exists(d / "grf.csv"));      // on disk, not read yet
+  EXPECT_FALSE(cache.exists(d / "trial.yaml"));  // neither
+  (void)cache.bytes(d / "grf.csv");
+  fs::remove(d / "grf.csv");
+  EXPECT_TRUE(cache.exists(d / "./grf.csv"));  // read: its bytes are what the trial uses
+  EXPECT_FALSE(FileCache().exists(d / "grf.csv"));
+}
+
 TEST(TrialFolder, MissingFileNamed) {
   const fs::path d = make_dir("missing");
   write(d / "grf.csv", "time,Fx,Fy,Fz\n0,0,0,100\n0.001,0,0,101\n");
@@ -81,4 +95,44 @@ TEST(TrialFolder, MissingFolderNamed) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "/nonexistent/quadwalk/trial");
   }
+}
+
+// read_file_bytes: exactly the file's bytes (binary, larger than one read chunk), a clear
+// message for a directory or a missing file, and files of unknown size (a pipe) read whole.
+TEST(ReadFileBytes, ReturnsExactlyTheBytes) {
+  const fs::path d = make_dir("bytes");
+  std::string bytes;
+  for (int i = 0; i < 200000; ++i) bytes.push_back(static_cast<char>((i * 131) % 256));
+  write(d / "blob.bin", bytes);
+  EXPECT_EQ(read_file_bytes(d / "blob.bin"), bytes);
+  write(d / "empty.csv", "");
+  EXPECT_EQ(read_file_bytes(d / "empty.csv"), "");
+}
+
+TEST(ReadFileBytes, NamesDirectoryAndMissingFile) {
+  const fs::path d = make_dir("bytes_errors");
+  try {
+    (void)read_file_bytes(d);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), d.string());
+    EXPECT_EQ(e.message(), "is a directory, expected a file");
+  }
+  try {
+    (void)read_file_bytes(d / "nope" / "grf.csv");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(), "file not found");
+  }
+}
+
+TEST(ReadFileBytes, ReadsAPipeOfUnknownSizeWhole) {
+  const fs::path d = make_dir("bytes_fifo");
+  const fs::path fifo = d / "grf.csv";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string text(100000, 'x');
+  std::thread writer([&] { std::ofstream(fifo, std::ios::binary) << text; });
+  const std::string got = read_file_bytes(fifo);
+  writer.join();
+  EXPECT_EQ(got, text);
 }
