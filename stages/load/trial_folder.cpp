@@ -39,12 +39,21 @@ std::string read_file_bytes(const std::filesystem::path& path) {
   // then whatever is left (a file that grew, or one whose size is unknown, e.g. a pipe).
   std::string bytes(S_ISREG(st.st_mode) ? static_cast<std::size_t>(st.st_size) : 0, '\0');
   std::size_t have = 0;
+  char chunk[65536];
   while (true) {
-    if (have == bytes.size()) bytes.resize(bytes.size() + 65536);
-    const ssize_t n = ::read(fd, bytes.data() + have, bytes.size() - have);
+    // Into the string while it has room; then through a chunk, so that the end of a file of
+    // the expected size costs no reallocation.
+    const bool room = have < bytes.size();
+    char* to = room ? bytes.data() + have : chunk;
+    const std::size_t want = room ? bytes.size() - have : sizeof chunk;
+    const ssize_t n = ::read(fd, to, want);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) throw InputError(path.string(), "read error");
     if (n == 0) break;
+    if (!room) {
+      bytes.resize(have);
+      bytes.append(chunk, static_cast<std::size_t>(n));
+    }
     have += static_cast<std::size_t>(n);
   }
   bytes.resize(have);
