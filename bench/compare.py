@@ -7,8 +7,9 @@
 Prints, for each of: the zero-lag filter on 3 x 10^6 samples, one trial's full stage chain
 (in process, HDF5 file written), and the whole study end to end (every stage, HDF5 files,
 summaries; figures timed apart), the baseline's time, quadwalk's time and their ratio
-(baseline / quadwalk). Best-of-N for the kernels, median of N for whole runs; both sides run
-on the same trials, on the same machine, in the same invocation. Needs the bench build:
+(baseline / quadwalk). Best-of-N for the kernels, median of N for whole runs (the two sides'
+runs alternate, so a change of the host's load affects both); both sides run on the same
+trials, on the same machine, in the same invocation. Needs the bench build:
   cmake -S . -B build-bench -DQUADWALK_BUILD_BENCH=ON && cmake --build build-bench -j2 \\
       --target quadwalk bench_kernels
 """
@@ -90,25 +91,31 @@ report("one trial, all stages + HDF5 (in process)", t_base1, t_qw1,
        "(%s)" % os.path.basename(trial))
 
 
-# 3. The whole study end to end.
-def median_wall(cmd, out, n):
-    ts = []
+# 3. The whole study end to end. The two commands alternate (baseline, quadwalk, baseline, ...)
+# so that a change of the shared host's load hits both sides alike; each side's median is
+# reported, and the range of the per-pair ratios shows how much the host moved them.
+def alternating_walls(commands, n):
+    ts = [[] for _ in commands]
     for _ in range(n):
-        shutil.rmtree(out, ignore_errors=True)
-        t0 = time.perf_counter()
-        subprocess.run(cmd, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        ts.append(time.perf_counter() - t0)
-    return statistics.median(ts)
+        for k, (cmd, out) in enumerate(commands):
+            shutil.rmtree(out, ignore_errors=True)
+            t0 = time.perf_counter()
+            subprocess.run(cmd, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            ts[k].append(time.perf_counter() - t0)
+    return ts
 
 
 py = sys.executable
-t_base_study = median_wall([py, os.path.join(HERE, "baseline.py"), args.study,
-                            os.path.join(tmp, "base")], os.path.join(tmp, "base"), args.repeat)
-t_qw_study = median_wall([QW, "run", args.study, "-o", os.path.join(tmp, "qw"), "-j",
-                          str(args.jobs), "-q", "--no-figures"], os.path.join(tmp, "qw"),
-                         args.repeat)
+base_out, qw_out = os.path.join(tmp, "base"), os.path.join(tmp, "qw")
+ts_base, ts_qw = alternating_walls(
+    [([py, os.path.join(HERE, "baseline.py"), args.study, base_out], base_out),
+     ([QW, "run", args.study, "-o", qw_out, "-j", str(args.jobs), "-q", "--no-figures"], qw_out)],
+    args.repeat)
+t_base_study, t_qw_study = statistics.median(ts_base), statistics.median(ts_qw)
+pair_ratios = sorted(b / q for b, q in zip(ts_base, ts_qw))
 report("study end to end (%d trials, no figures)" % len(jobs), t_base_study, t_qw_study,
-       "(processes started from scratch, output folder empty)")
+       "(fresh processes, empty output folder; medians of %d alternating pairs, pair ratios "
+       "%.1f-%.1fx)" % (args.repeat, pair_ratios[0], pair_ratios[-1]))
 t_base_inproc = best(lambda: baseline.run_study(args.study, os.path.join(tmp, "base_in")), 1)
 report("study, baseline in process (no interpreter start)", t_base_inproc, t_qw_study, "")
 
