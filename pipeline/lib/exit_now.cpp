@@ -15,6 +15,14 @@
 
 namespace quadwalk {
 
+bool exit_now_runs_teardown() {
+#if defined(QUADWALK_SANITIZED_EXIT)
+  return true;
+#else
+  return false;
+#endif
+}
+
 void exit_now(int code) {
   std::cout.flush();
   std::cerr.flush();

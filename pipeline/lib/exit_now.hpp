@@ -15,4 +15,8 @@ namespace quadwalk {
 // process with `code`.
 [[noreturn]] void exit_now(int code);
 
+// True in sanitizer builds, where exit_now runs the normal exit (static destructors, atexit
+// handlers, LeakSanitizer's check).
+bool exit_now_runs_teardown();
+
 }  // namespace quadwalk

@@ -71,11 +71,11 @@ TEST(ExitNow, SkipsStaticDestructorsOutsideSanitizerBuilds) {
       },
       status);
   EXPECT_EQ(status, 0);
-#if defined(__SANITIZE_ADDRESS__)
-  EXPECT_NE(out.find("destructor-ran"), std::string::npos) << "sanitizer builds exit normally";
-#else
-  EXPECT_EQ(out.find("destructor-ran"), std::string::npos) << out;
-#endif
+  if (exit_now_runs_teardown()) {
+    EXPECT_NE(out.find("destructor-ran"), std::string::npos) << "sanitizer builds exit normally";
+  } else {
+    EXPECT_EQ(out.find("destructor-ran"), std::string::npos) << out;
+  }
 }
 
 }  // namespace
