@@ -28,6 +28,10 @@ struct CsvTable {
 // the wrong number of fields, a field that is not a number.
 CsvTable parse_csv_table(std::string_view text, const std::string& file);
 
+// A whole, finite decimal number (a leading '+' allowed), read as std::from_chars reads it
+// (correctly rounded). False for anything else, including NaN and infinities.
+bool parse_number(std::string_view s, double& value);
+
 // The uniform sampling of a time column, checked: strictly increasing, every
 // interval within 25% of the median interval, every sample within half an
 // interval of the least-squares line. Throws InputError naming the line.

@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <random>
+#include <string>
 
 #include "stages/common/errors.hpp"
 
@@ -92,4 +97,96 @@ TEST(UniformTime, NonUniformNamesLine) {
   EXPECT_EQ(error_of([&] { check_uniform_time(t, 0); }),
             "grf.csv:4:1: field 'time': non-uniform sampling: interval 0.002000 s differs from "
             "the file's interval 0.001000 s");
+}
+
+// parse_number's fast path must give the very double std::from_chars gives: compared bit for
+// bit on 10^6 random plain decimals of every shape lab files use, and on edge cases.
+namespace {
+
+bool from_chars_number(std::string_view s, double& v) {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  return ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(v);
+}
+
+void expect_same(const std::string& s) {
+  double fast = 0, slow = 0;
+  const bool ok_fast = quadwalk::parse_number(s, fast);
+  const bool ok_slow = from_chars_number(s, slow);
+  ASSERT_EQ(ok_fast, ok_slow) << "'" << s << "'";
+  if (ok_fast) {
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(fast), std::bit_cast<std::uint64_t>(slow))
+        << "'" << s << "': " << fast << " vs " << slow;
+  }
+}
+
+}  // namespace
+
+TEST(ParseNumber, SameDoubleAsFromCharsOnRandomDecimals) {
+  std::mt19937_64 rng(20261213);
+  std::uniform_int_distribution<int> int_digits(0, 9), frac_digits(0, 10), digit(0, 9), coin(0, 3);
+  for (int n = 0; n < 1000000; ++n) {
+    std::string s;
+    const int c = coin(rng);
+    if (c == 0) s += '-';
+    if (c == 1 && n % 7 == 0) s += '+';
+    const int a = 1 + int_digits(rng) % 8;
+    for (int i = 0; i < a; ++i) s += static_cast<char>('0' + digit(rng));
+    const int b = frac_digits(rng);
+    if (b > 0) {
+      s += '.';
+      for (int i = 0; i < b; ++i) s += static_cast<char>('0' + digit(rng));
+    }
+    expect_same(s);
+    if (::testing::Test::HasFatalFailure()) return;
+  }
+}
+
+TEST(ParseNumber, EdgeCasesAgreeWithFromChars) {
+  for (const char* s : {"0",
+                        "-0",
+                        "0.0",
+                        "-0.000",
+                        "+1.5",
+                        "1.",
+                        ".5",
+                        "-.5",
+                        "1e3",
+                        "1E-3",
+                        "-1.5e+2",
+                        "123456789012345",
+                        "1234567890123456",
+                        "0.000000000000001",
+                        "0.0000000000000001",
+                        "999999999999999",
+                        "9007199254740993",
+                        "1.7976931348623157e308",
+                        "1e400",
+                        "inf",
+                        "-inf",
+                        "nan",
+                        "",
+                        "-",
+                        "+",
+                        ".",
+                        "1.2.3",
+                        "12a",
+                        " 1",
+                        "1 ",
+                        "0x10",
+                        "00012.50",
+                        "-18.979",
+                        "0.1",
+                        "0.3",
+                        "2.675",
+                        "1.005",
+                        "4.35",
+                        "8.675"}) {
+    expect_same(s);
+  }
+  double v = 0;
+  EXPECT_TRUE(quadwalk::parse_number("-18.979", v));
+  EXPECT_EQ(v, -18.979);
+  EXPECT_FALSE(quadwalk::parse_number("1e400", v));  // not finite
+  EXPECT_FALSE(quadwalk::parse_number("12a", v));
 }
