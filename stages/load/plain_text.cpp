@@ -109,11 +109,54 @@ MarkerRecord parse_markers_csv(std::string_view text, const std::string& file) {
   return rec;
 }
 
+std::string without_truth_block(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  bool in_truth = false;
+  bool found = false;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    const bool last = end == std::string_view::npos;
+    if (last) end = text.size();
+    const std::string_view line = text.substr(pos, end - pos);
+    const bool top_level = !line.empty() && line.front() != ' ' && line.front() != '\t' &&
+                           line.front() != '#' && line.front() != '\r';
+    if (in_truth && top_level) in_truth = false;
+    if (!in_truth && !found && line.substr(0, 6) == "truth:") {
+      // Only a block mapping (nothing but a comment after the colon) is blanked: a flow
+      // value, an anchor or a tag could be needed elsewhere.
+      std::string_view rest = line.substr(6);
+      while (!rest.empty() && (rest.front() == ' ' || rest.front() == '\t')) rest.remove_prefix(1);
+      if (rest.empty() || rest.front() == '#' || rest.front() == '\r') {
+        out += "truth:";
+        in_truth = true;
+        found = true;
+      } else {
+        out += line;
+      }
+    } else if (!in_truth) {
+      out += line;
+    }
+    if (!last) out += '\n';
+    pos = end + 1;
+  }
+  return out;
+}
+
 TrialMeta parse_trial_yaml(std::string_view text, const std::string& file,
                            std::vector<std::string>& warnings) {
   YAML::Node root;
   try {
-    root = YAML::Load(std::string(text));
+    // The truth block (synthetic trials; processing never reads it) is most of the file and
+    // most of yaml-cpp's time: it is parsed as empty, every line kept so that line numbers
+    // stay those of the file. Should the rest then not parse, the whole text is parsed, so a
+    // fault is reported exactly as before.
+    try {
+      root = YAML::Load(without_truth_block(text));
+    } catch (const YAML::Exception&) {
+      root = YAML::Load(std::string(text));
+    }
   } catch (const YAML::Exception& e) {
     throw InputError(file, "not valid YAML: " + e.msg, e.mark.line + 1, e.mark.column + 1);
   }

@@ -32,7 +32,14 @@ ForceRecord parse_grf_csv(std::string_view text, const std::string& file);
 MarkerRecord parse_markers_csv(std::string_view text, const std::string& file);
 
 // trial.yaml: dog, speed_label, notes, truth (ignored). Unknown keys are
-// reported as warnings, not errors: the file is free-form metadata.
+// reported as warnings, not errors: the file is free-form metadata. The truth block is not
+// parsed (see without_truth_block) unless the rest of the file fails to parse without it.
+// The text with the lines of a top-level block mapping `truth:` emptied ("truth:" stays, with
+// a null value), every line kept so that line numbers do not change. A `truth:` with a value
+// on its own line (flow, anchor, tag, scalar) is kept as it is. The synthetic trials' truth
+// block is most of the file and most of yaml-cpp's time (docs/performance.md).
+std::string without_truth_block(std::string_view text);
+
 TrialMeta parse_trial_yaml(std::string_view text, const std::string& file,
                            std::vector<std::string>& warnings);
 

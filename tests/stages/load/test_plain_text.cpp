@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "stages/common/errors.hpp"
+#include "stages/load/trial_folder.hpp"
 
 using namespace quadwalk;
 
@@ -112,4 +115,70 @@ TEST(PlainTextPlausibility, MarkersInMillimetresNamed) {
     EXPECT_NE(e.message().find("512.5"), std::string::npos) << e.message();
     EXPECT_NE(e.message().find("millimetres"), std::string::npos) << e.message();
   }
+}
+
+// The truth block is emptied before yaml-cpp sees the file: line numbers, the other keys, the
+// warnings and the errors stay exactly as with the whole file.
+TEST(TrialYaml, TruthBlockEmptiedLineForLine) {
+  const std::string text =
+      "dog: dog1\n"
+      "truth:  # generator values\n"
+      "  V_mps: 0.72\n"
+      "# a comment inside\n"
+      "  contacts:\n"
+      "    LH: [[0.1, 0.2], [0.3, 0.4]]\n"
+      "\n"
+      "speed_label: slow\n"
+      "notes: n\n";
+  const std::string stripped = quadwalk::without_truth_block(text);
+  EXPECT_EQ(stripped, "dog: dog1\ntruth:\n\n\n\n\n\nspeed_label: slow\nnotes: n\n");
+  EXPECT_EQ(std::count(stripped.begin(), stripped.end(), '\n'),
+            std::count(text.begin(), text.end(), '\n'));
+  // Values on the truth line itself are kept: flow, anchor, scalar.
+  for (const char* keep :
+       {"truth: {V_mps: 1.0}\n", "truth: &t\n  a: 1\nnotes: *t\n", "truth: 3\n", "dog: x\n"}) {
+    EXPECT_EQ(quadwalk::without_truth_block(keep), keep);
+  }
+}
+
+TEST(TrialYaml, SameMetaWarningsAndErrorsWithTheTruthBlockSkipped) {
+  const std::string truth = "truth:\n  V_mps: 0.72\n  contacts:\n    LH: [[0.1, 0.2]]\n";
+  std::vector<std::string> warnings;
+  const auto m = parse_trial_yaml("dog: dog3\n" + truth + "speed_label: slow\ncolour: red\n",
+                                  "trial.yaml", warnings);
+  EXPECT_EQ(m.dog, "dog3");
+  EXPECT_EQ(m.speed_label, "slow");
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("trial.yaml:7: unknown key 'colour'"), std::string::npos)
+      << warnings[0];
+  // A fault after the block is found on its own line.
+  try {
+    parse_trial_yaml("dog: dog3\n" + truth + "notes: [unclosed\n", "trial.yaml", warnings);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 7) << e.what();
+  }
+  try {
+    parse_trial_yaml("dog: dog3\n" + truth + "speed_label: [a, b]\n", "trial.yaml", warnings);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 6) << e.what();
+    EXPECT_NE(std::string(e.what()).find("expected a text value"), std::string::npos);
+  }
+  // An alias into an anchored truth value still resolves as before (the line is kept).
+  EXPECT_THROW(parse_trial_yaml("truth: &t\n  a: 1\nnotes: *t\n", "trial.yaml", warnings),
+               InputError);
+}
+
+TEST(TrialYaml, BundledSampleParsesToTheSameMeta) {
+  const std::string path =
+      std::string(QUADWALK_SOURCE_DIR) + "/sample_trials/dog1/trial_01/trial.yaml";
+  const std::string text = quadwalk::read_file_bytes(path);
+  std::vector<std::string> w1;
+  const auto m = parse_trial_yaml(text, path, w1);
+  EXPECT_EQ(m.dog, "dog1");
+  EXPECT_EQ(m.speed_label, "very slow");
+  EXPECT_NE(m.notes.find("synthetic trial"), std::string::npos);
+  EXPECT_TRUE(w1.empty());
+  EXPECT_LT(quadwalk::without_truth_block(text).size(), text.size() / 3);
 }
