@@ -31,6 +31,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode kinsol nvecserial sunmatrixdense
                sunlinsoldense)
   find_package(HDF5 REQUIRED COMPONENTS C CXX)
+  include(${QW_ROOT}/cmake/QuadwalkHdf5.cmake)
   find_package(yaml-cpp REQUIRED)
   find_package(CLI11 REQUIRED)
   find_package(fmt REQUIRED)
