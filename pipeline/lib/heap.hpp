@@ -27,10 +27,11 @@ struct HeapOptions {
 bool heap_tuning_supported();
 
 // Sets the allocator up to grow in large steps and never give memory back between trials, and
-// grows the heap by `reserve_bytes` (address space; no page is touched). Call at start-up. Returns
-// false (and changes nothing) where it is not supported (see heap_tuning_supported; also Linux
-// before 5.14, or a heap that cannot grow by brk). Memory stays usable whatever it returns.
-// Single-threaded start-up only.
+// grows the heap by `reserve_bytes` (address space; no page is touched). Call at start-up.
+// Returns false where it is not supported (see heap_tuning_supported) or the heap cannot grow
+// by brk, in which case populate_heap does nothing (the allocator settings may stay changed);
+// memory stays usable whatever it returns. Single-threaded start-up only. populate_heap needs
+// Linux 5.14 (MADV_POPULATE_WRITE) and returns false before it.
 bool prepare_heap(const HeapOptions& options = {});
 
 // Populates the free top of the heap in one call, as private pages: in a forked worker the
