@@ -9,14 +9,7 @@
 #include <unistd.h>
 #endif
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define QUADWALK_SANITIZED_HEAP 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer) || \
-    __has_feature(thread_sanitizer)
-#define QUADWALK_SANITIZED_HEAP 1
-#endif
-#endif
+#include "pipeline/lib/sanitized.hpp"
 
 #ifndef MADV_POPULATE_WRITE
 #define MADV_POPULATE_WRITE 23  // Linux 5.14
@@ -24,7 +17,7 @@
 
 namespace quadwalk {
 
-#if defined(__GLIBC__) && defined(__linux__) && !defined(QUADWALK_SANITIZED_HEAP)
+#if defined(__GLIBC__) && defined(__linux__) && !defined(QUADWALK_SANITIZED_BUILD)
 
 bool heap_tuning_supported() {
   return true;
