@@ -1,10 +1,12 @@
 #include "pipeline/lib/batch.hpp"
 
 #include <poll.h>
+#include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstdint>
@@ -47,16 +49,6 @@ TrialRun decode(const std::string& text) {
   return r;
 }
 
-void write_all(int fd, const std::string& s) {
-  std::size_t done = 0;
-  while (done < s.size()) {
-    const ssize_t n = ::write(fd, s.data() + done, s.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return;
-    done += static_cast<std::size_t>(n);
-  }
-}
-
 TrialRun run_one(const BatchJob& job, const BatchOptions& options) {
   return process_trial(job.trial_dir, *job.dog, options.out_dir / job.dog->id,
                        TrialOptions{.force = options.force});
@@ -70,19 +62,48 @@ TrialRun crashed(const BatchJob& job, const std::string& why) {
   return r;
 }
 
-// One long-lived worker process: it takes job indices on one pipe and answers each with a
-// length-prefixed report on another, until it reads kNoMoreJobs. A worker per trial (the first
-// design) paid fork, HDF5 start-up, dynamic symbol binding and a fresh heap (page faults) on
-// every trial: -j 2 ran the bundled study 2.4x slower than -j 1. A crash still costs only the
-// trial the worker was on: the parent reports it and starts a new worker.
-constexpr std::uint64_t kNoMoreJobs = ~std::uint64_t{0};
+// Long-lived worker processes, forked once per batch. They claim jobs themselves from a counter
+// in memory shared with the batch (no round trip to the parent between trials: with jobs handed
+// out on a pipe, each worker of the bundled study waited 2-9 ms in all for its next job) and
+// answer each with a report on their own pipe. A worker per trial (the first design) paid fork,
+// HDF5 start-up and a fresh heap on every trial: -j 2 ran the bundled study 2.4x slower than -j 1.
+// A crash still costs only the trial the worker was on: the parent reports it and starts a new
+// worker while jobs remain.
+constexpr std::uint64_t kIdle = ~std::uint64_t{0};
+
+// The counters shared by the batch and its workers, in an anonymous shared mapping made before
+// the first fork: next() is the next job to claim, current(k) the job worker slot k is on (kIdle
+// between jobs). Lock-free atomics work across processes.
+static_assert(std::atomic<std::uint64_t>::is_always_lock_free,
+              "the job board needs lock-free 64-bit atomics to be shared between processes");
+
+class JobBoard {
+ public:
+  explicit JobBoard(std::size_t slots) : bytes_((slots + 1) * sizeof(std::atomic<std::uint64_t>)) {
+    void* p = ::mmap(nullptr, bytes_, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) return;
+    cells_ = static_cast<std::atomic<std::uint64_t>*>(p);
+    new (&cells_[0]) std::atomic<std::uint64_t>(0);
+    for (std::size_t k = 1; k <= slots; ++k) new (&cells_[k]) std::atomic<std::uint64_t>(kIdle);
+  }
+  ~JobBoard() {
+    if (cells_ != nullptr) ::munmap(cells_, bytes_);
+  }
+  JobBoard(const JobBoard&) = delete;
+  JobBoard& operator=(const JobBoard&) = delete;
+  bool ok() const { return cells_ != nullptr; }
+  std::atomic<std::uint64_t>& next() { return cells_[0]; }
+  std::atomic<std::uint64_t>& current(std::size_t slot) { return cells_[1 + slot]; }
+
+ private:
+  std::size_t bytes_;
+  std::atomic<std::uint64_t>* cells_ = nullptr;
+};
 
 struct Worker {
   pid_t pid = -1;
-  int job_fd = -1;     // parent -> worker: job indices
+  std::size_t slot = 0;
   int report_fd = -1;  // worker -> parent: reports
-  bool busy = false;
-  std::size_t job = 0;
   std::string buffer;
 };
 
@@ -91,18 +112,6 @@ bool write_exact(int fd, const void* p, std::size_t n) {
   std::size_t done = 0;
   while (done < n) {
     const ssize_t k = ::write(fd, c + done, n - done);
-    if (k < 0 && errno == EINTR) continue;
-    if (k <= 0) return false;
-    done += static_cast<std::size_t>(k);
-  }
-  return true;
-}
-
-bool read_exact(int fd, void* p, std::size_t n) {
-  char* c = static_cast<char*>(p);
-  std::size_t done = 0;
-  while (done < n) {
-    const ssize_t k = ::read(fd, c + done, n - done);
     if (k < 0 && errno == EINTR) continue;
     if (k <= 0) return false;
     done += static_cast<std::size_t>(k);
@@ -147,47 +156,71 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
     return result;
   }
 
-  // A worker that died makes writes to its job pipe fail with EPIPE instead of killing us.
+  const std::size_t n_workers =
+      std::min(jobs.size(), static_cast<std::size_t>(std::max(1, options.jobs)));
+  JobBoard board(n_workers);
+  if (!board.ok()) {
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      finish(i, crashed(jobs[i], std::string("cannot share the job counter with worker "
+                                             "processes: ") +
+                                     std::strerror(errno)));
+    }
+    return result;
+  }
+
+  // A report for a batch that is gone makes the write fail with EPIPE instead of killing the
+  // worker (the disposition is inherited by the workers).
   struct sigaction ignore {
   }, previous{};
   ignore.sa_handler = SIG_IGN;
   ::sigaction(SIGPIPE, &ignore, &previous);
 
+  const pid_t batch_pid = ::getpid();
+  std::vector<bool> finished(jobs.size(), false);
+  auto finish_once = [&](std::size_t i, TrialRun run) {
+    if (i >= jobs.size() || finished[i]) return;
+    finished[i] = true;
+    finish(i, std::move(run));
+  };
   std::map<int, Worker> workers;  // by report fd
   std::vector<pid_t> exiting;     // stopped workers whose exit the kernel is still finishing
-  std::size_t next = 0;
-  auto spawn = [&]() -> bool {
-    int jobs_pipe[2], report_pipe[2];
-    if (::pipe(jobs_pipe) != 0) return false;
+  int spawn_errno = 0;            // why the last worker could not be started
+  auto spawn = [&](std::size_t slot) -> bool {
+    int report_pipe[2];
     if (::pipe(report_pipe) != 0) {
-      ::close(jobs_pipe[0]);
-      ::close(jobs_pipe[1]);
+      spawn_errno = errno;
       return false;
     }
     const pid_t pid = ::fork();
     if (pid < 0) {
-      for (int fd : {jobs_pipe[0], jobs_pipe[1], report_pipe[0], report_pipe[1]}) ::close(fd);
+      spawn_errno = errno;
+      ::close(report_pipe[0]);
+      ::close(report_pipe[1]);
       return false;
     }
     if (pid == 0) {
       populate_heap();
-      ::close(jobs_pipe[1]);
       ::close(report_pipe[0]);
-      for (const auto& [fd, w] : workers) {  // the other workers' pipes are not ours
-        ::close(w.job_fd);
-        ::close(w.report_fd);
-      }
-      std::uint64_t i = 0;
-      while (read_exact(jobs_pipe[0], &i, sizeof i) && i != kNoMoreJobs && i < jobs.size()) {
+      for (const auto& [fd, w] : workers) ::close(w.report_fd);  // the other workers' pipes
+      std::atomic<std::uint64_t>& current = board.current(slot);
+      // Stop when every job is claimed, or when the batch is gone (re-parented: nobody would
+      // read the reports).
+      while (::getppid() == batch_pid) {
+        const std::uint64_t i = board.next().fetch_add(1);
+        if (i >= jobs.size()) break;
+        current.store(i);
         std::string report;
         try {
           report = encode(run_one(jobs[i], options));
         } catch (const std::exception& e) {
           report = encode(crashed(jobs[i], e.what()));
         }
-        const std::uint64_t n = report.size();
-        if (!write_exact(report_pipe[1], &n, sizeof n)) break;
-        write_all(report_pipe[1], report);
+        const std::uint64_t head[2] = {i, report.size()};
+        if (!write_exact(report_pipe[1], head, sizeof head) ||
+            !write_exact(report_pipe[1], report.data(), report.size())) {
+          break;
+        }
+        current.store(kIdle);
       }
       // Close the report pipe first: the parent sees the end of this worker now rather than
       // after the kernel has torn down its address space (~8 ms in this VM), which would
@@ -195,46 +228,23 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
       ::close(report_pipe[1]);
       ::_exit(0);  // the child must not run the parent's atexit handlers
     }
-    ::close(jobs_pipe[0]);
     ::close(report_pipe[1]);
-    workers[report_pipe[0]] = Worker{pid, jobs_pipe[1], report_pipe[0], false, 0, {}};
+    workers[report_pipe[0]] = Worker{pid, slot, report_pipe[0], {}};
     return true;
   };
-  // Gives the worker the next job, or tells it to stop when none is left.
-  auto feed = [&](Worker& w) {
-    while (next < jobs.size()) {
-      const std::uint64_t i = next++;
-      if (write_exact(w.job_fd, &i, sizeof i)) {
-        w.busy = true;
-        w.job = i;
-        return;
-      }
-      // The worker is gone; its exit is seen on the report pipe. Put the job back.
-      --next;
-      break;
-    }
-    const std::uint64_t stop = kNoMoreJobs;
-    (void)write_exact(w.job_fd, &stop, sizeof stop);
-    w.busy = false;
-  };
 
-  const std::size_t n_workers =
-      std::min(jobs.size(), static_cast<std::size_t>(std::max(1, options.jobs)));
   for (std::size_t k = 0; k < n_workers; ++k) {
-    if (!spawn()) {
-      if (workers.empty()) {
-        // Not even one worker: say why for every trial.
-        for (std::size_t i = 0; i < jobs.size(); ++i) {
-          finish(i, crashed(jobs[i],
-                            std::string("cannot start a worker process: ") + std::strerror(errno)));
-        }
-        ::sigaction(SIGPIPE, &previous, nullptr);
-        return result;
-      }
-      break;
-    }
+    if (!spawn(k)) break;
   }
-  for (auto& [fd, w] : workers) feed(w);
+  if (workers.empty()) {
+    // Not even one worker: say why for every trial.
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      finish_once(i, crashed(jobs[i], std::string("cannot start a worker process: ") +
+                                          std::strerror(spawn_errno)));
+    }
+    ::sigaction(SIGPIPE, &previous, nullptr);
+    return result;
+  }
 
   while (!workers.empty()) {
     std::vector<pollfd> pfds;
@@ -251,66 +261,67 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
       if (n < 0 && errno == EINTR) continue;
       if (n > 0) {
         w.buffer.append(buf, static_cast<std::size_t>(n));
-        // Every complete report in the buffer: finish its trial, hand out the next job.
-        while (w.busy && w.buffer.size() >= sizeof(std::uint64_t)) {
-          std::uint64_t len = 0;
-          std::memcpy(&len, w.buffer.data(), sizeof len);
-          if (w.buffer.size() < sizeof len + len) break;
-          TrialRun run;
-          try {
-            run = decode(w.buffer.substr(sizeof len, len));
-          } catch (const std::exception& e) {
-            run = crashed(jobs[w.job], std::string("worker report unreadable: ") + e.what());
+        // Every complete report in the buffer: (job index, length, the report).
+        std::uint64_t head[2];
+        while (w.buffer.size() >= sizeof head) {
+          std::memcpy(head, w.buffer.data(), sizeof head);
+          if (w.buffer.size() - sizeof head < head[1]) break;
+          const std::size_t job = head[0];
+          if (job < jobs.size()) {
+            TrialRun run;
+            try {
+              run = decode(w.buffer.substr(sizeof head, head[1]));
+            } catch (const std::exception& e) {
+              run = crashed(jobs[job], std::string("worker report unreadable: ") + e.what());
+            }
+            finish_once(job, std::move(run));
           }
-          w.buffer.erase(0, sizeof len + len);
-          w.busy = false;
-          finish(w.job, std::move(run));
-          feed(w);
+          w.buffer.erase(0, sizeof head + head[1]);
         }
         continue;
       }
-      // EOF: the worker has stopped (told to) or died.
+      // EOF: the worker has stopped (every job claimed, or the batch gone) or died. Everything
+      // it reported has been read by now.
       ::close(p.fd);
-      ::close(w.job_fd);
+      const std::uint64_t job = board.current(w.slot).load();
+      const bool all_claimed = board.next().load() >= jobs.size();
       int status = 0;
-      if (!w.busy && next >= jobs.size()) {
-        // Stopped when told to, nothing left to hand out: do not wait for its exit to
-        // finish; it is reaped once the batch is done.
+      if (job == kIdle && all_claimed) {
+        // Stopped as it should: do not wait for its exit to finish; it is reaped once the
+        // batch is done.
         if (::waitpid(w.pid, &status, WNOHANG) == 0) exiting.push_back(w.pid);
         workers.erase(p.fd);
         continue;
       }
       while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
       }
-      const bool was_busy = w.busy;
-      const std::size_t job = w.job;
+      const std::size_t slot = w.slot;
       workers.erase(p.fd);
-      if (was_busy) {
-        TrialRun run;
-        if (WIFSIGNALED(status)) {
-          run = crashed(jobs[job], "worker crashed (signal " + std::to_string(WTERMSIG(status)) +
-                                       ") while processing this trial");
-        } else {
-          run = crashed(jobs[job], "worker exited (status " + std::to_string(WEXITSTATUS(status)) +
-                                       ") while processing this trial");
-        }
-        finish(job, std::move(run));
+      if (job != kIdle && job < jobs.size() && !finished[job]) {
+        finish_once(job,
+                    crashed(jobs[job],
+                            WIFSIGNALED(status)
+                                ? "worker crashed (signal " + std::to_string(WTERMSIG(status)) +
+                                      ") while processing this trial"
+                                : "worker exited (status " + std::to_string(WEXITSTATUS(status)) +
+                                      ") while processing this trial"));
       }
-      // Replace a lost worker while trials remain.
-      if (next < jobs.size() && workers.size() < n_workers && spawn()) {
-        for (auto& [fd, nw] : workers) {
-          if (!nw.busy && next < jobs.size()) feed(nw);
-        }
-      }
-      if (workers.empty() && next < jobs.size()) {
-        for (; next < jobs.size(); ++next) {
-          finish(next, crashed(jobs[next], std::string("cannot start a worker process: ") +
-                                               std::strerror(errno)));
-        }
-      }
+      board.current(slot).store(kIdle);
+      // Replace a lost worker while jobs remain unclaimed.
+      if (board.next().load() < jobs.size()) spawn(slot);
     }
   }
   ::sigaction(SIGPIPE, &previous, nullptr);
+  // A job claimed by a worker that died before it could say which (between its claim and
+  // marking its slot) has no result: report it rather than drop it. Jobs never claimed (no
+  // worker could be started again) likewise.
+  const std::uint64_t claimed = std::min<std::uint64_t>(board.next().load(), jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    if (finished[i]) continue;
+    finish_once(i, crashed(jobs[i], i < claimed ? "worker stopped while processing this trial"
+                                                : std::string("cannot start a worker process: ") +
+                                                      std::strerror(spawn_errno)));
+  }
   if (!exiting.empty()) {
     // Reap them off the critical path: a thread that only waits for these pids (no HDF5),
     // started after this batch's last fork; if the process ends first, init reaps them.

@@ -14,6 +14,9 @@
 #ifndef MADV_POPULATE_WRITE
 #define MADV_POPULATE_WRITE 23  // Linux 5.14
 #endif
+#ifndef MADV_HUGEPAGE
+#define MADV_HUGEPAGE 14  // Linux 2.6.38
+#endif
 
 namespace quadwalk {
 
@@ -82,6 +85,15 @@ bool prepare_heap(const HeapOptions& options) {
   g_grown_end = after;
   // The main arena grew by brk, so its top chunk ends at the heap's end.
   g_grown_begin = after - ::mallinfo2().keepcost;
+  if (options.huge_pages) {
+    // The main arena is one contiguous brk heap of mallinfo2().arena bytes ending at `after`.
+    // Failure (a kernel without transparent huge pages: EINVAL) leaves ordinary pages.
+    const std::uintptr_t page = page_size();
+    const std::uintptr_t heap_begin = (after - ::mallinfo2().arena + page - 1) & ~(page - 1);
+    if (heap_begin < after) {
+      (void)::madvise(reinterpret_cast<void*>(heap_begin), after - heap_begin, MADV_HUGEPAGE);
+    }
+  }
   return free_top(begin, end);
 }
 

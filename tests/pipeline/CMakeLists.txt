@@ -5,6 +5,9 @@ quadwalk_test(test_pipeline SOURCES test_config.cpp test_summary.cpp test_trial_
 target_compile_definitions(test_pipeline PRIVATE QUADWALK_BINARY="$<TARGET_FILE:quadwalk>")
 add_dependencies(test_pipeline quadwalk)
 
+# The batch's worker processes (one killed on purpose): its own binary, as it forks.
+quadwalk_test(test_batch SOURCES test_batch.cpp trial_fixture.cpp DEPS quadwalk_pipeline)
+
 # The heap warm-up (pipeline/lib/heap.hpp): its own binary, as it changes the allocator.
 quadwalk_test(test_heap SOURCES test_heap.cpp DEPS quadwalk_pipeline)
 # Ending the process without tear-down (pipeline/lib/exit_now.hpp).

@@ -10,8 +10,10 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #if defined(__GLIBC__)
@@ -98,6 +100,41 @@ TEST(Heap, WorkerHeapKeepsLiveDataAndPopulatesPrivatePages) {
   // The parent's data is untouched by the child's madvise.
   for (std::size_t i = 0; i < live.size(); i += 997)
     EXPECT_EQ(live[i], static_cast<double>(i) * 0.5);
+}
+#endif
+
+#if defined(__GLIBC__)
+// The VmFlags line of the /proc/self/smaps entry holding address `a` ("" if none).
+std::string vm_flags_at(std::uintptr_t a) {
+  std::FILE* f = std::fopen("/proc/self/smaps", "r");
+  if (f == nullptr) return "";
+  char line[512];
+  bool inside = false;
+  std::string flags;
+  while (std::fgets(line, sizeof line, f) != nullptr) {
+    unsigned long lo = 0, hi = 0;
+    if (std::sscanf(line, "%lx-%lx ", &lo, &hi) == 2 && std::strchr(line, '-') < line + 20) {
+      inside = a >= lo && a < hi;
+    } else if (inside && std::strncmp(line, "VmFlags:", 8) == 0) {
+      flags = line + 8;
+      break;
+    }
+  }
+  std::fclose(f);
+  return flags;
+}
+
+TEST(Heap, AsksForTransparentHugePagesForTheHeapWhereTheKernelHasThem) {
+  const bool done = prepare_heap({.reserve_bytes = kReserve});
+  ASSERT_EQ(done, heap_tuning_supported());
+  if (!heap_tuning_supported()) return;  // sanitizer build: its allocator, nothing to check
+  // A kernel with transparent huge pages has this file (whatever its mode); madvise then
+  // marks the heap's mapping "hg" (smaps VmFlags), else it fails and nothing is marked.
+  const bool kernel_has_thp = ::access("/sys/kernel/mm/transparent_hugepage/enabled", F_OK) == 0;
+  const auto last = reinterpret_cast<std::uintptr_t>(::sbrk(0)) - 1;
+  const std::string flags = vm_flags_at(last);
+  ASSERT_FALSE(flags.empty()) << "no smaps entry for the heap's last byte";
+  EXPECT_EQ(flags.find(" hg") != std::string::npos, kernel_has_thp) << "VmFlags:" << flags;
 }
 #endif
 
