@@ -12,7 +12,6 @@
 #include <cstdint>
 #include <cstring>
 #include <map>
-#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -100,6 +99,21 @@ class JobBoard {
   std::atomic<std::uint64_t>* cells_ = nullptr;
 };
 
+// Workers of earlier batches in this process that had not finished exiting when their batch
+// returned.
+std::vector<pid_t>& unreaped_workers() {
+  static std::vector<pid_t> pids;
+  return pids;
+}
+
+void reap_earlier_workers() {
+  for (const pid_t pid : unreaped_workers()) {
+    while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
+    }
+  }
+  unreaped_workers().clear();
+}
+
 struct Worker {
   pid_t pid = -1;
   std::size_t slot = 0;
@@ -139,6 +153,7 @@ std::vector<BatchJob> shard_of(const std::vector<BatchJob>& jobs, int k, int n) 
 
 BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& options,
                       const BatchProgress& progress) {
+  reap_earlier_workers();
   BatchResult result;
   result.runs.resize(jobs.size());
   std::size_t done = 0;
@@ -322,16 +337,12 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
                                                 : std::string("cannot start a worker process: ") +
                                                       std::strerror(spawn_errno)));
   }
-  if (!exiting.empty()) {
-    // Reap them off the critical path: a thread that only waits for these pids (no HDF5),
-    // started after this batch's last fork; if the process ends first, init reaps them.
-    std::thread([pids = std::move(exiting)] {
-      for (const pid_t pid : pids) {
-        while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
-        }
-      }
-    }).detach();
-  }
+  // Workers still finishing their exit are reaped at the start of the next batch in this
+  // process (or by init when the process ends), not waited for here: their address spaces'
+  // tear-down (~8 ms in this VM) would sit on the critical path. No thread is started for it:
+  // a thread alive at the next batch's fork could hold a lock (the allocator's, under
+  // AddressSanitizer) that the forked worker then waits for forever.
+  for (const pid_t pid : exiting) unreaped_workers().push_back(pid);
   return result;
 }
 
