@@ -312,7 +312,7 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
       }
       const std::size_t slot = w.slot;
       workers.erase(p.fd);
-      if (job != kIdle && job < jobs.size() && !finished[job]) {
+      if (job < jobs.size()) {  // kIdle is not; finish_once skips a trial that has a result
         finish_once(job,
                     crashed(jobs[job],
                             WIFSIGNALED(status)
