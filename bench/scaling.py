@@ -5,8 +5,9 @@
     /usr/bin/python3 bench/scaling.py [--build build-bench] [--study config/study.yaml]
                                       [--sizes 35,350,3500] [--pairs 3] [--work /tmp/qw_scaling]
 
-For each size N the study is replicated to N trials (scripts/replicate_study.py: folders of
-symbolic links, so every trial is read, hashed and parsed as usual), then `-j 1` and `-j 2`
+For each size N (the study's own size included) the study is replicated to N trials
+(scripts/replicate_study.py: folders of symbolic links, so every trial is read, hashed and parsed
+as usual), then `-j 1` and `-j 2`
 runs alternate --pairs times, each into an empty output folder with figures off, so that a
 change of the shared host's load hits both of a pair. Prints every run's wall time and peak
 memory (maximum resident set size of the batch and its workers, the largest of one process),
@@ -15,6 +16,7 @@ size's.
 """
 
 import argparse
+import hashlib
 import os
 import re
 import shutil
@@ -54,13 +56,14 @@ print("scaling: %s, sizes %s, %d alternating -j 1 / -j 2 pairs, load %s" %
       (args.study, args.sizes, args.pairs, load))
 first_per_trial = None
 for n in [int(x) for x in args.sizes.split(",")]:
-    study = args.study
-    if n != 35 or os.path.basename(args.study) != "study.yaml":
-        rep = os.path.join(args.work, "rep%d" % n)
-        if not os.path.exists(os.path.join(rep, "study.yaml")):
-            subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "replicate_study.py"),
-                            args.study, str(n), rep], check=True, stdout=subprocess.DEVNULL)
-        study = os.path.join(rep, "study.yaml")
+    # Every size, the study's own included, is a replica: the same kind of input folders for
+    # all sizes, whatever study is given (one replica per study and size, kept for re-runs).
+    key = hashlib.sha1(os.path.abspath(args.study).encode()).hexdigest()[:8]
+    rep = os.path.join(args.work, "rep%d_%s" % (n, key))
+    if not os.path.exists(os.path.join(rep, "study.yaml")):
+        subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "replicate_study.py"),
+                        args.study, str(n), rep], check=True, stdout=subprocess.DEVNULL)
+    study = os.path.join(rep, "study.yaml")
     out = os.path.join(args.work, "out")
     runs = {1: [], 2: []}
     for _ in range(args.pairs):

@@ -198,7 +198,6 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
     finish(i, std::move(run));
   };
   std::map<int, Worker> workers;  // by report fd
-  std::vector<pid_t> exiting;     // stopped workers whose exit the kernel is still finishing
   int spawn_errno = 0;            // why the last worker could not be started
   auto spawn = [&](std::size_t slot) -> bool {
     int report_pipe[2];
@@ -302,9 +301,9 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
       const bool all_claimed = board.next().load() >= jobs.size();
       int status = 0;
       if (job == kIdle && all_claimed) {
-        // Stopped as it should: do not wait for its exit to finish; it is reaped once the
-        // batch is done.
-        if (::waitpid(w.pid, &status, WNOHANG) == 0) exiting.push_back(w.pid);
+        // Stopped as it should: do not wait for its exit to finish (see the end of this
+        // function).
+        if (::waitpid(w.pid, &status, WNOHANG) == 0) unreaped_workers().push_back(w.pid);
         workers.erase(p.fd);
         continue;
       }
@@ -337,12 +336,11 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
                                                 : std::string("cannot start a worker process: ") +
                                                       std::strerror(spawn_errno)));
   }
-  // Workers still finishing their exit are reaped at the start of the next batch in this
-  // process (or by init when the process ends), not waited for here: their address spaces'
-  // tear-down (~8 ms in this VM) would sit on the critical path. No thread is started for it:
-  // a thread alive at the next batch's fork could hold a lock (the allocator's, under
-  // AddressSanitizer) that the forked worker then waits for forever.
-  for (const pid_t pid : exiting) unreaped_workers().push_back(pid);
+  // Workers still finishing their exit (unreaped_workers) are reaped at the start of the next
+  // batch in this process (or by init when the process ends), not waited for here: their
+  // address spaces' tear-down (~8 ms in this VM) would sit on the critical path. No thread is
+  // started for it: a thread alive at the next batch's fork could hold a lock (the allocator's,
+  // under AddressSanitizer) that the forked worker then waits for forever.
   return result;
 }
 
