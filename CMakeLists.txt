@@ -27,6 +27,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 include(cmake/QuadwalkTargets.cmake)
+include(cmake/QuadwalkVersion.cmake)
 
 add_subdirectory(stages)
 add_subdirectory(pipeline)

@@ -10,6 +10,7 @@
 #include "pipeline/lib/exit_now.hpp"
 #include "pipeline/lib/heap.hpp"
 #include "stages/common/errors.hpp"
+#include "stages/common/version.hpp"
 
 int main(int argc, char** argv) {
   // Grow the heap in large steps, populated where trials are processed: page faults are this
@@ -17,7 +18,8 @@ int main(int argc, char** argv) {
   quadwalk::prepare_heap();
   CLI::App app{"quadwalk: forceplate mechanics of quadrupedal walking (Usherwood et al.)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "quadwalk 0.1.0");
+  app.set_version_flag("--version", std::string("quadwalk ") + quadwalk::kQuadwalkVersion +
+                                         " (" + quadwalk::kBuildCommit + ")");
   int exit_code = 0;
   quadwalk::cli::add_run_command(app, exit_code);
   quadwalk::cli::add_trial_command(app, exit_code);

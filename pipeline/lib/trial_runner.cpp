@@ -21,6 +21,7 @@
 #include "stages/common/h5store.hpp"
 #include "stages/common/provenance.hpp"
 #include "stages/common/sha256.hpp"
+#include "stages/common/version.hpp"
 #include "stages/energetics/energetics.hpp"
 #include "stages/energetics/energetics_h5.hpp"
 #include "stages/events/events.hpp"
@@ -294,7 +295,8 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
     return run;
   }
   H5::Group root = file->openGroup("/");
-  h5::set_attr(root, "quadwalk_version", std::string("0.1.0"));
+  h5::set_attr(root, "quadwalk_version", std::string(kQuadwalkVersion));
+  h5::set_attr(root, "build_commit", std::string(kBuildCommit));
   h5::set_attr(root, "dog", dog.id);
   h5::set_attr(root, "dog_file", dog.file.string());
   h5::set_attr(root, "breed", dog.breed);

@@ -1,0 +1,22 @@
+# One version source: project(VERSION) in the top CMakeLists.txt, and the commit the tree was
+# configured from (git, when the source is a checkout; "unknown" otherwise). Both reach the code
+# through stages/common/version.hpp, generated into the build tree.
+find_package(Git QUIET)
+set(QUADWALK_BUILD_COMMIT "unknown")
+if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
+  execute_process(COMMAND "${GIT_EXECUTABLE}" rev-parse HEAD
+                  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+                  OUTPUT_VARIABLE _qw_commit OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE _qw_rc ERROR_QUIET)
+  if(_qw_rc EQUAL 0 AND _qw_commit)
+    set(QUADWALK_BUILD_COMMIT "${_qw_commit}")
+    execute_process(COMMAND "${GIT_EXECUTABLE}" status --porcelain --untracked-files=no
+                    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+                    OUTPUT_VARIABLE _qw_dirty OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(_qw_dirty)
+      string(APPEND QUADWALK_BUILD_COMMIT "-dirty")
+    endif()
+  endif()
+endif()
+configure_file("${PROJECT_SOURCE_DIR}/stages/common/version.hpp.in"
+               "${PROJECT_BINARY_DIR}/generated/stages/common/version.hpp" @ONLY)
