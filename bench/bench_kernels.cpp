@@ -160,7 +160,7 @@ const Trial& sample_trial() {
     t.raw = load_trial_folder(t.dir);
     t.filter = run_filter(
         FilterInput{t.raw.force_rate_hz, t.raw.force_N, t.raw.marker_rate_hz, t.raw.markers_m},
-        t.dog.params.filter);
+        t.dog.params.get<FilterParams>("filter"));
     EventsInput ein;
     ein.marker_rate_hz = t.raw.marker_rate_hz;
     ein.marker_t0_s = t.raw.marker_t0_s;
@@ -175,7 +175,7 @@ const Trial& sample_trial() {
     ein.force_t0_s = t.raw.force_t0_s;
     ein.force_t_end_s = t.raw.force_t_end_s();
     ein.hindlimb_m = t.dog.hindlimb_m;
-    t.gait = run_events(ein, t.dog.params.events);
+    t.gait = run_events(ein, t.dog.params.get<EventsParams>("events"));
     t.com_in.force_rate_hz = t.raw.force_rate_hz;
     t.com_in.force_t0_s = t.raw.force_t0_s;
     t.com_in.force_N = t.filter.force_N;
@@ -184,7 +184,7 @@ const Trial& sample_trial() {
     t.com_in.H2_s = t.gait.H2_s;
     t.com_in.V_mps = t.gait.V_mps;
     t.com_in.mass_kg = t.dog.mass_kg;
-    t.com = run_com(t.com_in, t.dog.params.com);
+    t.com = run_com(t.com_in, t.dog.params.get<ComParams>("com"));
     return t;
   }();
   return trial;
@@ -193,7 +193,7 @@ const Trial& sample_trial() {
 void BM_ComIntegration(benchmark::State& state) {
   const Trial& t = sample_trial();
   for (auto _ : state) {
-    ComOutput o = run_com(t.com_in, t.dog.params.com);
+    ComOutput o = run_com(t.com_in, t.dog.params.get<ComParams>("com"));
     benchmark::DoNotOptimize(o.vx_mps.data());
   }
   state.SetLabel(std::to_string(t.com.step_samples) + " samples in the step");
@@ -215,7 +215,7 @@ void BM_FilterTrial(benchmark::State& state) {
   for (auto _ : state) {
     FilterOutput o = run_filter(
         FilterInput{t.raw.force_rate_hz, t.raw.force_N, t.raw.marker_rate_hz, t.raw.markers_m},
-        t.dog.params.filter);
+        t.dog.params.get<FilterParams>("filter"));
     benchmark::DoNotOptimize(o.force_N.data());
   }
   state.SetLabel("one trial's force and markers");

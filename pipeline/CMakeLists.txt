@@ -1,7 +1,8 @@
 # The pipeline library: HDF5 store, configuration, the trial runner.
 file(GLOB QUADWALK_PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/*.cpp)
 quadwalk_library(quadwalk_pipeline SOURCES ${QUADWALK_PIPELINE_SOURCES}
-  DEPS quadwalk_load quadwalk_filter quadwalk_events quadwalk_com quadwalk_energetics quadwalk_model quadwalk_simulate
+  DEPS quadwalk_load_stage quadwalk_filter_stage quadwalk_events_stage quadwalk_com_stage
+       quadwalk_energetics_stage quadwalk_model_stage quadwalk_simulate
        quadwalk_hdf5 yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 
 # The binary: one subcommand per file in cli/.

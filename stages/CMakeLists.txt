@@ -1,3 +1,6 @@
+# One folder per stage. Each stage has two targets: its pure core (quadwalk_<x>: numerics, no
+# HDF5, no YAML) and its declaration with the HDF5 layout (quadwalk_<x>_stage), which the
+# pipeline's registry lists (pipeline/lib/registry.cpp).
 add_subdirectory(common)
 add_subdirectory(load)
 add_subdirectory(filter)
@@ -6,11 +9,3 @@ add_subdirectory(com)
 add_subdirectory(energetics)
 add_subdirectory(model)
 add_subdirectory(simulate)
-
-# HDF5 adapters of the stages whose cores were written separately.
-target_sources(quadwalk_filter PRIVATE filter/filter_h5.cpp)
-target_link_libraries(quadwalk_filter PUBLIC quadwalk_h5store)
-target_sources(quadwalk_events PRIVATE events/events_h5.cpp)
-target_link_libraries(quadwalk_events PUBLIC quadwalk_h5store)
-target_sources(quadwalk_model PRIVATE model/model_h5.cpp)
-target_link_libraries(quadwalk_model PUBLIC quadwalk_h5store)

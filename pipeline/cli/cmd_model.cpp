@@ -16,7 +16,7 @@
 #include "stages/common/constants.hpp"
 #include "stages/common/errors.hpp"
 #include "stages/common/h5store.hpp"
-#include "stages/model/model_h5.hpp"
+#include "stages/model/model_stage.hpp"
 #include "stages/model/model.hpp"
 
 namespace quadwalk::cli {
@@ -86,7 +86,8 @@ void write_h5(const std::string& path, const model::ModelOutput& o) {
     H5::H5File file(path, H5F_ACC_TRUNC);
     H5::Group root = file.openGroup("/");
     H5::Group g = h5::create_group(root, "model");
-    model::write_model(g, o, o.series);
+    // The same layout as a trial file's /model (the compression ratios stay NaN).
+    model_stage().write(g, std::any(matched_model(o, o.series)));
   } catch (const H5::Exception& e) {
     throw std::runtime_error("cannot write " + path + ": " + e.getDetailMsg());
   }

@@ -13,6 +13,7 @@
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/lib/config.hpp"
 #include "stages/common/errors.hpp"
+#include "stages/model/model_stage.hpp"
 #include "stages/simulate/simulate.hpp"
 #include "stages/simulate/simulate_yaml.hpp"
 #include "stages/simulate/text.hpp"
@@ -61,7 +62,7 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
     for (const DogSimParams& d : study.dogs) {
       const DogConfig dog = load_dog_file(gen.parent_path() / d.dog_file);
       const Morph morph{dog.mass_kg, dog.hindlimb_m, dog.forelimb_m, dog.back_m,
-                        dog.params.mass_bias_p};
+                        dog.params.get<ModelStageParams>("model").mass_bias_p};
       const std::vector<TrialSpec> plan = plan_dog(dog.id, morph, d, study, study.seed);
       const fs::path dog_dir = fs::path(opt->out_dir) / dog.id;
       std::set<std::string> names;

@@ -89,21 +89,24 @@ std::string closest_key(const std::string& word, const std::vector<std::string>&
   return best;
 }
 
-DogConfig load_dog_file(const std::filesystem::path& file, const StageParams& defaults) {
+DogConfig load_dog_file(const std::filesystem::path& file, const ParamSet& defaults) {
   return parse_dog(load_yaml(file), file, defaults);
 }
 
 DogConfig parse_dog(const YAML::Node& root, const std::filesystem::path& file,
-                    const StageParams& defaults) {
+                    const ParamSet& defaults) {
   const std::string f = file.string();
   if (!root.IsMap()) throw ConfigError(f, "", "expected a mapping of dog keys (id, mass_kg, ...)");
   DogConfig dog;
   dog.file = file;
   dog.params = defaults;
-  static const std::vector<std::string> known = {
-      "id",          "breed",      "sex",    "mass_kg", "hindlimb_m",
-      "back_m",      "forelimb_m", "trials", "markers", "exclude_from_fig4",
-      "mass_bias_p", "filter",     "events", "com",     "model"};
+  std::vector<std::string> known = {
+      "id",     "breed",      "sex",    "mass_kg", "hindlimb_m",
+      "back_m", "forelimb_m", "trials", "markers", "exclude_from_fig4"};
+  const std::vector<std::string> sections = defaults.registry().sections();
+  const std::vector<std::string> top_level = defaults.top_level_keys();
+  known.insert(known.end(), top_level.begin(), top_level.end());
+  known.insert(known.end(), sections.begin(), sections.end());
   std::set<std::string> seen;
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();
@@ -150,10 +153,9 @@ DogConfig parse_dog(const YAML::Node& root, const std::filesystem::path& file,
                           col_of(v));
       }
       dog.exclude_from_fig4 = b;
-    } else if (key == "mass_bias_p") {
-      dog.params.mass_bias_p = positive_number(v, f, key);
-    } else if (!section_keys(key).empty()) {
-      apply_section(dog.params, key, v, f);
+    } else if (dog.params.apply_top_level(key, v, f, key)) {
+    } else if (std::find(sections.begin(), sections.end(), key) != sections.end()) {
+      dog.params.apply_section(key, v, f);
     } else {
       throw ConfigError(f, key, "unknown key; did you mean '" + closest_key(key, known) + "'?",
                         line_of(kv.first), col_of(kv.first));
@@ -202,28 +204,28 @@ std::vector<std::filesystem::path> trial_folders(const DogConfig& dog) {
   return out;
 }
 
-StudyConfig load_study_file(const std::filesystem::path& file) {
+StudyConfig load_study_file(const std::filesystem::path& file, const Registry& registry) {
   const std::string f = file.string();
   const YAML::Node root = load_yaml(file);
   if (!root.IsMap())
     throw ConfigError(f, "", "expected a mapping of study keys (study, dogs, defaults)");
   StudyConfig study;
   study.file = file;
-  StageParams defaults;
+  ParamSet defaults(registry);
   // defaults first: they apply to every dog whatever the key order.
   if (const YAML::Node d = root["defaults"]) {
     if (!d.IsMap()) {
       throw ConfigError(f, "defaults", "expected a mapping of stage settings", line_of(d),
                         col_of(d));
     }
-    std::vector<std::string> allowed = section_names();
-    allowed.push_back("mass_bias_p");
+    const std::vector<std::string> sections = registry.sections();
+    std::vector<std::string> allowed = sections;
+    for (const auto& k : defaults.top_level_keys()) allowed.push_back(k);
     for (const auto& kv : d) {
       const std::string key = kv.first.Scalar();
-      if (key == "mass_bias_p") {
-        defaults.mass_bias_p = positive_number(kv.second, f, "defaults.mass_bias_p");
-      } else if (!section_keys(key).empty()) {
-        apply_section(defaults, key, kv.second, f);
+      if (defaults.apply_top_level(key, kv.second, f, "defaults." + key)) {
+      } else if (std::find(sections.begin(), sections.end(), key) != sections.end()) {
+        defaults.apply_section(key, kv.second, f);
       } else {
         throw ConfigError(f, "defaults." + key,
                           "unknown key; did you mean 'defaults." + closest_key(key, allowed) + "'?",
@@ -291,12 +293,12 @@ StudyConfig load_study_file(const std::filesystem::path& file) {
   return study;
 }
 
-StudyConfig load_run_config(const std::filesystem::path& file) {
+StudyConfig load_run_config(const std::filesystem::path& file, const Registry& registry) {
   const YAML::Node root = load_yaml(file);
-  if (root.IsMap() && (root["study"] || root["dogs"])) return load_study_file(file);
+  if (root.IsMap() && (root["study"] || root["dogs"])) return load_study_file(file, registry);
   StudyConfig study;
   study.file = file;
-  study.dogs.push_back(parse_dog(root, file, {}));
+  study.dogs.push_back(parse_dog(root, file, ParamSet(registry)));
   study.study = study.dogs.front().id;
   return study;
 }

@@ -9,7 +9,8 @@
 #include "pipeline/lib/plots.hpp"
 #include "stages/common/h5store.hpp"
 #include "stages/events/events.hpp"
-#include "stages/events/events_h5.hpp"
+#include "stages/events/events.hpp"
+#include "stages/events/events_stage.hpp"
 
 namespace fs = std::filesystem;
 
@@ -30,7 +31,7 @@ std::vector<fs::path> plot_trial(const fs::path& h5_file, const fs::path& stem, 
   const H5::H5File f(h5_file.string(), H5F_ACC_RDONLY);
   const H5::Group com = f.openGroup("com");
   const H5::Group en = f.openGroup("energetics");
-  const Gait gait = read_events(f.openGroup("events"));
+  const Gait gait = std::any_cast<Gait>(events_stage().read(f.openGroup("events")));
   std::string title =
       h5::attr_string(f.openGroup("/"), "dog") + "/" + h5::attr_string(f.openGroup("/"), "trial");
   // Underscores would turn into subscripts in gnuplot's enhanced text.

@@ -79,8 +79,8 @@ std::vector<Table1Row> table1(const StudySummary& s) {
     std::vector<double> theta, phase;
     for (const auto& t : s.trials) {
       if (t.dog != d.id || !t.ok()) continue;
-      if (t.theta_hind_deg) theta.push_back(*t.theta_hind_deg);
-      if (t.phase_pct) phase.push_back(*t.phase_pct);
+      if (t.number("theta_hind_deg")) theta.push_back(*t.number("theta_hind_deg"));
+      if (t.number("phase_pct")) phase.push_back(*t.number("phase_pct"));
     }
     r.n_trials = static_cast<int>(theta.size());
     r.theta_hind_mean_deg = mean(theta);
@@ -98,14 +98,14 @@ std::vector<Fig4Dog> fig4(const StudySummary& s) {
     Fig4Dog f;
     f.dog = d.id;
     for (const auto& t : s.trials) {
-      if (t.dog != d.id || !t.ok() || !t.froude) continue;
-      if (t.ER) {
-        f.froude.push_back(*t.froude);
-        f.er.push_back(*t.ER);
+      if (t.dog != d.id || !t.ok() || !t.number("froude")) continue;
+      if (t.number("ER")) {
+        f.froude.push_back(*t.number("froude"));
+        f.er.push_back(*t.number("ER"));
       }
-      if (t.CR) {
-        f.froude_cr.push_back(*t.froude);
-        f.cr.push_back(*t.CR);
+      if (t.number("CR")) {
+        f.froude_cr.push_back(*t.number("froude"));
+        f.cr.push_back(*t.number("CR"));
       }
     }
     const bool all_low =
@@ -234,9 +234,9 @@ SummaryFiles write_summaries(const StudySummary& s, const fs::path& out_dir, boo
     fit_row("CR", f.cr_fit, f.froude_cr);
     fit_row("ER", f.er_fit, f.froude);
     for (const auto& t : s.trials) {
-      if (t.dog == f.dog && t.ok() && t.froude) {
-        data += f.dog + "," + g6(*t.froude) + "," + (t.ER ? g6(*t.ER) : "") + "," +
-                (t.CR ? g6(*t.CR) : "") + "\n";
+      if (t.dog == f.dog && t.ok() && t.number("froude")) {
+        data += f.dog + "," + g6(*t.number("froude")) + "," + (t.number("ER") ? g6(*t.number("ER")) : "") + "," +
+                (t.number("CR") ? g6(*t.number("CR")) : "") + "\n";
       }
     }
     if (!f.included) {

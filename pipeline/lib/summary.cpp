@@ -1,10 +1,38 @@
 #include "pipeline/lib/summary.hpp"
 
+#include <cmath>
 #include <cstdio>
-#include <type_traits>
+#include <set>
 
 namespace quadwalk {
 namespace {
+
+// The interface's columns after dog, trial and status (docs/spec/interface.md: a contract that
+// scripts read by position), then the extra columns in the order trials.csv has always had.
+// Each name must be declared by some stage; the registry test checks that.
+const std::vector<std::string>& contracted_order() {
+  static const std::vector<std::string> order = {"direction",
+                                                 "V_mps",
+                                                 "T_s",
+                                                 "phase_pct",
+                                                 "theta_hind_deg",
+                                                 "froude",
+                                                 "ER",
+                                                 "CR",
+                                                 "Ep_amp_obs_J",
+                                                 "Ep_amp_mod_J",
+                                                 "dvx_resid_mps",
+                                                 "dvz_resid_mps",
+                                                 "flags",
+                                                 "plate_mass_kg",
+                                                 "Ek_amp_J",
+                                                 "duty_factor_hind",
+                                                 "duty_factor_fore",
+                                                 "CR_biped",
+                                                 "dE_hind_mod_J",
+                                                 "dE_fore_mod_J"};
+  return order;
+}
 
 std::string csv_quote(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -23,96 +51,113 @@ std::string num(const std::optional<double>& v) {
   return buf;
 }
 
-// The numeric columns in order, as (name, pointer to value) pairs; S is
-// TrialSummary or const TrialSummary.
-template <class S, class V = std::conditional_t<std::is_const_v<S>, const std::optional<double>,
-                                                std::optional<double>>>
-std::vector<std::pair<std::string, V*>> numeric(S& s) {
-  return {{"V_mps", &s.V_mps},
-          {"T_s", &s.T_s},
-          {"phase_pct", &s.phase_pct},
-          {"theta_hind_deg", &s.theta_hind_deg},
-          {"froude", &s.froude},
-          {"ER", &s.ER},
-          {"CR", &s.CR},
-          {"Ep_amp_obs_J", &s.Ep_amp_obs_J},
-          {"Ep_amp_mod_J", &s.Ep_amp_mod_J},
-          {"dvx_resid_mps", &s.dvx_resid_mps},
-          {"dvz_resid_mps", &s.dvz_resid_mps}};
-}
-
-template <class S, class V = std::conditional_t<std::is_const_v<S>, const std::optional<double>,
-                                                std::optional<double>>>
-std::vector<std::pair<std::string, V*>> extra(S& s) {
-  return {{"plate_mass_kg", &s.plate_mass_kg},
-          {"Ek_amp_J", &s.Ek_amp_J},
-          {"duty_factor_hind", &s.duty_factor_hind},
-          {"duty_factor_fore", &s.duty_factor_fore},
-          {"CR_biped", &s.CR_biped},
-          {"dE_hind_mod_J", &s.dE_hind_mod_J},
-          {"dE_fore_mod_J", &s.dE_fore_mod_J}};
+bool is_text_column(const Registry& r, const std::string& name) {
+  if (name == "flags") return true;
+  for (const StageDecl* s : r.stages()) {
+    for (const auto& c : s->columns) {
+      if (c.name == name) return c.text;
+    }
+  }
+  return false;
 }
 
 }  // namespace
 
-const std::vector<std::string>& summary_columns() {
-  static const std::vector<std::string> cols = {
-      "dog",      "trial",         "status",         "direction",        "V_mps",
-      "T_s",      "phase_pct",     "theta_hind_deg", "froude",           "ER",
-      "CR",       "Ep_amp_obs_J",  "Ep_amp_mod_J",   "dvx_resid_mps",    "dvz_resid_mps",
-      "flags",    "plate_mass_kg", "Ek_amp_J",       "duty_factor_hind", "duty_factor_fore",
-      "CR_biped", "dE_hind_mod_J", "dE_fore_mod_J"};
+std::optional<double> TrialSummary::number(const std::string& column) const {
+  const auto it = numbers.find(column);
+  if (it == numbers.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string TrialSummary::text(const std::string& column) const {
+  if (column == "flags") return flags;
+  const auto it = texts.find(column);
+  return it == texts.end() ? std::string() : it->second;
+}
+
+void TrialSummary::set_number(const std::string& column, std::optional<double> value) {
+  if (value && std::isfinite(*value)) {
+    numbers[column] = *value;
+  } else {
+    numbers.erase(column);
+  }
+}
+
+std::vector<std::string> summary_columns(const Registry& registry) {
+  std::vector<std::string> cols = {"dog", "trial", "status"};
+  std::set<std::string> declared = {"flags"};
+  for (const StageDecl* s : registry.stages()) {
+    for (const auto& c : s->columns) declared.insert(c.name);
+  }
+  std::set<std::string> placed;
+  for (const auto& c : contracted_order()) {
+    if (declared.count(c)) {
+      cols.push_back(c);
+      placed.insert(c);
+    }
+  }
+  for (const StageDecl* s : registry.stages()) {
+    for (const auto& c : s->columns) {
+      if (!placed.count(c.name)) cols.push_back(c.name);
+    }
+  }
   return cols;
 }
 
-std::string summary_csv_header() {
+std::string summary_csv_header(const Registry& registry) {
   std::string out;
-  for (const auto& c : summary_columns()) out += (out.empty() ? "" : ",") + c;
+  for (const auto& c : summary_columns(registry)) out += (out.empty() ? "" : ",") + c;
   return out;
 }
 
-std::string summary_csv_row(const TrialSummary& s) {
-  std::string out =
-      csv_quote(s.dog) + "," + csv_quote(s.trial) + "," + csv_quote(s.status) + "," + s.direction;
-  for (const auto& [name, v] : numeric(s)) out += "," + num(*v);
-  out += "," + csv_quote(s.flags);
-  for (const auto& [name, v] : extra(s)) out += "," + num(*v);
+std::string summary_csv_row(const TrialSummary& s, const Registry& registry) {
+  std::string out = csv_quote(s.dog) + "," + csv_quote(s.trial) + "," + csv_quote(s.status);
+  const auto cols = summary_columns(registry);
+  for (std::size_t i = 3; i < cols.size(); ++i) {
+    out += ",";
+    out += is_text_column(registry, cols[i]) ? csv_quote(s.text(cols[i])) : num(s.number(cols[i]));
+  }
   return out;
 }
 
-nlohmann::ordered_json summary_json(const TrialSummary& s) {
+nlohmann::ordered_json summary_json(const TrialSummary& s, const Registry& registry) {
   nlohmann::ordered_json j;
   j["dog"] = s.dog;
   j["trial"] = s.trial;
   j["status"] = s.status;
-  j["direction"] =
-      s.direction.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(s.direction);
-  auto put = [&](const std::string& name, const std::optional<double>* v) {
-    j[name] = *v ? nlohmann::ordered_json(**v) : nlohmann::ordered_json(nullptr);
-  };
-  for (const auto& [name, v] : numeric(s)) put(name, v);
-  j["flags"] = s.flags;
-  for (const auto& [name, v] : extra(s)) put(name, v);
+  const auto cols = summary_columns(registry);
+  for (std::size_t i = 3; i < cols.size(); ++i) {
+    const std::string& c = cols[i];
+    if (c == "flags") {
+      j[c] = s.flags;  // always a string ("" when none)
+    } else if (is_text_column(registry, c)) {
+      const std::string t = s.text(c);
+      j[c] = t.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(t);
+    } else {
+      const auto v = s.number(c);
+      j[c] = v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+    }
+  }
   return j;
 }
 
 TrialSummary summary_from_json(const nlohmann::json& j) {
   TrialSummary s;
-  auto text = [&](const char* key, std::string& out) {
-    if (j.contains(key) && j[key].is_string()) out = j[key].get<std::string>();
-  };
-  text("dog", s.dog);
-  text("trial", s.trial);
-  text("status", s.status);
-  text("direction", s.direction);
-  text("flags", s.flags);
-  auto fill = [&](const std::vector<std::pair<std::string, std::optional<double>*>>& cols) {
-    for (const auto& [name, v] : cols) {
-      if (j.contains(name) && j[name].is_number()) *v = j[name].get<double>();
+  for (const auto& [key, value] : j.items()) {
+    if (key == "dog" && value.is_string()) {
+      s.dog = value.get<std::string>();
+    } else if (key == "trial" && value.is_string()) {
+      s.trial = value.get<std::string>();
+    } else if (key == "status" && value.is_string()) {
+      s.status = value.get<std::string>();
+    } else if (key == "flags" && value.is_string()) {
+      s.flags = value.get<std::string>();
+    } else if (value.is_number()) {
+      s.set_number(key, value.get<double>());
+    } else if (value.is_string()) {
+      s.texts[key] = value.get<std::string>();
     }
-  };
-  fill(numeric(s));
-  fill(extra(s));
+  }
   return s;
 }
 

@@ -1,12 +1,17 @@
 #pragma once
-// One row of trials.csv (../shared/spec/interface.md): the columns every
-// script relies on, then quadwalk's extra columns.
+// One row of trials.csv (docs/spec/interface.md): the interface's columns in their contracted
+// order, then quadwalk's extra columns. Every column but dog, trial, status and flags is
+// declared by the stage that produces it (StageDecl::columns), so a new stage's columns reach
+// the row, the CSV and `trial --json` with no edit here.
 
 #include <nlohmann/json.hpp>
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "pipeline/lib/registry.hpp"
 
 namespace quadwalk {
 
@@ -14,26 +19,30 @@ struct TrialSummary {
   std::string dog;
   std::string trial;
   std::string status = "ok";  // "ok" or "failed: <reason>"
-  std::string direction;      // "+x" or "-x"
-  std::optional<double> V_mps, T_s, phase_pct, theta_hind_deg, froude;
-  std::optional<double> ER, CR, Ep_amp_obs_J, Ep_amp_mod_J;
-  std::optional<double> dvx_resid_mps, dvz_resid_mps;
-  // Extra columns (after the interface's).
-  std::string flags;  // ';'-separated warnings that did not fail the trial, e.g. "drift"
-  std::optional<double> plate_mass_kg, Ek_amp_J, duty_factor_hind, duty_factor_fore;
-  std::optional<double> CR_biped;                      // Eq. 10 with L_hind, theta_hind
-  std::optional<double> dE_hind_mod_J, dE_fore_mod_J;  // model collision losses (Eq. 6)
+  std::string flags;          // ';'-separated findings that did not fail the trial, e.g. "drift"
+  // The stages' columns by name; an absent entry is an empty field. Non-finite numbers are
+  // never stored (set_number drops them): one representation of "no value", empty.
+  std::map<std::string, double> numbers;
+  std::map<std::string, std::string> texts;
 
   bool ok() const { return status == "ok"; }
+  std::optional<double> number(const std::string& column) const;
+  std::string text(const std::string& column) const;
+  void set_number(const std::string& column, std::optional<double> value);
 };
 
-const std::vector<std::string>& summary_columns();
-// The row's fields as CSV text (quoted where needed), in summary_columns() order.
-std::string summary_csv_row(const TrialSummary& s);
-std::string summary_csv_header();
-// Keys = summary_columns(); empty numeric fields are null.
-nlohmann::ordered_json summary_json(const TrialSummary& s);
-// Inverse of summary_json (unknown keys ignored, missing ones left empty).
+// dog, trial, status, the interface's columns, flags, then the stages' other columns: those
+// quadwalk has always written in their established order, then any further ones in the
+// registry's stage order.
+std::vector<std::string> summary_columns(const Registry& registry = builtin_registry());
+// The row's fields as CSV text (quoted where needed), in summary_columns() order; numbers with
+// 6 significant digits (%.6g).
+std::string summary_csv_row(const TrialSummary& s, const Registry& registry = builtin_registry());
+std::string summary_csv_header(const Registry& registry = builtin_registry());
+// Keys = summary_columns(); empty fields are null.
+nlohmann::ordered_json summary_json(const TrialSummary& s,
+                                    const Registry& registry = builtin_registry());
+// Inverse of summary_json (missing keys left empty; numbers and texts by their JSON type).
 TrialSummary summary_from_json(const nlohmann::json& j);
 
 }  // namespace quadwalk

@@ -5,12 +5,15 @@
 // I/O and turns any fault into the trial's status, so one bad trial never
 // stops a batch.
 //
-// Incremental: before any work, the input_hash every stage would get is
-// computed from the trial folder's file hashes, the stage versions and the
-// configuration (stages/common/provenance.hpp). Stages whose stored hash
-// matches are reused from the existing file (copied group, outputs read
-// back); the first stale stage and everything after it are recomputed. A
-// file whose final hash matches is left untouched.
+// The stages and their order come from the registry the dog's settings were made with
+// (dog.params.registry(), normally builtin_registry()).
+//
+// Incremental: before any work, the input_hash every stage would get is computed from the code
+// identity, the trial folder's file hashes, the hashes of the stages it reads, its version and
+// its settings (stages/common/provenance.hpp). Stages whose stored hash matches are reused from
+// the existing file (copied group, outputs read back through the same layout); the others are
+// recomputed, and with them everything that reads them. A file whose run hash matches is left
+// untouched.
 
 #include <sys/types.h>
 
@@ -20,8 +23,11 @@
 
 #include "pipeline/lib/config.hpp"
 #include "pipeline/lib/summary.hpp"
+#include "stages/common/provenance.hpp"
 
 namespace quadwalk {
+
+class FileCache;
 
 struct TrialOptions {
   bool force = false;  // recompute every stage even if the stored results are fresh
@@ -40,7 +46,16 @@ struct TrialRun {
 std::string trial_name(const std::filesystem::path& trial_dir);
 
 // The stage groups of a trial file, in pipeline order.
-const std::vector<std::string>& stage_groups();
+std::vector<std::string> stage_groups(const Registry& registry = builtin_registry());
+
+// What every result depends on besides its inputs and settings: "quadwalk <version> <commit>"
+// (stages/common/version.hpp). Part of every stage's input hash, so an upgrade recomputes.
+std::string code_identity();
+
+// The provenance every stage group of the dog's registry would get for this trial folder and
+// these settings, in pipeline order.
+std::vector<Provenance> expected_provenance(const std::filesystem::path& trial_dir,
+                                            const DogConfig& dog, FileCache& files);
 
 // Runs the stages on `trial_dir` with the dog's morphology and parameters
 // and writes `out_dir/<trial>.h5` atomically (temporary file, then rename).

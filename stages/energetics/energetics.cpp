@@ -18,6 +18,16 @@ double sum_positive_increments(const std::vector<double>& s) {
   return sum;
 }
 
+std::vector<double> com_power_W(const std::vector<double>& Em_J, double dt_s) {
+  const std::size_t n = Em_J.size();
+  std::vector<double> p(n, 0.0);
+  if (n < 3) return p;
+  for (std::size_t k = 0; k < n; ++k) {
+    p[k] = (Em_J[(k + 1) % n] - Em_J[(k + n - 1) % n]) / (2.0 * dt_s);
+  }
+  return p;
+}
+
 namespace {
 
 double peak_to_peak(const std::vector<double>& s) {
@@ -41,17 +51,12 @@ EnergeticsOutput run_energetics(const EnergeticsInput& in) {
   out.Ep_J.resize(n);
   out.Ek_J.resize(n);
   out.Em_J.resize(n);
-  out.P_com_W.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     out.Ep_J[k] = m * g_mps2 * (in.z_m[k] - z_min);
     out.Ek_J[k] = 0.5 * m * (in.vx_mps[k] * in.vx_mps[k] + in.vz_mps[k] * in.vz_mps[k]);
     out.Em_J[k] = out.Ep_J[k] + out.Ek_J[k];
   }
-  // Eq. 7 by central differences on the periodic stride, so that P_com[k]
-  // is centred on sample k rather than half a sample late.
-  for (std::size_t k = 0; k < n; ++k) {
-    out.P_com_W[k] = (out.Em_J[(k + 1) % n] - out.Em_J[(k + n - 1) % n]) / (2.0 * in.dt_s);
-  }
+  out.P_com_W = com_power_W(out.Em_J, in.dt_s);  // Eq. 7
   out.sum_pos_Ep_J = sum_positive_increments(out.Ep_J);
   out.sum_pos_Ek_J = sum_positive_increments(out.Ek_J);
   out.sum_pos_Em_J = sum_positive_increments(out.Em_J);

@@ -33,6 +33,11 @@ struct EnergeticsOutput {
 // last sample back to the first included): Cavagna's W_v, W_f, W_ext.
 double sum_positive_increments(const std::vector<double>& series);
 
+// Eq. 7: COM power P_com = d(Ep + Ek)/dt of a periodic stride sampled every dt_s, by central
+// differences with the wrap (P_com[k] centred on sample k, not half a sample late). The one
+// COM-power function: the model stage applies it to the model's stride on the same time base.
+std::vector<double> com_power_W(const std::vector<double>& Em_J, double dt_s);
+
 EnergeticsOutput run_energetics(const EnergeticsInput& in);
 
 }  // namespace quadwalk

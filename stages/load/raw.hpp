@@ -45,6 +45,12 @@ struct Raw {
   std::vector<Eigen::MatrixXd> plate_force_N;
   std::vector<Eigen::MatrixXd> plate_cop_m;
 
+  // The files the markers and the force came from (for C3D both are the .c3d; for QTM the
+  // marker and force TSVs; for OpenSim the .trc and the .mot; for plain text markers.csv and
+  // grf.csv), so that errors about either name the right file.
+  std::string markers_file;
+  std::string force_file;
+
   std::vector<SourceFile> sources;
   TrialMeta meta;
   std::vector<std::string> warnings;  // non-fatal findings, for the log

@@ -4,3 +4,5 @@ quadwalk_library(quadwalk_model
           sweep.cpp limit.cpp
   DEPS quadwalk_common Eigen3::Eigen SUNDIALS::cvode SUNDIALS::kinsol SUNDIALS::nvecserial
        SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+quadwalk_library(quadwalk_model_stage SOURCES model_stage.cpp
+  DEPS quadwalk_model quadwalk_energetics quadwalk_com quadwalk_events quadwalk_h5store)

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "stages/common/errors.hpp"
+#include "stages/com/params.hpp"
+#include "stages/filter/params.hpp"
 #include "tests/pipeline/trial_fixture.hpp"
 
 namespace fs = std::filesystem;
@@ -50,7 +52,7 @@ TEST(DogConfig, ReadsTheBundledDog) {
   EXPECT_DOUBLE_EQ(d.forelimb_m, 0.47);
   EXPECT_EQ(d.markers.at("LF"), "LF");
   EXPECT_FALSE(d.exclude_from_fig4);
-  EXPECT_DOUBLE_EQ(d.params.filter.force_cutoff_hz, 25.0);
+  EXPECT_DOUBLE_EQ(d.params.get<FilterParams>("filter").force_cutoff_hz, 25.0);
 }
 
 TEST(DogConfig, StageSectionsOverride) {
@@ -58,9 +60,9 @@ TEST(DogConfig, StageSectionsOverride) {
       "sections", std::string(kGood) + "filter: {cutoff_hz: 20, reading: fourth_order_design}\n"
                                        "com: {mass_tolerance: 0.05}\n"
                                        "markers: {trunk: T10}\n"));
-  EXPECT_DOUBLE_EQ(d.params.filter.force_cutoff_hz, 20.0);
-  EXPECT_EQ(d.params.filter.reading, FilterReading::fourth_order_design);
-  EXPECT_DOUBLE_EQ(d.params.com.mass_tolerance, 0.05);
+  EXPECT_DOUBLE_EQ(d.params.get<FilterParams>("filter").force_cutoff_hz, 20.0);
+  EXPECT_EQ(d.params.get<FilterParams>("filter").reading, FilterReading::fourth_order_design);
+  EXPECT_DOUBLE_EQ(d.params.get<ComParams>("com").mass_tolerance, 0.05);
   EXPECT_EQ(d.markers.at("trunk"), "T10");
   EXPECT_EQ(d.markers.at("LH"), "LH");
 }

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "pipeline/lib/trial_runner.hpp"
+#include "stages/filter/params.hpp"
+#include "stages/model/model_stage.hpp"
 #include "tests/pipeline/trial_fixture.hpp"
 
 namespace fs = std::filesystem;
@@ -39,7 +41,7 @@ TEST(TrialIncremental, FilterChangeRecomputesFromFilterOn) {
   fs::remove_all(out);
   const TrialRun first = process_trial(dir, dog3(), out);
   DogConfig changed = dog3();
-  changed.params.filter.force_cutoff_hz = 15.0;
+  changed.params.get<FilterParams>("filter").force_cutoff_hz = 15.0;
   const TrialRun second = process_trial(dir, changed, out);
   ASSERT_EQ(second.summary.status, "ok");
   EXPECT_EQ(second.reused, (Names{"raw"}));
@@ -79,7 +81,7 @@ TEST(TrialIncremental, ModelSettingRecomputesOnlyTheModel) {
   fs::remove_all(out);
   const TrialRun first = process_trial(dir, dog3(), out);
   DogConfig changed = dog3();
-  changed.params.mass_bias_p = 0.5;
+  changed.params.get<ModelStageParams>("model").mass_bias_p = 0.5;
   const TrialRun second = process_trial(dir, changed, out);
   EXPECT_EQ(second.reused, (Names{"raw", "filter", "events", "com", "energetics"}));
   EXPECT_EQ(second.recomputed, (Names{"model"}));

@@ -10,6 +10,7 @@
 #include <map>
 
 #include "stages/common/h5store.hpp"
+#include "stages/filter/params.hpp"
 #include "tests/pipeline/trial_fixture.hpp"
 
 namespace fs = std::filesystem;
@@ -108,7 +109,7 @@ TEST(TrialRunner, ConfigChangeChangesOnlyDownstreamHashes) {
   const fs::path dir = fixture::source_dir() / "sample_trials/dog3/trial_01";
   DogConfig a = dog3();
   DogConfig b = dog3();
-  b.params.filter.force_cutoff_hz = 20.0;
+  b.params.get<FilterParams>("filter").force_cutoff_hz = 20.0;
   const TrialRun ra = process_trial(dir, a, fs::temp_directory_path() / "quadwalk_test_hash_a");
   const TrialRun rb = process_trial(dir, b, fs::temp_directory_path() / "quadwalk_test_hash_b");
   h5::quiet_errors();
