@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """The bad-input corpus as one batch (ctest `bad_inputs_batch`).
 
-    check_batch.py QUADWALK SOURCE_DIR WORK_DIR
+    check_batch.py QUADWALK SOURCE_DIR
 
-Makes the corpus (make_cases.py) in WORK_DIR, runs `quadwalk run study.yaml -j 2` over the good
+Makes the corpus (make_cases.py) in a fresh temporary folder (removed when the script ends),
+runs `quadwalk run study.yaml -j 2` over the good
 and bad trials together, and checks:
   1. the run exits 1 (some trials failed) and writes its summaries;
   2. every bad trial's row is `failed: ...`, has no numbers, names where (the file, or the
@@ -20,11 +21,14 @@ import csv
 import json
 import os
 import re
-import shutil
 import subprocess
 import sys
+import tempfile
 
-QW, SRC, WORK = sys.argv[1], os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3])
+QW, SRC = sys.argv[1], os.path.abspath(sys.argv[2])
+# This run's own folder; the object removes it when the script ends, however it ends.
+WORK_DIR = tempfile.TemporaryDirectory(prefix="quadwalk_bad_inputs_")
+WORK = WORK_DIR.name
 HERE = os.path.dirname(os.path.abspath(__file__))
 failures = []
 
@@ -44,7 +48,6 @@ def rows(path):
         return {r["trial"]: r for r in csv.DictReader(f)}
 
 
-shutil.rmtree(WORK, ignore_errors=True)
 subprocess.run([sys.executable, os.path.join(HERE, "make_cases.py"), SRC, WORK], check=True)
 spec = json.load(open(os.path.join(WORK, "cases.json")))
 cases = spec["trials"]

@@ -14,10 +14,11 @@ quadwalk_test(test_heap SOURCES test_heap.cpp DEPS quadwalk_pipeline)
 quadwalk_test(test_exit_now SOURCES test_exit_now.cpp DEPS quadwalk_pipeline)
 
 # The command line: exit statuses and the printed row.
+# Each script works in a fresh temporary folder of its own (mktemp -d), removed at exit.
 add_test(NAME cli_trial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trial.sh $<TARGET_FILE:quadwalk>
-         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_trial_out)
+         ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_formats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_formats.sh $<TARGET_FILE:quadwalk>
-         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_formats_out)
+         ${PROJECT_SOURCE_DIR})
 
 # The bundled study against the paper's Table 1, its truth and Fig. 4 (docs/validation.md).
 quadwalk_test(test_study_acceptance SOURCES test_study_acceptance.cpp trial_fixture.cpp

@@ -2,8 +2,10 @@
 # `quadwalk inspect` and `quadwalk convert` from the outside, on the c3d.org
 # samples bundled in tests/data (facts from ../shared/real_data/README.md).
 set -u
-bin=$1; src=$2; out=$3
-rm -rf "$out"; mkdir -p "$out"
+bin=$1; src=$2
+# A fresh folder of this run's own, removed at exit (QUADWALK_KEEP_TEST_DIRS=1 keeps it).
+out=$(mktemp -d "${TMPDIR:-/tmp}/quadwalk_cli_formats_XXXXXX") || exit 1
+trap '[ "${QUADWALK_KEEP_TEST_DIRS:-}" = 1 ] || rm -rf "$out"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
 j=$("$bin" inspect "$src/tests/data/c3d-org/TYPE-3.c3d" --json) || fail "inspect TYPE-3 exit $?"

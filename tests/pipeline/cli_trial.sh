@@ -2,8 +2,10 @@
 # `quadwalk trial` from the outside: the printed row, --json, exit statuses
 # (0 ok, 1 failed trial, 2 bad configuration or command line).
 set -u
-bin=$1; src=$2; out=$3
-rm -rf "$out"; mkdir -p "$out"
+bin=$1; src=$2
+# A fresh folder of this run's own, removed at exit (QUADWALK_KEEP_TEST_DIRS=1 keeps it).
+out=$(mktemp -d "${TMPDIR:-/tmp}/quadwalk_cli_trial_XXXXXX") || exit 1
+trap '[ "${QUADWALK_KEEP_TEST_DIRS:-}" = 1 ] || rm -rf "$out"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
 row=$("$bin" trial "$src/sample_trials/dog3/trial_01" --dog "$src/config/dogs/dog3.yaml" -o "$out")

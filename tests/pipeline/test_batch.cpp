@@ -13,18 +13,18 @@
 #include "pipeline/lib/batch.hpp"
 #include "pipeline/lib/summary.hpp"
 #include "tests/pipeline/trial_fixture.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace quadwalk;
+using quadwalk::testing::TempDir;
 
 namespace {
 
 // One dog with `n` copies of the bundled sample trials dog3/trial_01..03 (renamed
-// trial_01..n), in a fresh folder.
-fs::path make_study(const std::string& name, int n) {
-  const fs::path root = fs::temp_directory_path() /
-                        ("quadwalk_test_batch_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(root);
+// trial_01..n), in the test's fresh temporary folder `tmp`.
+fs::path make_study(const TempDir& tmp, int n) {
+  const fs::path root = tmp.path();
   const fs::path src = fixture::source_dir() / "sample_trials/dog3";
   for (int i = 1; i <= n; ++i) {
     char dir[32];
@@ -63,7 +63,8 @@ std::vector<pid_t> child_processes() {
 }
 
 TEST(Batch, EveryJobGetsOneResultInJobOrderForAnyNumberOfWorkers) {
-  const fs::path root = make_study("order", 7);
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path root = make_study(tmp, 7);
   const StudyConfig study = load_run_config(root / "study.yaml");
   const std::vector<BatchJob> jobs = study_jobs(study);
   ASSERT_EQ(jobs.size(), 7u);
@@ -88,11 +89,11 @@ TEST(Batch, EveryJobGetsOneResultInJobOrderForAnyNumberOfWorkers) {
     if (reference.empty()) reference = rows;
     EXPECT_EQ(rows, reference) << "-j " << j << " gave other results than -j 1";
   }
-  fs::remove_all(root);
 }
 
 TEST(Batch, AWorkerKilledMidTrialCostsThatTrialOnlyAndTheNextRunRecomputesIt) {
-  const fs::path root = make_study("kill", 12);
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path root = make_study(tmp, 12);
   const StudyConfig study = load_run_config(root / "study.yaml");
   const std::vector<BatchJob> jobs = study_jobs(study);
   BatchOptions opt;
@@ -144,7 +145,6 @@ TEST(Batch, AWorkerKilledMidTrialCostsThatTrialOnlyAndTheNextRunRecomputesIt) {
       EXPECT_TRUE(again.runs[i].up_to_date) << "job " << i;
     }
   }
-  fs::remove_all(root);
 }
 
 }  // namespace

@@ -8,9 +8,11 @@
 #include <fstream>
 
 #include "pipeline/lib/trial_runner.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace quadwalk;
+using quadwalk::testing::TempDir;
 
 namespace {
 
@@ -28,9 +30,8 @@ fs::path touch(const fs::path& dir, const std::string& name) {
 }  // namespace
 
 TEST(StaleTemporaries, OnlyDeadWritersFilesGo) {
-  const fs::path dir = fs::temp_directory_path() / "quadwalk_test_stale";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path dir = tmp.path();
 
   const pid_t exited = ::fork();  // exits and is reaped: gone
   if (exited == 0) ::_exit(0);
@@ -58,5 +59,4 @@ TEST(StaleTemporaries, OnlyDeadWritersFilesGo) {
   EXPECT_TRUE(fs::exists(other_host));  // another host's run: not ours to judge
   EXPECT_TRUE(fs::exists(finished));
   ASSERT_EQ(::waitpid(zombie, nullptr, 0), zombie);
-  fs::remove_all(dir);
 }

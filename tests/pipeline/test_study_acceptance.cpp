@@ -12,15 +12,15 @@
 #include <map>
 #include <string>
 
-#include <unistd.h>
-
 #include "pipeline/lib/batch.hpp"
 #include "pipeline/lib/summaries.hpp"
 #include "stages/common/h5store.hpp"
 #include "tests/pipeline/trial_fixture.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace quadwalk;
+using quadwalk::testing::TempDir;
 
 namespace {
 
@@ -42,6 +42,7 @@ constexpr PaperDog kTable1[] = {
 };
 
 struct Study {
+  TempDir tmp{"acceptance"};  // holds `out`; removed when the test process ends
   StudySummary summary;
   fs::path out;
   std::vector<fs::path> trial_dirs;
@@ -54,8 +55,7 @@ const Study& bundled_study() {
     const auto jobs = study_jobs(cfg);
     BatchOptions opt;
     // ctest runs each test in its own process, possibly at once: one folder each.
-    st.out = fs::temp_directory_path() / ("quadwalk_test_acceptance_" + std::to_string(getpid()));
-    fs::remove_all(st.out);
+    st.out = st.tmp / "out";
     opt.out_dir = st.out;
     opt.jobs = 2;
     const BatchResult r = run_batch(jobs, opt);

@@ -11,13 +11,16 @@
 
 #include "pipeline/lib/trial_runner.hpp"
 #include "tests/pipeline/trial_fixture.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace quadwalk;
+using quadwalk::testing::TempDir;
 
 namespace {
 
 struct TinyStudy {
+  TempDir tmp;  // holds root; removed with the study
   fs::path root;
   fs::path study_file;
 };
@@ -25,9 +28,8 @@ struct TinyStudy {
 // dogA: trial_01, trial_02 (good); dogB: trial_03 (good), trial_09 (broken:
 // no markers.csv).
 TinyStudy make_tiny_study(const std::string& name) {
-  TinyStudy s;
-  s.root = fs::temp_directory_path() / ("quadwalk_test_study_" + name);
-  fs::remove_all(s.root);
+  TinyStudy s{TempDir("study_" + name)};
+  s.root = s.tmp.path();
   const fs::path src = fixture::source_dir() / "sample_trials/dog3";
   fs::create_directories(s.root / "trials/dogA");
   fs::create_directories(s.root / "trials/dogB");
@@ -55,11 +57,10 @@ struct Result {
 };
 
 Result run_cli(const std::string& args) {
-  // ctest runs tests in parallel processes: one log per process and call.
+  // ctest runs tests in parallel processes: one log per call in this process's own folder.
+  static const TempDir logs("study_logs");
   static int calls = 0;
-  const fs::path log =
-      fs::temp_directory_path() / ("quadwalk_test_study_log_" + std::to_string(::getpid()) + "_" +
-                                   std::to_string(++calls) + ".txt");
+  const fs::path log = logs / ("log_" + std::to_string(++calls) + ".txt");
   const std::string cmd =
       std::string(QUADWALK_BINARY) + " " + args + " > " + log.string() + " 2>&1";
   const int rc = std::system(cmd.c_str());

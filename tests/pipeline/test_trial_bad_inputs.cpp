@@ -9,6 +9,7 @@
 
 namespace fs = std::filesystem;
 using namespace quadwalk;
+using quadwalk::testing::TempDir;
 
 namespace {
 
@@ -53,13 +54,15 @@ bool contains(const std::string& s, const std::string& part) {
 }  // namespace
 
 TEST(BadTrial, MissingFile) {
-  const fs::path d = fixture::copy_sample_trial("bad_missing");
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path d = fixture::copy_sample_trial(tmp, "bad_missing");
   fs::remove(d / "markers.csv");
   EXPECT_EQ(status_of(d), "failed: " + (d / "markers.csv").string() + ": file not found");
 }
 
 TEST(BadTrial, MissingColumn) {
-  const fs::path d = fixture::copy_sample_trial("bad_column");
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path d = fixture::copy_sample_trial(tmp, "bad_column");
   auto lines = lines_of(fixture::read_text(d / "grf.csv"));
   lines[0] = "time,Fx,Fy,Fzz";
   fixture::write_text(d / "grf.csv", join(lines));
@@ -68,7 +71,8 @@ TEST(BadTrial, MissingColumn) {
 }
 
 TEST(BadTrial, NonNumericFieldNamesFileAndLine) {
-  const fs::path d = fixture::copy_sample_trial("bad_number");
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path d = fixture::copy_sample_trial(tmp, "bad_number");
   set_field(d / "grf.csv", 41, 3, "12O.5");
   EXPECT_EQ(status_of(d),
             "failed: " + (d / "grf.csv").string() +
@@ -76,7 +80,8 @@ TEST(BadTrial, NonNumericFieldNamesFileAndLine) {
 }
 
 TEST(BadTrial, NonMonotonicTime) {
-  const fs::path d = fixture::copy_sample_trial("bad_time");
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path d = fixture::copy_sample_trial(tmp, "bad_time");
   set_field(d / "markers.csv", 11, 0, "0.03000");  // line 12, after t = 0.0375 on line 11
   const std::string s = status_of(d);
   EXPECT_TRUE(
@@ -86,7 +91,8 @@ TEST(BadTrial, NonMonotonicTime) {
 }
 
 TEST(BadTrial, NonUniformRate) {
-  const fs::path d = fixture::copy_sample_trial("bad_rate");
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path d = fixture::copy_sample_trial(tmp, "bad_rate");
   auto lines = lines_of(fixture::read_text(d / "grf.csv"));
   lines.erase(lines.begin() + 100);  // a dropped sample: line 101 now jumps 2 ms
   fixture::write_text(d / "grf.csv", join(lines));
@@ -99,14 +105,16 @@ TEST(BadTrial, NonUniformRate) {
 }
 
 TEST(BadTrial, EmptyFile) {
-  const fs::path d = fixture::copy_sample_trial("bad_empty");
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path d = fixture::copy_sample_trial(tmp, "bad_empty");
   fixture::write_text(d / "grf.csv", "");
   EXPECT_EQ(status_of(d), "failed: " + (d / "grf.csv").string() +
                               ": file is empty: expected a header line and data rows");
 }
 
 TEST(BadTrial, AllNaNFootMarker) {
-  const fs::path d = fixture::copy_sample_trial("bad_foot");
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path d = fixture::copy_sample_trial(tmp, "bad_foot");
   auto lines = lines_of(fixture::read_text(d / "markers.csv"));
   // LF is marker 4 (trunk, LH, RH, LF, RF): columns 10..12.
   for (std::size_t i = 1; i < lines.size(); ++i) {
@@ -126,7 +134,8 @@ TEST(BadTrial, AllNaNFootMarker) {
 }
 
 TEST(BadTrial, ForceRecordShorterThanTheStep) {
-  const fs::path d = fixture::copy_sample_trial("bad_short");
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path d = fixture::copy_sample_trial(tmp, "bad_short");
   auto lines = lines_of(fixture::read_text(d / "grf.csv"));
   lines.resize(601);  // 0 to 0.599 s: no whole step with 0.1 s margin
   fixture::write_text(d / "grf.csv", join(lines));
@@ -136,7 +145,8 @@ TEST(BadTrial, ForceRecordShorterThanTheStep) {
 }
 
 TEST(BadTrial, MarkerRoleNotInFile) {
-  const fs::path d = fixture::copy_sample_trial("bad_role");
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path d = fixture::copy_sample_trial(tmp, "bad_role");
   auto lines = lines_of(fixture::read_text(d / "markers.csv"));
   lines[0].replace(lines[0].find("trunk_x"), 7, "T10_x");
   lines[0].replace(lines[0].find("trunk_y"), 7, "T10_y");

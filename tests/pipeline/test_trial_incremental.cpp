@@ -7,6 +7,7 @@
 
 namespace fs = std::filesystem;
 using namespace quadwalk;
+using quadwalk::testing::TempDir;
 
 namespace {
 
@@ -20,8 +21,8 @@ DogConfig dog3() {
 
 TEST(TrialIncremental, UnchangedRerunTouchesNothing) {
   const fs::path dir = fixture::source_dir() / "sample_trials/dog3/trial_01";
-  const fs::path out = fs::temp_directory_path() / "quadwalk_test_incr_same";
-  fs::remove_all(out);
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path out = tmp / "out";
   const TrialRun first = process_trial(dir, dog3(), out);
   ASSERT_EQ(first.summary.status, "ok");
   EXPECT_EQ(first.recomputed, (Names{"raw", "filter", "events", "com", "energetics", "model"}));
@@ -35,8 +36,8 @@ TEST(TrialIncremental, UnchangedRerunTouchesNothing) {
 
 TEST(TrialIncremental, FilterChangeRecomputesFromFilterOn) {
   const fs::path dir = fixture::source_dir() / "sample_trials/dog3/trial_01";
-  const fs::path out = fs::temp_directory_path() / "quadwalk_test_incr_filter";
-  fs::remove_all(out);
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path out = tmp / "out";
   const TrialRun first = process_trial(dir, dog3(), out);
   DogConfig changed = dog3();
   changed.params.filter.force_cutoff_hz = 15.0;
@@ -46,15 +47,14 @@ TEST(TrialIncremental, FilterChangeRecomputesFromFilterOn) {
   EXPECT_EQ(second.recomputed, (Names{"filter", "events", "com", "energetics", "model"}));
   EXPECT_NE(*second.summary.ER, *first.summary.ER);  // a 15 Hz cutoff changes the energetics
   // The same result as computing from scratch with the new setting.
-  const TrialRun scratch =
-      process_trial(dir, changed, fs::temp_directory_path() / "quadwalk_test_incr_scratch");
+  const TrialRun scratch = process_trial(dir, changed, tmp / "scratch");
   EXPECT_EQ(summary_csv_row(second.summary), summary_csv_row(scratch.summary));
 }
 
 TEST(TrialIncremental, MassChangeKeepsFilterAndEvents) {
   const fs::path dir = fixture::source_dir() / "sample_trials/dog3/trial_01";
-  const fs::path out = fs::temp_directory_path() / "quadwalk_test_incr_mass";
-  fs::remove_all(out);
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path out = tmp / "out";
   process_trial(dir, dog3(), out);
   DogConfig changed = dog3();
   changed.mass_kg = 22.0;
@@ -64,7 +64,8 @@ TEST(TrialIncremental, MassChangeKeepsFilterAndEvents) {
 }
 
 TEST(TrialIncremental, EditedInputFileRecomputesEverything) {
-  const fs::path dir = fixture::copy_sample_trial("incr_edit");
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path dir = fixture::copy_sample_trial(tmp, "incr_edit");
   const fs::path out = dir / "out";
   process_trial(dir, dog3(), out);
   fixture::write_text(dir / "trial.yaml", fixture::read_text(dir / "trial.yaml") + "notes2: x\n");
@@ -75,8 +76,8 @@ TEST(TrialIncremental, EditedInputFileRecomputesEverything) {
 
 TEST(TrialIncremental, ModelSettingRecomputesOnlyTheModel) {
   const fs::path dir = fixture::source_dir() / "sample_trials/dog3/trial_01";
-  const fs::path out = fs::temp_directory_path() / "quadwalk_test_incr_model";
-  fs::remove_all(out);
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path out = tmp / "out";
   const TrialRun first = process_trial(dir, dog3(), out);
   DogConfig changed = dog3();
   changed.params.mass_bias_p = 0.5;
@@ -89,7 +90,8 @@ TEST(TrialIncremental, ModelSettingRecomputesOnlyTheModel) {
 
 TEST(TrialIncremental, ForceRecomputesAll) {
   const fs::path dir = fixture::source_dir() / "sample_trials/dog3/trial_01";
-  const fs::path out = fs::temp_directory_path() / "quadwalk_test_incr_force";
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path out = tmp / "out";
   process_trial(dir, dog3(), out);
   const TrialRun second = process_trial(dir, dog3(), out, TrialOptions{.force = true});
   EXPECT_FALSE(second.up_to_date);
@@ -98,8 +100,8 @@ TEST(TrialIncremental, ForceRecomputesAll) {
 
 TEST(TrialIncremental, StoredSummaryReadsBack) {
   const fs::path dir = fixture::source_dir() / "sample_trials/dog3/trial_03";
-  const TrialRun run =
-      process_trial(dir, dog3(), fs::temp_directory_path() / "quadwalk_test_incr_read");
+  const TempDir tmp = TempDir::for_current_test();
+  const TrialRun run = process_trial(dir, dog3(), tmp / "out");
   const TrialSummary back = read_trial_summary(run.h5_file);
   EXPECT_EQ(summary_csv_row(back), summary_csv_row(run.summary));
   EXPECT_DOUBLE_EQ(*back.ER, *run.summary.ER);

@@ -14,6 +14,7 @@
 
 namespace fs = std::filesystem;
 using namespace quadwalk;
+using quadwalk::testing::TempDir;
 
 namespace {
 
@@ -24,10 +25,11 @@ DogConfig dog3() {
 }  // namespace
 
 TEST(TrialRunner, SampleTrialMatchesItsTruth) {
+  const TempDir tmp = TempDir::for_current_test();
   for (const char* name : {"trial_01", "trial_02", "trial_03"}) {
     SCOPED_TRACE(name);
     const fs::path dir = fixture::source_dir() / "sample_trials/dog3" / name;
-    const fs::path out = fs::temp_directory_path() / "quadwalk_test_runner";
+    const fs::path out = tmp / "out";
     const TrialRun run = process_trial(dir, dog3(), out);
     const TrialSummary& s = run.summary;
     ASSERT_EQ(s.status, "ok");
@@ -56,7 +58,8 @@ TEST(TrialRunner, SampleTrialMatchesItsTruth) {
 
 TEST(TrialRunner, HdfFileHasEveryStageWithUnitsAndProvenance) {
   const fs::path dir = fixture::source_dir() / "sample_trials/dog3/trial_02";
-  const fs::path out = fs::temp_directory_path() / "quadwalk_test_runner_h5";
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path out = tmp / "out";
   const TrialRun run = process_trial(dir, dog3(), out);
   ASSERT_EQ(run.summary.status, "ok");
   h5::quiet_errors();
@@ -109,8 +112,9 @@ TEST(TrialRunner, ConfigChangeChangesOnlyDownstreamHashes) {
   DogConfig a = dog3();
   DogConfig b = dog3();
   b.params.filter.force_cutoff_hz = 20.0;
-  const TrialRun ra = process_trial(dir, a, fs::temp_directory_path() / "quadwalk_test_hash_a");
-  const TrialRun rb = process_trial(dir, b, fs::temp_directory_path() / "quadwalk_test_hash_b");
+  const TempDir tmp = TempDir::for_current_test();
+  const TrialRun ra = process_trial(dir, a, tmp / "a");
+  const TrialRun rb = process_trial(dir, b, tmp / "b");
   h5::quiet_errors();
   H5::H5File fa(ra.h5_file.string(), H5F_ACC_RDONLY), fb(rb.h5_file.string(), H5F_ACC_RDONLY);
   auto hash = [](H5::H5File& f, const char* g) {
@@ -125,8 +129,9 @@ TEST(TrialRunner, ConfigChangeChangesOnlyDownstreamHashes) {
 // same file, byte for byte (a stored result can be checked by recomputing it).
 TEST(TrialRunner, SameInputsGiveByteIdenticalFiles) {
   const fs::path dir = fixture::source_dir() / "sample_trials/dog3/trial_01";
-  const fs::path a = fs::temp_directory_path() / "quadwalk_test_runner_repro_a";
-  const fs::path b = fs::temp_directory_path() / "quadwalk_test_runner_repro_b";
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path a = tmp / "a";
+  const fs::path b = tmp / "b";
   TrialOptions force;
   force.force = true;
   const TrialRun ra = process_trial(dir, dog3(), a, force);

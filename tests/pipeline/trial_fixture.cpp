@@ -13,9 +13,8 @@ fs::path source_dir() {
   return QUADWALK_SOURCE_DIR;
 }
 
-fs::path copy_sample_trial(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("quadwalk_test_" + name);
-  fs::remove_all(d);
+fs::path copy_sample_trial(const testing::TempDir& tmp, const std::string& name) {
+  const fs::path d = tmp / name;
   fs::create_directories(d);
   fs::copy(source_dir() / "sample_trials/dog3/trial_01", d, fs::copy_options::recursive);
   return d;

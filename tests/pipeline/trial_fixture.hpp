@@ -4,10 +4,13 @@
 #include <filesystem>
 #include <string>
 
+#include "tests/support/temp_dir.hpp"
+
 namespace quadwalk::fixture {
 
-// sample_trials/dog3/trial_01 copied to a fresh temporary folder `name`.
-std::filesystem::path copy_sample_trial(const std::string& name);
+// sample_trials/dog3/trial_01 copied to the folder `name` inside `tmp` (the test's own
+// temporary folder, removed with it).
+std::filesystem::path copy_sample_trial(const testing::TempDir& tmp, const std::string& name);
 std::filesystem::path source_dir();
 std::string read_text(const std::filesystem::path& p);
 void write_text(const std::filesystem::path& p, const std::string& text);

@@ -2,9 +2,10 @@
 
 # The bad-input corpus (tests/bad_inputs/) as one batch: every bad case fails clearly, every
 # good trial keeps its results, no half-written file. Needs h5py: Debian's python3.
+# It works in a fresh temporary folder of its own, removed when it ends (so does crash_safety).
 add_test(NAME bad_inputs_batch
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/bad_inputs/check_batch.py
-                 $<TARGET_FILE:quadwalk> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs)
+                 $<TARGET_FILE:quadwalk> ${PROJECT_SOURCE_DIR})
 set_tests_properties(bad_inputs_batch PROPERTIES TIMEOUT 300)
 
 # SIGKILL of `quadwalk run` at 24 points, each followed by a resume: summaries identical to a
@@ -14,7 +15,7 @@ set(QUADWALK_CRASH_POINTS 24 CACHE STRING "kill points of the crash_safety test"
 add_test(NAME crash_safety
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/crash_safety.py
                  $<TARGET_FILE:quadwalk> ${PROJECT_SOURCE_DIR}/config/study.yaml
-                 ${CMAKE_CURRENT_BINARY_DIR}/crash_safety ${QUADWALK_CRASH_POINTS})
+                 ${QUADWALK_CRASH_POINTS})
 set_tests_properties(crash_safety PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 
 # Every input that once crashed or hung a reader (tests/fuzz/regressions/<target>/), replayed

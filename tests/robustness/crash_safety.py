@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Crash safety of `quadwalk run` (ctest `crash_safety`).
 
-    crash_safety.py QUADWALK STUDY_YAML WORK_DIR [POINTS]
+    crash_safety.py QUADWALK STUDY_YAML [POINTS]
 
 A clean run of the study gives the reference summaries. Then, POINTS times (default 24; the
 delays come from a fixed seed), a fresh run is started in its own output folder and its whole
@@ -12,7 +12,8 @@ and leave summaries byte-for-byte identical to the clean run's, every trial file
 trial's .h5 opens and the summary was rebuilt from it) and no temporary file behind.
 
 Figures are not drawn (--no-figures): they are gnuplot's output, not quadwalk's, and would
-dominate the time. Standard library only.
+dominate the time. Every run writes into one fresh temporary folder, removed when the script
+ends. Standard library only.
 """
 
 import ctypes
@@ -23,10 +24,14 @@ import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 
-QW, STUDY, WORK = sys.argv[1], os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3])
-POINTS = int(sys.argv[4]) if len(sys.argv) > 4 else 24
+QW, STUDY = sys.argv[1], os.path.abspath(sys.argv[2])
+POINTS = int(sys.argv[3]) if len(sys.argv) > 3 else 24
+# This run's own folder; the object removes it when the script ends, however it ends.
+WORK_DIR = tempfile.TemporaryDirectory(prefix="quadwalk_crash_safety_")
+WORK = WORK_DIR.name
 SUMMARIES = ["trials.csv", "table1.csv", "fig4_fits.csv", "fig4_data.csv", "fig4_caption.txt",
              "report.html"]
 
@@ -74,8 +79,6 @@ def killed_run(out, delay_s):
 
 # PR_SET_CHILD_SUBREAPER: orphaned workers of a killed run become our children, so we reap them.
 ctypes.CDLL(None, use_errno=True).prctl(36, 1, 0, 0, 0)
-shutil.rmtree(WORK, ignore_errors=True)
-os.makedirs(WORK)
 clean_dir = os.path.join(WORK, "clean")
 walls = []
 for _ in range(3):

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -25,6 +26,7 @@ class TempDir {
       throw std::runtime_error("cannot create a temporary folder from " + pattern);
     }
     path_ = pattern;
+    owner_ = ::getpid();
   }
   // The current test's full name as the tag.
   static TempDir for_current_test() {
@@ -33,9 +35,13 @@ class TempDir {
   }
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;
-  TempDir(TempDir&& other) noexcept : path_(std::move(other.path_)) { other.path_.clear(); }
+  TempDir(TempDir&& other) noexcept : path_(std::move(other.path_)), owner_(other.owner_) {
+    other.path_.clear();
+  }
   ~TempDir() {
-    if (path_.empty()) return;
+    // Only the process that made the folder removes it: a forked child (a batch worker) that
+    // ends normally must not take its parent's folder with it.
+    if (path_.empty() || ::getpid() != owner_) return;
     const char* keep = std::getenv("QUADWALK_KEEP_TEST_DIRS");
     if (keep && std::string(keep) == "1") return;
     std::error_code ec;
@@ -54,6 +60,7 @@ class TempDir {
     return s.substr(0, 60);
   }
   std::filesystem::path path_;
+  pid_t owner_ = 0;
 };
 
 }  // namespace quadwalk::testing

@@ -8,14 +8,13 @@
 #include <stdexcept>
 #include <vector>
 
+#include "tests/support/temp_dir.hpp"
+
 namespace fs = std::filesystem;
 using namespace quadwalk;
+using quadwalk::testing::TempDir;
 
 namespace {
-
-fs::path temp_file(const std::string& name) {
-  return fs::temp_directory_path() / ("quadwalk_test_h5store_" + name + ".h5");
-}
 
 H5D_layout_t layout_of(const H5::Group& g, const std::string& name) {
   return g.openDataSet(name).getCreatePlist().getLayout();
@@ -38,7 +37,8 @@ TEST(H5Store, NameCarriesUnits) {
 
 TEST(H5Store, ScalarIsAnAttributeOfTheGroup) {
   h5::quiet_errors();
-  const fs::path p = temp_file("scalar");
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path p = tmp / "scalar.h5";
   {
     H5::H5File f = h5::create_file(p.string());
     H5::Group g = f.createGroup("events");
@@ -57,7 +57,8 @@ TEST(H5Store, ScalarIsAnAttributeOfTheGroup) {
 
 TEST(H5Store, SmallDatasetsCompactLargeContiguousBothExact) {
   h5::quiet_errors();
-  const fs::path p = temp_file("layout");
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path p = tmp / "layout.h5";
   std::vector<double> small(100), large(10000);
   for (std::size_t i = 0; i < small.size(); ++i) small[i] = 0.1 * static_cast<double>(i);
   for (std::size_t i = 0; i < large.size(); ++i) large[i] = 1.0 / (1.0 + static_cast<double>(i));
@@ -82,7 +83,8 @@ TEST(H5Store, SmallDatasetsCompactLargeContiguousBothExact) {
 
 TEST(H5Store, ListsAreAttributesEmptyIncluded) {
   h5::quiet_errors();
-  const fs::path p = temp_file("list");
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path p = tmp / "list.h5";
   {
     H5::H5File f = h5::create_file(p.string());
     H5::Group g = f.createGroup("events");
@@ -103,7 +105,8 @@ TEST(H5Store, ListsAreAttributesEmptyIncluded) {
 // read_table.
 TEST(H5Store, TableIsOneCompoundDatasetWithNamedColumnsAndUnits) {
   h5::quiet_errors();
-  const fs::path p = temp_file("table");
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path p = tmp / "table.h5";
   const std::vector<double> t = {0.0, 0.001, 0.002}, v = {1.5, -2.25, 3.0}, z = {0.1, 0.2, -0.3};
   {
     H5::H5File f = h5::create_file(p.string());
@@ -141,7 +144,8 @@ TEST(H5Store, TableIsOneCompoundDatasetWithNamedColumnsAndUnits) {
 
 TEST(H5Store, LargeTableIsContiguousAndReadsBackExactly) {
   h5::quiet_errors();
-  const fs::path p = temp_file("table_large");
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path p = tmp / "table_large.h5";
   std::vector<double> a(3000), b(3000);
   for (std::size_t i = 0; i < a.size(); ++i) {
     a[i] = static_cast<double>(i) / 7.0;
@@ -162,7 +166,8 @@ TEST(H5Store, LargeTableIsContiguousAndReadsBackExactly) {
 
 TEST(H5Store, TableRefusesUnequalLengthsRepeatedNamesAndNamesWithoutUnits) {
   h5::quiet_errors();
-  const fs::path p = temp_file("table_bad");
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path p = tmp / "table_bad.h5";
   H5::H5File f = h5::create_file(p.string());
   H5::Group g = f.createGroup("com");
   const std::vector<double> two = {1, 2}, three = {1, 2, 3};
@@ -180,7 +185,8 @@ TEST(H5Store, TableRefusesUnequalLengthsRepeatedNamesAndNamesWithoutUnits) {
 
 TEST(H5Store, EmptyTableReadsBackEmpty) {
   h5::quiet_errors();
-  const fs::path p = temp_file("table_empty");
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path p = tmp / "table_empty.h5";
   const std::vector<double> none;
   {
     H5::H5File f = h5::create_file(p.string());

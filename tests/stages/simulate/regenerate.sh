@@ -3,8 +3,10 @@
 # it byte for byte against the committed files (the generator is deterministic
 # from its seed; docs/stages/simulate.md).
 set -u
-bin=$1; src=$2; out=$3
-rm -rf "$out"; mkdir -p "$out"
+bin=$1; src=$2
+# A fresh folder of this run's own, removed at exit (QUADWALK_KEEP_TEST_DIRS=1 keeps it).
+out=$(mktemp -d "${TMPDIR:-/tmp}/quadwalk_regenerate_XXXXXX") || exit 1
+trap '[ "${QUADWALK_KEEP_TEST_DIRS:-}" = 1 ] || rm -rf "$out"' EXIT
 "$bin" simulate "$src/config/simulate.yaml" -o "$out" --only dog3/trial_01 > "$out/log.txt" 2>&1 \
   || { echo "FAIL: simulate exited $?"; cat "$out/log.txt"; exit 1; }
 for f in grf.csv markers.csv trial.yaml; do
