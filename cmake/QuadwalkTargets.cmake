@@ -19,6 +19,10 @@ function(quadwalk_library name)
   quadwalk_warnings(${name})
 endfunction()
 
+# The folder whose real_data/ holds lab files that may not be copied into the repository (the
+# real-data folder). Tests on it skip, saying so, when it is absent, as in a user's clone.
+set(QUADWALK_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "folder holding real_data/")
+
 # quadwalk_test(name SOURCES ... DEPS ...)
 function(quadwalk_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
@@ -26,7 +30,7 @@ function(quadwalk_test name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     QUADWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    QUADWALK_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    QUADWALK_SHARED_DIR="${QUADWALK_SHARED_DIR}")
   quadwalk_warnings(${name})
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of tests/fuzz/ with clang and runs each for a
-# given number of seconds, seeded from the project's test files and
-# ../shared/real_data/ (copied into the build folder at run time).
+# given number of seconds, seeded from the project's test files and the
+# real-data folder, when present (copied into the build folder at run time).
 #
 #   scripts/fuzz.sh [SECONDS] [TARGET...]     (default: 30 s, every target)
 #
@@ -9,6 +9,8 @@
 # run at the same time, default 1), FUZZ_BUILD_ONLY=1 (build, don't run),
 # FUZZ_PREBUILT=1 (use BUILD/fuzzers/ as built by scripts/sanitize.sh, which
 # builds the fuzzers inside the sanitized project build).
+# QUADWALK_SHARED_DIR: the folder holding real_data/ (default: beside the checkout, as CMake's
+# QUADWALK_SHARED_DIR).
 # Each target's log is BUILD/logs/TARGET.log; a crash, leak, timeout or
 # out-of-memory input is saved as BUILD/artifacts/TARGET/crash-* (etc.) and
 # the script exits 1. A one-line result per target is printed at the end.
@@ -32,7 +34,7 @@ if [ "${FUZZ_PREBUILT:-0}" != 1 ]; then
 fi
 [ "${FUZZ_BUILD_ONLY:-0}" = 1 ] && exit 0
 
-SHARED=$ROOT/../shared/real_data
+SHARED=${QUADWALK_SHARED_DIR:-$ROOT/../shared}/real_data  # the real-data folder
 # Seeds: every file of the target's formats under the given folders.
 seed() {  # seed TARGET NAME-PATTERN...
   local t=$1; shift

@@ -2,7 +2,7 @@
 // One subcommand per file in pipeline/cli/. Each add_*_command() registers its
 // subcommand on the app; the subcommand's callback stores the process exit
 // status in `exit_code` (0 ok, 1 some trial failed, 2 bad command line or
-// configuration; see ../shared/spec/interface.md).
+// configuration; see docs/spec/interface.md).
 
 #include <CLI/CLI.hpp>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Configuration: dog files (and, later, study files) in YAML exactly as
-// ../shared/spec/interface.md shows. Every key has a documented default
+// docs/spec/interface.md shows. Every key has a documented default
 // (docs/configuration.md); an unknown key, a wrong type or a missing
 // required key is a ConfigError naming the file, the line and the key.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The study's summaries under OUT/summary/ (../shared/spec/interface.md):
+// The study's summaries under OUT/summary/ (docs/spec/interface.md):
 // trials.csv, table1.csv (the paper's Table 1), Fig. 4 (CR and ER against
 // Froude number with per-dog quadratic fits; fig4_fits.csv), Fig. 3 for the
 // study's example trials, and report.html tying them together.

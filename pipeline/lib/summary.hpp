@@ -1,5 +1,5 @@
 #pragma once
-// One row of trials.csv (../shared/spec/interface.md): the columns every
+// One row of trials.csv (docs/spec/interface.md): the columns every
 // script relies on, then quadwalk's extra columns.
 
 #include <nlohmann/json.hpp>

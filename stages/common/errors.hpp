@@ -1,5 +1,5 @@
 #pragma once
-// The three error types of quadwalk, one per boundary (docs/architecture.md).
+// The three error types of quadwalk, one per boundary (docs/spec/architecture.md).
 // Thrown where the fault is found, with enough context that the user can fix
 // the input without reading the code; caught once per trial by the pipeline.
 

@@ -1,6 +1,6 @@
 #pragma once
 // A numeric CSV table as the plain-text trial format defines it
-// (../shared/spec/trial-format.md): a header line naming the columns, then
+// (docs/spec/trial-format.md): a header line naming the columns, then
 // one row of numbers per sample; an empty field or NaN is a missing value.
 // Pure parsing of a text buffer: the caller reads the file.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The plain-text trial format (../shared/spec/trial-format.md): pure parsers
+// The plain-text trial format (docs/spec/trial-format.md): pure parsers
 // of the files' text. The folder adapter (trial_folder.hpp) reads the bytes.
 
 #include <Eigen/Core>

@@ -1,6 +1,6 @@
 #pragma once
 // A simulated trial as the plain-text trial format's three files
-// (../shared/spec/trial-format.md), as strings; the caller writes them.
+// (docs/spec/trial-format.md), as strings; the caller writes them.
 
 #include <string>
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `quadwalk inspect` and `quadwalk convert` from the outside, on the c3d.org
-# samples bundled in tests/data (facts from ../shared/real_data/README.md).
+# samples bundled in tests/data (facts from the real-data folder's README, when present).
 set -u
 bin=$1; src=$2
 # A fresh folder of this run's own, removed at exit (QUADWALK_KEEP_TEST_DIRS=1 keeps it).

@@ -5,7 +5,7 @@
 using namespace quadwalk;
 
 TEST(Summary, HeaderStartsWithTheInterfaceColumns) {
-  // ../shared/spec/interface.md, trials.csv.
+  // docs/spec/interface.md, trials.csv.
   const std::string interface =
       "dog,trial,status,direction,V_mps,T_s,phase_pct,theta_hind_deg,froude,ER,CR,Ep_amp_obs_J,"
       "Ep_amp_mod_J,dvx_resid_mps,dvz_resid_mps";

@@ -26,8 +26,9 @@ set(QW_SEEDS_fuzz_plain_csv ${PROJECT_SOURCE_DIR}/sample_trials/dog3/trial_01/gr
 set(QW_SEEDS_fuzz_trial_yaml ${PROJECT_SOURCE_DIR}/sample_trials/dog3/trial_01/trial.yaml)
 set(QW_SEEDS_fuzz_dog_yaml ${PROJECT_SOURCE_DIR}/config/dogs)
 set(QW_SEEDS_fuzz_c3d ${PROJECT_SOURCE_DIR}/tests/data/c3d-org)
-set(QW_SEEDS_fuzz_qtm_tsv ${PROJECT_SOURCE_DIR}/../shared/real_data/qtm-tsv)
-set(QW_SEEDS_fuzz_opensim ${PROJECT_SOURCE_DIR}/../shared/real_data/opensim-models)
+# The QTM and OpenSim seeds are in the real-data folder (QUADWALK_SHARED_DIR), when present.
+set(QW_SEEDS_fuzz_qtm_tsv ${QUADWALK_SHARED_DIR}/real_data/qtm-tsv)
+set(QW_SEEDS_fuzz_opensim ${QUADWALK_SHARED_DIR}/real_data/opensim-models)
 set(QW_FUZZERS fuzz_plain_csv fuzz_trial_yaml fuzz_dog_yaml fuzz_c3d fuzz_qtm_tsv fuzz_opensim)
 foreach(t ${QW_FUZZERS})
   add_executable(replay_${t} ${PROJECT_SOURCE_DIR}/tests/fuzz/${t}.cpp

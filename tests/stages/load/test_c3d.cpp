@@ -1,4 +1,4 @@
-// The C3D reader against the real files of ../shared/real_data (the README's
+// The C3D reader against the real-data folder's files, when present (the README's
 // tables read back) and against files built by the test writer for the cases
 // where readers have hurt their users.
 

@@ -1,4 +1,4 @@
-// QTM TSV and OpenSim readers on the real files of ../shared/real_data (the
+// QTM TSV and OpenSim readers on the real-data folder's files, when present (the
 // README's facts read back), the lab files into Raw, the trial folder's rule
 // for picking a reader, and the round trip plain text -> C3D -> Raw.
 
