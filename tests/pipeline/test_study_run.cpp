@@ -28,7 +28,7 @@ struct TinyStudy {
 // dogA: trial_01, trial_02 (good); dogB: trial_03 (good), trial_09 (broken:
 // no markers.csv).
 TinyStudy make_tiny_study(const std::string& name) {
-  TinyStudy s{TempDir("study_" + name)};
+  TinyStudy s{TempDir("study_" + name), {}, {}};
   s.root = s.tmp.path();
   const fs::path src = fixture::source_dir() / "sample_trials/dog3";
   fs::create_directories(s.root / "trials/dogA");
