@@ -2,9 +2,10 @@
 
 # The bad-input corpus (tests/bad_inputs/) as one batch: every bad case fails clearly, every
 # good trial keeps its results, no half-written file. Needs h5py: Debian's python3.
+# It works in a fresh temporary folder of its own, removed when it ends (so does crash_safety).
 add_test(NAME bad_inputs_batch
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/bad_inputs/check_batch.py
-                 $<TARGET_FILE:quadwalk> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs)
+                 $<TARGET_FILE:quadwalk> ${PROJECT_SOURCE_DIR})
 set_tests_properties(bad_inputs_batch PROPERTIES TIMEOUT 300)
 
 # SIGKILL of `quadwalk run` at 24 points, each followed by a resume: summaries identical to a
@@ -14,7 +15,7 @@ set(QUADWALK_CRASH_POINTS 24 CACHE STRING "kill points of the crash_safety test"
 add_test(NAME crash_safety
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/crash_safety.py
                  $<TARGET_FILE:quadwalk> ${PROJECT_SOURCE_DIR}/config/study.yaml
-                 ${CMAKE_CURRENT_BINARY_DIR}/crash_safety ${QUADWALK_CRASH_POINTS})
+                 ${QUADWALK_CRASH_POINTS})
 set_tests_properties(crash_safety PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 
 # Every input that once crashed or hung a reader (tests/fuzz/regressions/<target>/), replayed
@@ -25,8 +26,9 @@ set(QW_SEEDS_fuzz_plain_csv ${PROJECT_SOURCE_DIR}/sample_trials/dog3/trial_01/gr
 set(QW_SEEDS_fuzz_trial_yaml ${PROJECT_SOURCE_DIR}/sample_trials/dog3/trial_01/trial.yaml)
 set(QW_SEEDS_fuzz_dog_yaml ${PROJECT_SOURCE_DIR}/config/dogs)
 set(QW_SEEDS_fuzz_c3d ${PROJECT_SOURCE_DIR}/tests/data/c3d-org)
-set(QW_SEEDS_fuzz_qtm_tsv ${PROJECT_SOURCE_DIR}/../shared/real_data/qtm-tsv)
-set(QW_SEEDS_fuzz_opensim ${PROJECT_SOURCE_DIR}/../shared/real_data/opensim-models)
+# The QTM and OpenSim seeds are in the real-data folder (QUADWALK_SHARED_DIR), when present.
+set(QW_SEEDS_fuzz_qtm_tsv ${QUADWALK_SHARED_DIR}/real_data/qtm-tsv)
+set(QW_SEEDS_fuzz_opensim ${QUADWALK_SHARED_DIR}/real_data/opensim-models)
 set(QW_FUZZERS fuzz_plain_csv fuzz_trial_yaml fuzz_dog_yaml fuzz_c3d fuzz_qtm_tsv fuzz_opensim)
 foreach(t ${QW_FUZZERS})
   add_executable(replay_${t} ${PROJECT_SOURCE_DIR}/tests/fuzz/${t}.cpp
