@@ -12,7 +12,7 @@
 
 #include "pipeline/cli/commands.hpp"
 #include "stages/common/errors.hpp"
-#include "stages/load/lab_trial.hpp"
+#include "stages/load/lab_files.hpp"
 
 namespace quadwalk::cli {
 namespace {

@@ -1,9 +1,38 @@
 #include "stages/load/file_cache.hpp"
 
+#include <fstream>
+
+#include "stages/common/errors.hpp"
 #include "stages/common/sha256.hpp"
-#include "stages/load/trial_folder.hpp"
 
 namespace quadwalk {
+
+std::string read_file_bytes(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) throw InputError(path.string(), "file not found");
+  if (std::filesystem::is_directory(status)) {
+    throw InputError(path.string(), "is a directory, expected a file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "cannot open file for reading");
+  // One read into a string of the file's size, then whatever is left (a file that grew, or
+  // one whose size is unknown, e.g. a pipe).
+  std::string bytes;
+  if (std::filesystem::is_regular_file(status)) {
+    bytes.resize(static_cast<std::size_t>(std::filesystem::file_size(path, ec)));
+    if (ec) bytes.clear();
+    in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    bytes.resize(static_cast<std::size_t>(in.gcount()));
+  }
+  char chunk[65536];
+  while (in) {
+    in.read(chunk, sizeof chunk);
+    bytes.append(chunk, static_cast<std::size_t>(in.gcount()));
+  }
+  if (in.bad()) throw InputError(path.string(), "read error");
+  return bytes;
+}
 
 const std::string& FileCache::bytes(const std::filesystem::path& path) {
   const std::string key = path.lexically_normal().string();

@@ -42,6 +42,9 @@ void write_raw(H5::Group& g, const Raw& raw) {
   }
   h5::write_strings(g, "source_files", files);
   h5::write_strings(g, "source_sha256", hashes);
+  h5::set_attr(g, "markers_file", raw.markers_file);
+  h5::set_attr(g, "force_file", raw.force_file);
+  h5::write_strings(g, "warnings", raw.warnings);
   h5::set_attr(g, "dog", raw.meta.dog);
   h5::set_attr(g, "speed_label", raw.meta.speed_label);
   h5::set_attr(g, "notes", raw.meta.notes);
@@ -65,6 +68,9 @@ Raw read_raw(const H5::Group& g) {
   for (std::size_t i = 0; i < files.size() && i < hashes.size(); ++i) {
     raw.sources.push_back({files[i], hashes[i]});
   }
+  raw.markers_file = h5::attr_string(g, "markers_file");
+  raw.force_file = h5::attr_string(g, "force_file");
+  raw.warnings = h5::read_strings(g, "warnings");
   raw.meta.dog = h5::attr_string(g, "dog");
   raw.meta.speed_label = h5::attr_string(g, "speed_label");
   raw.meta.notes = h5::attr_string(g, "notes");

@@ -1,17 +1,23 @@
 #pragma once
-// The load stage's HDF5 adapter: the /raw group.
+// The load stage's HDF5 adapter: the /raw group, symmetric: read_raw(write_raw(raw)) is raw,
+// every field (times are written for readers of the file and recomputed from rate and t0).
 //   force_N (N x 3: Fx, Fy, Fz) [N], force_time_s [s]; attributes force_rate_hz, force_t0_s
 //   markers_m (M x K x 3) [m], marker_names (K), marker_time_s [s]; attributes
 //   marker_rate_hz, marker_t0_s
 //   plate_force_N, plate_cop_m (samples x plates x 3) [N, m] for lab files
 //   with force plates
-//   source_files, source_sha256; attributes dog, speed_label, notes
+//   source_files, source_sha256; warnings (the loader's findings, for the log when the group
+//   is reused); attributes markers_file, force_file, dog, speed_label, notes
 
 #include <H5Cpp.h>
 
 #include "stages/load/raw.hpp"
 
 namespace quadwalk {
+
+// The version of the load stage's output and /raw layout (docs/DEVELOPERS.md: a layout change
+// bumps it, so old files are recomputed, never misread). 3: markers_file, force_file, warnings.
+inline constexpr long kLoadVersion = 3;
 
 void write_raw(H5::Group& g, const Raw& raw);
 Raw read_raw(const H5::Group& g);

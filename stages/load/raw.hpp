@@ -16,8 +16,8 @@ struct SourceFile {
   std::string sha256;  // hex digest of the file's bytes
 };
 
-// trial.yaml (optional). The `truth:` block of synthetic trials is never read
-// by the pipeline: processing must not see what the generator put in.
+// trial.yaml (optional). The `truth:` block of synthetic trials is parsed with the rest of the
+// file and ignored: processing must not see what the generator put in.
 struct TrialMeta {
   std::string dog;
   std::string speed_label;
@@ -45,6 +45,13 @@ struct Raw {
   std::vector<Eigen::MatrixXd> plate_force_N;
   std::vector<Eigen::MatrixXd> plate_cop_m;
 
+  // The files the markers and the force came from, as given to the loader: for C3D both are
+  // the .c3d; QTM: the 3D export and the first plate's force export; OpenSim: the .trc and the
+  // .mot; plain text: markers.csv and grf.csv. Errors about a marker or the force name these.
+  std::string markers_file;
+  std::string force_file;
+
+  // Every file read for the trial (the above and trial.yaml), with its SHA-256.
   std::vector<SourceFile> sources;
   TrialMeta meta;
   std::vector<std::string> warnings;  // non-fatal findings, for the log

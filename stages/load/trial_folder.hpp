@@ -1,20 +1,18 @@
 #pragma once
-// The load stage's file adapter: reads one trial folder in the plain-text
-// format (grf.csv, markers.csv, optional trial.yaml), records each file's
-// SHA-256, and builds Raw with the pure parsers of plain_text.hpp.
+// The load stage's entry point: one trial folder into Raw. The folder's files are offered to
+// the registered readers (reader.hpp) in order; the first that claims them loads them through
+// the FileCache; trial.yaml is read in every case (trial_yaml.hpp).
 
 #include <filesystem>
-#include <string>
 
 #include "stages/load/file_cache.hpp"
 #include "stages/load/raw.hpp"
+#include "stages/load/reader.hpp"
 
 namespace quadwalk {
 
-// The whole file as bytes; InputError naming the path if it cannot be read.
-std::string read_file_bytes(const std::filesystem::path& path);
-
 // `files` (optional) supplies bytes and digests already read for this trial.
-Raw load_trial_folder(const std::filesystem::path& dir, FileCache* files = nullptr);
+Raw load_trial_folder(const std::filesystem::path& dir, FileCache* files = nullptr,
+                      const LoadOptions& options = {});
 
 }  // namespace quadwalk

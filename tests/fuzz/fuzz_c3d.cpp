@@ -1,9 +1,9 @@
-// Fuzz target: the C3D reader on bytes (stages/load/c3d.cpp) and, when a
+// Fuzz target: the C3D reader on bytes (stages/load/formats/c3d/c3d.cpp) and, when a
 // file parses, the force-plate physics and the C3D -> Raw conversion the
 // trial loader applies to it.
-#include "stages/load/c3d.hpp"
-#include "stages/load/c3d_forceplate.hpp"
-#include "stages/load/lab_trial.hpp"
+#include "stages/load/formats/c3d/c3d.hpp"
+#include "stages/load/formats/c3d/c3d_forceplate.hpp"
+#include "stages/load/formats/c3d/c3d_raw.hpp"
 #include "tests/fuzz/fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

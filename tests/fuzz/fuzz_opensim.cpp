@@ -1,6 +1,6 @@
 // Fuzz target: OpenSim TRC (markers) and MOT (ground reaction) files
-// (stages/load/opensim.cpp).
-#include "stages/load/opensim.hpp"
+// (stages/load/formats/opensim/opensim.cpp).
+#include "stages/load/formats/opensim/opensim.hpp"
 #include "tests/fuzz/fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

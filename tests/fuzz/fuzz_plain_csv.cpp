@@ -1,7 +1,7 @@
 // Fuzz target: the plain-text trial files grf.csv and markers.csv
-// (stages/load/plain_text.cpp, csv_table.cpp). The same bytes go through
+// (stages/load/formats/plain_text/). The same bytes go through
 // both readers.
-#include "stages/load/plain_text.hpp"
+#include "stages/load/formats/plain_text/plain_text.hpp"
 #include "tests/fuzz/fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,6 +1,6 @@
-// Fuzz target: Qualisys QTM TSV exports (stages/load/qtm_tsv.cpp), both the
+// Fuzz target: Qualisys QTM TSV exports (stages/load/formats/qtm_tsv/qtm_tsv.cpp), both the
 // 3D marker export and the force export.
-#include "stages/load/qtm_tsv.hpp"
+#include "stages/load/formats/qtm_tsv/qtm_tsv.hpp"
 #include "tests/fuzz/fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,8 +1,8 @@
-// Fuzz target: a trial folder's trial.yaml (stages/load/plain_text.cpp).
+// Fuzz target: a trial folder's trial.yaml (stages/load/trial_yaml.cpp).
 #include <string>
 #include <vector>
 
-#include "stages/load/plain_text.hpp"
+#include "stages/load/trial_yaml.hpp"
 #include "tests/fuzz/fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -2,7 +2,7 @@
 // tables read back) and against files built by the test writer for the cases
 // where readers have hurt their users.
 
-#include "stages/load/c3d.hpp"
+#include "stages/load/formats/c3d/c3d.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include <filesystem>
 
 #include "stages/common/errors.hpp"
-#include "stages/load/c3d_writer.hpp"
+#include "tests/support/c3d_writer.hpp"
 
 namespace fs = std::filesystem;
 using namespace quadwalk;
@@ -236,9 +236,9 @@ TEST(C3dRealFiles, Type3) {
 TEST(C3dRealFiles, Qualisys) {
   SKIP_WITHOUT_SHARED();
   const fs::path path = shared_data() / "ezc3d-testFiles" / "Qualisys.c3d";
-  std::string sha;
-  const C3dFile f = read_c3d(path, &sha);
-  EXPECT_EQ(sha.substr(0, 16), "f0b18ab990203b57");
+  FileCache files;
+  const C3dFile f = read_c3d(path, &files);
+  EXPECT_EQ(files.sha256(path).substr(0, 16), "f0b18ab990203b57");
   EXPECT_EQ(f.processor, Processor::intel);
   EXPECT_TRUE(f.float_storage);
   EXPECT_EQ(f.header.parameter_block, 2);

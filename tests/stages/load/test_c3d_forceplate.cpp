@@ -1,7 +1,7 @@
 // Force-plate physics: the README's plate peaks (the calibration paths) on
 // the real files, and closed-form cases on synthetic plates.
 
-#include "stages/load/c3d_forceplate.hpp"
+#include "stages/load/formats/c3d/c3d_forceplate.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 #include <filesystem>
 
 #include "stages/common/errors.hpp"
-#include "stages/load/c3d_writer.hpp"
+#include "tests/support/c3d_writer.hpp"
 
 namespace fs = std::filesystem;
 using namespace quadwalk;

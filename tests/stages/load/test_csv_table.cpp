@@ -1,12 +1,10 @@
-#include "stages/load/csv_table.hpp"
+#include "stages/load/formats/plain_text/csv_table.hpp"
 
 #include <gtest/gtest.h>
 
 #include <bit>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <random>
 #include <string>
 
 #include "stages/common/errors.hpp"
@@ -99,94 +97,38 @@ TEST(UniformTime, NonUniformNamesLine) {
             "the file's interval 0.001000 s");
 }
 
-// parse_number's fast path must give the very double std::from_chars gives: compared bit for
-// bit on 10^6 random plain decimals of every shape lab files use, and on edge cases.
-namespace {
-
-bool from_chars_number(std::string_view s, double& v) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  return ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(v);
-}
-
-void expect_same(const std::string& s) {
-  double fast = 0, slow = 0;
-  const bool ok_fast = quadwalk::parse_number(s, fast);
-  const bool ok_slow = from_chars_number(s, slow);
-  ASSERT_EQ(ok_fast, ok_slow) << "'" << s << "'";
-  if (ok_fast) {
-    ASSERT_EQ(std::bit_cast<std::uint64_t>(fast), std::bit_cast<std::uint64_t>(slow))
-        << "'" << s << "': " << fast << " vs " << slow;
+// parse_number reads with std::from_chars: the double the compiler makes of the same literal
+// (both correctly rounded), for the shapes lab files use; anything not a whole finite number
+// is refused.
+TEST(ParseNumber, ReadsDecimalsAsTheCompilerDoes) {
+  const std::pair<const char*, double> cases[] = {
+      {"0", 0.0},
+      {"-0.000", -0.0},
+      {"+1.5", 1.5},
+      {"1.", 1.0},
+      {".5", 0.5},
+      {"-.5", -0.5},
+      {"1e3", 1000.0},
+      {"1E-3", 1e-3},
+      {"-1.5e+2", -150.0},
+      {"0.1", 0.1},
+      {"2.675", 2.675},
+      {"-18.979", -18.979},
+      {"00012.50", 12.5},
+      {"9007199254740993", 9007199254740993.0},
+      {"1.7976931348623157e308", 1.7976931348623157e308},
+      {"0.0000000000000001", 1e-16}};
+  for (const auto& [text, expected] : cases) {
+    double v = 12345.0;
+    ASSERT_TRUE(quadwalk::parse_number(text, v)) << text;
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(v), std::bit_cast<std::uint64_t>(expected)) << text;
   }
 }
 
-}  // namespace
-
-TEST(ParseNumber, SameDoubleAsFromCharsOnRandomDecimals) {
-  std::mt19937_64 rng(20261213);
-  std::uniform_int_distribution<int> int_digits(0, 9), frac_digits(0, 10), digit(0, 9), coin(0, 3);
-  for (int n = 0; n < 1000000; ++n) {
-    std::string s;
-    const int c = coin(rng);
-    if (c == 0) s += '-';
-    if (c == 1 && n % 7 == 0) s += '+';
-    const int a = 1 + int_digits(rng) % 8;
-    for (int i = 0; i < a; ++i) s += static_cast<char>('0' + digit(rng));
-    const int b = frac_digits(rng);
-    if (b > 0) {
-      s += '.';
-      for (int i = 0; i < b; ++i) s += static_cast<char>('0' + digit(rng));
-    }
-    expect_same(s);
-    if (::testing::Test::HasFatalFailure()) return;
+TEST(ParseNumber, RefusesWhatIsNotAWholeFiniteNumber) {
+  for (const char* s : {"1e400", "inf", "-inf", "nan", "", "-", "+", ".", "1.2.3", "12a", " 1",
+                        "1 ", "0x10", "1,5"}) {
+    double v = 0;
+    EXPECT_FALSE(quadwalk::parse_number(s, v)) << "'" << s << "'";
   }
-}
-
-TEST(ParseNumber, EdgeCasesAgreeWithFromChars) {
-  for (const char* s : {"0",
-                        "-0",
-                        "0.0",
-                        "-0.000",
-                        "+1.5",
-                        "1.",
-                        ".5",
-                        "-.5",
-                        "1e3",
-                        "1E-3",
-                        "-1.5e+2",
-                        "123456789012345",
-                        "1234567890123456",
-                        "0.000000000000001",
-                        "0.0000000000000001",
-                        "999999999999999",
-                        "9007199254740993",
-                        "1.7976931348623157e308",
-                        "1e400",
-                        "inf",
-                        "-inf",
-                        "nan",
-                        "",
-                        "-",
-                        "+",
-                        ".",
-                        "1.2.3",
-                        "12a",
-                        " 1",
-                        "1 ",
-                        "0x10",
-                        "00012.50",
-                        "-18.979",
-                        "0.1",
-                        "0.3",
-                        "2.675",
-                        "1.005",
-                        "4.35",
-                        "8.675"}) {
-    expect_same(s);
-  }
-  double v = 0;
-  EXPECT_TRUE(quadwalk::parse_number("-18.979", v));
-  EXPECT_EQ(v, -18.979);
-  EXPECT_FALSE(quadwalk::parse_number("1e400", v));  // not finite
-  EXPECT_FALSE(quadwalk::parse_number("12a", v));
 }

@@ -2,9 +2,11 @@
 // README's facts read back), the lab files into Raw, the trial folder's rule
 // for picking a reader, and the round trip plain text -> C3D -> Raw.
 
-#include "stages/load/lab_trial.hpp"
+#include "stages/load/lab_files.hpp"
 
 #include <gtest/gtest.h>
+
+#include "tests/support/temp_dir.hpp"
 
 #include "tests/stages/load/real_files.hpp"
 
@@ -15,10 +17,10 @@
 #include <fstream>
 
 #include "stages/common/errors.hpp"
-#include "stages/load/c3d_writer.hpp"
-#include "stages/load/opensim.hpp"
-#include "stages/load/qtm_tsv.hpp"
+#include "stages/load/formats/opensim/opensim.hpp"
+#include "stages/load/formats/qtm_tsv/qtm_tsv.hpp"
 #include "stages/load/trial_folder.hpp"
+#include "tests/support/c3d_writer.hpp"
 
 namespace fs = std::filesystem;
 using namespace quadwalk;
@@ -33,9 +35,9 @@ fs::path osim_dir() {
   return shared_data() / "opensim-models";
 }
 
-fs::path make_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("quadwalk_test_lab_" + name);
-  fs::remove_all(d);
+// A folder `name` inside the test's own temporary folder (removed when the test ends).
+fs::path make_dir(const quadwalk::testing::TempDir& tmp, const std::string& name) {
+  const fs::path d = tmp / name;
   fs::create_directories(d);
   return d;
 }
@@ -258,12 +260,13 @@ TEST(OpenSimReal, PairIntoRawWithZUp) {
 // --- The trial folder's reader choice, and the round trip --------------------
 
 TEST(LabTrial, RoundTripPlainTextThroughC3d) {
-  const fs::path plain = make_dir("plain");
+  const quadwalk::testing::TempDir tmp = quadwalk::testing::TempDir::for_current_test();
+  const fs::path plain = make_dir(tmp, "plain");
   write_plain_trial(plain);
   const Raw a = load_trial_folder(plain);
   for (c3d::Processor proc : {c3d::Processor::intel, c3d::Processor::dec, c3d::Processor::mips}) {
     SCOPED_TRACE(c3d::processor_name(proc));
-    const fs::path d = make_dir(std::string("c3d_") + c3d::processor_name(proc));
+    const fs::path d = make_dir(tmp, std::string("c3d_") + c3d::processor_name(proc));
     write(d / "trial.c3d", c3d::write_raw_as_c3d(a, proc));
     const Raw b = load_trial_folder(d);
     EXPECT_DOUBLE_EQ(b.force_rate_hz, a.force_rate_hz);
@@ -303,7 +306,8 @@ TEST(LabTrial, WriterRefusesNonIntegerRateRatio) {
 }
 
 TEST(LabTrial, PlainTextPairComesFirst) {
-  const fs::path d = make_dir("both");
+  const quadwalk::testing::TempDir tmp = quadwalk::testing::TempDir::for_current_test();
+  const fs::path d = make_dir(tmp, "both");
   write_plain_trial(d);
   const Raw a = load_trial_folder(d);
   write(d / "other.c3d", "not read");
@@ -313,17 +317,19 @@ TEST(LabTrial, PlainTextPairComesFirst) {
 }
 
 TEST(LabTrial, TwoC3dFilesAreAnError) {
-  const fs::path plain = make_dir("plain2");
+  const quadwalk::testing::TempDir tmp = quadwalk::testing::TempDir::for_current_test();
+  const fs::path plain = make_dir(tmp, "plain2");
   write_plain_trial(plain);
   const std::string bytes = c3d::write_raw_as_c3d(load_trial_folder(plain));
-  const fs::path d = make_dir("two");
+  const fs::path d = make_dir(tmp, "two");
   write(d / "a.c3d", bytes);
   write(d / "b.c3d", bytes);
   EXPECT_THROW(load_trial_folder(d), InputError);
 }
 
 TEST(LabTrial, EmptyFolderStillNamesTheMissingPlainFile) {
-  const fs::path d = make_dir("empty");
+  const quadwalk::testing::TempDir tmp = quadwalk::testing::TempDir::for_current_test();
+  const fs::path d = make_dir(tmp, "empty");
   try {
     load_trial_folder(d);
     FAIL() << "no error";
@@ -333,12 +339,13 @@ TEST(LabTrial, EmptyFolderStillNamesTheMissingPlainFile) {
 }
 
 TEST(LabTrial, C3dWithoutPlatesRefused) {
+  const quadwalk::testing::TempDir tmp = quadwalk::testing::TempDir::for_current_test();
   c3d::C3dWriteSpec s;
   s.frames = 3;
   s.points.push_back(Eigen::MatrixXd::Ones(3, 3));
   s.analog.resize(3, 0);
   s.params = c3d::standard_parameters(s, {"trunk"}, {});
-  const fs::path d = make_dir("noplates");
+  const fs::path d = make_dir(tmp, "noplates");
   write(d / "t.c3d", c3d::write_c3d(s));
   try {
     load_trial_folder(d);

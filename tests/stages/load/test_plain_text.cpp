@@ -1,4 +1,4 @@
-#include "stages/load/plain_text.hpp"
+#include "stages/load/formats/plain_text/plain_text.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,6 +8,7 @@
 
 #include "stages/common/errors.hpp"
 #include "stages/load/trial_folder.hpp"
+#include "stages/load/trial_yaml.hpp"
 
 using namespace quadwalk;
 
@@ -117,31 +118,28 @@ TEST(PlainTextPlausibility, MarkersInMillimetresNamed) {
   }
 }
 
-// The truth block is emptied before yaml-cpp sees the file: line numbers, the other keys, the
-// warnings and the errors stay exactly as with the whole file.
-TEST(TrialYaml, TruthBlockEmptiedLineForLine) {
+// The truth block is parsed like the rest of the file and ignored: a YAML fault inside it is
+// reported where it is.
+TEST(TrialYaml, SyntaxErrorInsideTheTruthBlockIsReported) {
   const std::string text =
       "dog: dog1\n"
       "truth:  # generator values\n"
       "  V_mps: 0.72\n"
-      "# a comment inside\n"
       "  contacts:\n"
-      "    LH: [[0.1, 0.2], [0.3, 0.4]]\n"
-      "\n"
-      "speed_label: slow\n"
-      "notes: n\n";
-  const std::string stripped = quadwalk::without_truth_block(text);
-  EXPECT_EQ(stripped, "dog: dog1\ntruth:\n\n\n\n\n\nspeed_label: slow\nnotes: n\n");
-  EXPECT_EQ(std::count(stripped.begin(), stripped.end(), '\n'),
-            std::count(text.begin(), text.end(), '\n'));
-  // Values on the truth line itself are kept: flow, anchor, scalar.
-  for (const char* keep :
-       {"truth: {V_mps: 1.0}\n", "truth: &t\n  a: 1\nnotes: *t\n", "truth: 3\n", "dog: x\n"}) {
-    EXPECT_EQ(quadwalk::without_truth_block(keep), keep);
+      "    LH: [[0.1, 0.2], [0.3, 0.4]\n"
+      "speed_label: slow\n";
+  std::vector<std::string> warnings;
+  try {
+    parse_trial_yaml(text, "trial.yaml", warnings);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "trial.yaml");
+    EXPECT_GE(e.line(), 5) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not valid YAML"), std::string::npos) << e.what();
   }
 }
 
-TEST(TrialYaml, SameMetaWarningsAndErrorsWithTheTruthBlockSkipped) {
+TEST(TrialYaml, TruthBlockIgnoredLinesAsInTheFile) {
   const std::string truth = "truth:\n  V_mps: 0.72\n  contacts:\n    LH: [[0.1, 0.2]]\n";
   std::vector<std::string> warnings;
   const auto m = parse_trial_yaml("dog: dog3\n" + truth + "speed_label: slow\ncolour: red\n",
@@ -165,7 +163,7 @@ TEST(TrialYaml, SameMetaWarningsAndErrorsWithTheTruthBlockSkipped) {
     EXPECT_EQ(e.line(), 6) << e.what();
     EXPECT_NE(std::string(e.what()).find("expected a text value"), std::string::npos);
   }
-  // An alias into an anchored truth value still resolves as before (the line is kept).
+  // An alias into an anchored truth value resolves (a mapping: not a text value).
   EXPECT_THROW(parse_trial_yaml("truth: &t\n  a: 1\nnotes: *t\n", "trial.yaml", warnings),
                InputError);
 }
@@ -180,5 +178,4 @@ TEST(TrialYaml, BundledSampleParsesToTheSameMeta) {
   EXPECT_EQ(m.speed_label, "very slow");
   EXPECT_NE(m.notes.find("synthetic trial"), std::string::npos);
   EXPECT_TRUE(w1.empty());
-  EXPECT_LT(quadwalk::without_truth_block(text).size(), text.size() / 3);
 }

@@ -1,7 +1,9 @@
 #include "stages/load/trial_folder.hpp"
 
 #include <gtest/gtest.h>
+
 #include <sys/stat.h>
+#include "tests/support/temp_dir.hpp"
 
 #include <fstream>
 #include <thread>
@@ -14,9 +16,9 @@ using namespace quadwalk;
 
 namespace {
 
-fs::path make_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("quadwalk_test_load_" + name);
-  fs::remove_all(d);
+// A folder `name` inside the test's own temporary folder (removed when the test ends).
+fs::path make_dir(const quadwalk::testing::TempDir& tmp, const std::string& name) {
+  const fs::path d = tmp / name;
   fs::create_directories(d);
   return d;
 }
@@ -28,7 +30,8 @@ void write(const fs::path& p, const std::string& text) {
 }  // namespace
 
 TEST(TrialFolder, LoadsAndHashes) {
-  const fs::path d = make_dir("ok");
+  const quadwalk::testing::TempDir tmp = quadwalk::testing::TempDir::for_current_test();
+  const fs::path d = make_dir(tmp, "ok");
   const std::string grf = "time,Fx,Fy,Fz\n0,0,0,100\n0.001,0,0,101\n";
   write(d / "grf.csv", grf);
   write(d / "markers.csv", "time,trunk_x,trunk_y,trunk_z\n0,0,0,0.5\n0.004,0.004,0,0.5\n");
@@ -46,7 +49,8 @@ TEST(TrialFolder, LoadsAndHashes) {
 // The loader parses exactly the bytes the cache holds (and hashed): a file changed on disk
 // after the provenance read it is neither re-read nor re-hashed for this trial.
 TEST(TrialFolder, ParsesAndRecordsTheCachedBytes) {
-  const fs::path d = make_dir("cache");
+  const quadwalk::testing::TempDir tmp = quadwalk::testing::TempDir::for_current_test();
+  const fs::path d = make_dir(tmp, "cache");
   const std::string grf = "time,Fx,Fy,Fz\n0,0,0,100\n0.001,0,0,101\n";
   write(d / "grf.csv", grf);
   write(d / "markers.csv", "time,trunk_x,trunk_y,trunk_z\n0,0,0,0.5\n0.004,0.004,0,0.5\n");
@@ -65,7 +69,8 @@ TEST(TrialFolder, ParsesAndRecordsTheCachedBytes) {
 }
 
 TEST(FileCache, ExistsForReadFilesWithoutAskingAgain) {
-  const fs::path d = make_dir("cache_exists");
+  const quadwalk::testing::TempDir tmp = quadwalk::testing::TempDir::for_current_test();
+  const fs::path d = make_dir(tmp, "cache_exists");
   write(d / "grf.csv", "x");
   FileCache cache;
   EXPECT_TRUE(cache.exists(d / "grf.csv"));      // on disk, not read yet
@@ -77,7 +82,8 @@ TEST(FileCache, ExistsForReadFilesWithoutAskingAgain) {
 }
 
 TEST(TrialFolder, MissingFileNamed) {
-  const fs::path d = make_dir("missing");
+  const quadwalk::testing::TempDir tmp = quadwalk::testing::TempDir::for_current_test();
+  const fs::path d = make_dir(tmp, "missing");
   write(d / "grf.csv", "time,Fx,Fy,Fz\n0,0,0,100\n0.001,0,0,101\n");
   try {
     load_trial_folder(d);
@@ -100,7 +106,8 @@ TEST(TrialFolder, MissingFolderNamed) {
 // read_file_bytes: exactly the file's bytes (binary, larger than one read chunk), a clear
 // message for a directory or a missing file, and files of unknown size (a pipe) read whole.
 TEST(ReadFileBytes, ReturnsExactlyTheBytes) {
-  const fs::path d = make_dir("bytes");
+  const quadwalk::testing::TempDir tmp = quadwalk::testing::TempDir::for_current_test();
+  const fs::path d = make_dir(tmp, "bytes");
   std::string bytes;
   for (int i = 0; i < 200000; ++i) bytes.push_back(static_cast<char>((i * 131) % 256));
   write(d / "blob.bin", bytes);
@@ -110,7 +117,8 @@ TEST(ReadFileBytes, ReturnsExactlyTheBytes) {
 }
 
 TEST(ReadFileBytes, NamesDirectoryAndMissingFile) {
-  const fs::path d = make_dir("bytes_errors");
+  const quadwalk::testing::TempDir tmp = quadwalk::testing::TempDir::for_current_test();
+  const fs::path d = make_dir(tmp, "bytes_errors");
   try {
     (void)read_file_bytes(d);
     FAIL() << "no error";
@@ -127,7 +135,8 @@ TEST(ReadFileBytes, NamesDirectoryAndMissingFile) {
 }
 
 TEST(ReadFileBytes, ReadsAPipeOfUnknownSizeWhole) {
-  const fs::path d = make_dir("bytes_fifo");
+  const quadwalk::testing::TempDir tmp = quadwalk::testing::TempDir::for_current_test();
+  const fs::path d = make_dir(tmp, "bytes_fifo");
   const fs::path fifo = d / "grf.csv";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const std::string text(100000, 'x');

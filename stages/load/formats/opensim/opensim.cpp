@@ -1,4 +1,4 @@
-#include "stages/load/opensim.hpp"
+#include "stages/load/formats/opensim/opensim.hpp"
 
 #include <charconv>
 #include <cmath>

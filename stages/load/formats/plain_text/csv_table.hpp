@@ -1,6 +1,6 @@
 #pragma once
 // A numeric CSV table as the plain-text trial format defines it
-// (../shared/spec/trial-format.md): a header line naming the columns, then
+// (docs/stages/load.md): a header line naming the columns, then
 // one row of numbers per sample; an empty field or NaN is a missing value.
 // Pure parsing of a text buffer: the caller reads the file.
 
@@ -28,8 +28,8 @@ struct CsvTable {
 // the wrong number of fields, a field that is not a number.
 CsvTable parse_csv_table(std::string_view text, const std::string& file);
 
-// A whole, finite decimal number (a leading '+' allowed), read as std::from_chars reads it
-// (correctly rounded). False for anything else, including NaN and infinities.
+// A whole, finite decimal number (a leading '+' allowed), read by std::from_chars (correctly
+// rounded). False for anything else, including NaN and infinities.
 bool parse_number(std::string_view s, double& value);
 
 // The uniform sampling of a time column, checked: strictly increasing, every

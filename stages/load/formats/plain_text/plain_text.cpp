@@ -1,6 +1,4 @@
-#include "stages/load/plain_text.hpp"
-
-#include <yaml-cpp/yaml.h>
+#include "stages/load/formats/plain_text/plain_text.hpp"
 
 #include <array>
 #include <cctype>
@@ -10,7 +8,7 @@
 #include <map>
 
 #include "stages/common/errors.hpp"
-#include "stages/load/csv_table.hpp"
+#include "stages/load/formats/plain_text/csv_table.hpp"
 #include "stages/load/plausible.hpp"
 
 namespace quadwalk {
@@ -107,94 +105,6 @@ MarkerRecord parse_markers_csv(std::string_view text, const std::string& file) {
     rec.positions_m.push_back(std::move(p));
   }
   return rec;
-}
-
-std::string without_truth_block(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  bool in_truth = false;
-  bool found = false;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    const bool last = end == std::string_view::npos;
-    if (last) end = text.size();
-    const std::string_view line = text.substr(pos, end - pos);
-    const bool top_level = !line.empty() && line.front() != ' ' && line.front() != '\t' &&
-                           line.front() != '#' && line.front() != '\r';
-    if (in_truth && top_level) in_truth = false;
-    if (!in_truth && !found && line.substr(0, 6) == "truth:") {
-      // Only a block mapping (nothing but a comment after the colon) is blanked: a flow
-      // value, an anchor or a tag could be needed elsewhere.
-      std::string_view rest = line.substr(6);
-      while (!rest.empty() && (rest.front() == ' ' || rest.front() == '\t')) rest.remove_prefix(1);
-      if (rest.empty() || rest.front() == '#' || rest.front() == '\r') {
-        out += "truth:";
-        in_truth = true;
-        found = true;
-      } else {
-        out += line;
-      }
-    } else if (!in_truth) {
-      out += line;
-    }
-    if (!last) out += '\n';
-    pos = end + 1;
-  }
-  return out;
-}
-
-TrialMeta parse_trial_yaml(std::string_view text, const std::string& file,
-                           std::vector<std::string>& warnings) {
-  YAML::Node root;
-  try {
-    // The truth block (synthetic trials; processing never reads it) is most of the file and
-    // most of yaml-cpp's time: it is parsed as empty, every line kept so that line numbers
-    // stay those of the file. Should the rest then not parse, the whole text is parsed, so a
-    // fault is reported exactly as before.
-    try {
-      root = YAML::Load(without_truth_block(text));
-    } catch (const YAML::Exception&) {
-      root = YAML::Load(std::string(text));
-    }
-  } catch (const YAML::Exception& e) {
-    throw InputError(file, "not valid YAML: " + e.msg, e.mark.line + 1, e.mark.column + 1);
-  }
-  TrialMeta meta;
-  if (!root || root.IsNull()) return meta;
-  if (!root.IsMap()) {
-    throw InputError(file, "expected a mapping of keys (dog, speed_label, notes, truth)",
-                     root.Mark().line + 1);
-  }
-  for (const auto& kv : root) {
-    const long line = kv.first.Mark().line + 1;
-    // A complex or empty key (`? [a, b]`, `: x`) is no key of ours; as<std::string>() would
-    // throw yaml-cpp's BadConversion, which names neither the file nor the line (fuzz finding).
-    if (!kv.first.IsScalar()) {
-      throw InputError(file, "expected a plain text key (dog, speed_label, notes, truth)", line,
-                       kv.first.Mark().column + 1);
-    }
-    const std::string key = kv.first.Scalar();
-    auto scalar = [&](std::string& out) {
-      if (!kv.second.IsScalar()) {
-        throw InputError(file, "expected a text value", line, kv.first.Mark().column + 1, key);
-      }
-      out = kv.second.as<std::string>();
-    };
-    if (key == "dog") {
-      scalar(meta.dog);
-    } else if (key == "speed_label") {
-      scalar(meta.speed_label);
-    } else if (key == "notes") {
-      scalar(meta.notes);
-    } else if (key == "truth") {
-      // Written by synthetic generators for tests; processing never reads it.
-    } else {
-      warnings.push_back(file + ":" + std::to_string(line) + ": unknown key '" + key +
-                         "' ignored (known: dog, speed_label, notes, truth)");
-    }
-  }
-  return meta;
 }
 
 }  // namespace quadwalk

@@ -1,10 +1,9 @@
-#include "stages/load/csv_table.hpp"
+#include "stages/load/formats/plain_text/csv_table.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 
 #include "stages/common/errors.hpp"
@@ -62,39 +61,6 @@ bool parse_field(std::string_view s, double& value) {
 
 bool parse_number(std::string_view s, double& value) {
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  // Fast path for what lab files hold (-18.979, 0.001, 1234): -?digits(.digits)? with at most
-  // 15 digits in all. The digits as an integer m < 10^15 and 10^k (k <= 15) are exact doubles,
-  // so m / 10^k is one correctly rounded division: the same double std::from_chars gives
-  // (Clinger's fast path; tests/stages/load/test_csv_table.cpp compares the two on 10^6
-  // random fields). Anything else (exponents, more digits, inf) goes to std::from_chars.
-  static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                      1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
-  const char* p = s.data();
-  const char* const end = p + s.size();
-  const bool negative = p < end && *p == '-';
-  if (negative) ++p;
-  std::uint64_t m = 0;
-  int digits = 0;
-  int fraction = -1;  // digits after the point; -1: no point
-  bool plain = p < end;
-  for (; p < end && plain; ++p) {
-    const char c = *p;
-    if (c >= '0' && c <= '9') {
-      m = m * 10 + static_cast<std::uint64_t>(c - '0');
-      ++digits;
-      if (fraction >= 0) ++fraction;
-    } else if (c == '.' && fraction < 0 && digits > 0) {
-      fraction = 0;
-    } else {
-      plain = false;
-    }
-  }
-  if (plain && digits <= 15 && fraction != 0) {
-    const double v =
-        fraction > 0 ? static_cast<double>(m) / kPow10[fraction] : static_cast<double>(m);
-    value = negative ? -v : v;
-    return true;
-  }
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   return ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(value);
 }

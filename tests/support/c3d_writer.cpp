@@ -1,4 +1,4 @@
-#include "stages/load/c3d_writer.hpp"
+#include "tests/support/c3d_writer.hpp"
 
 #include <algorithm>
 #include <bit>

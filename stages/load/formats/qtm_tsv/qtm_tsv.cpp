@@ -1,4 +1,4 @@
-#include "stages/load/qtm_tsv.hpp"
+#include "stages/load/formats/qtm_tsv/qtm_tsv.hpp"
 
 #include "stages/load/plausible.hpp"
 

@@ -1,9 +1,4 @@
-#include "stages/load/c3d.hpp"
-
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
+#include "stages/load/formats/c3d/c3d.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -14,7 +9,6 @@
 #include <optional>
 
 #include "stages/common/errors.hpp"
-#include "stages/common/sha256.hpp"
 
 namespace quadwalk::c3d {
 namespace {
@@ -36,6 +30,11 @@ std::string trim(std::string_view s) {
   return std::string(s.substr(b, e - b));
 }
 
+[[noreturn]] void fail(const std::string& file, const std::string& section, std::size_t offset,
+                       const std::string& what) {
+  throw InputError(file, section + " at byte offset " + std::to_string(offset) + ": " + what);
+}
+
 // Bounds-checked access to the file's bytes in the processor's byte order.
 class Bytes {
  public:
@@ -45,7 +44,7 @@ class Bytes {
 
   [[noreturn]] void fail(const std::string& section, std::size_t offset,
                          const std::string& what) const {
-    throw InputError(file_, section + " at byte offset " + std::to_string(offset) + ": " + what);
+    c3d::fail(file_, section, offset, what);
   }
   void need(const std::string& section, std::size_t offset, std::size_t n) const {
     if (offset > b_.size() || n > b_.size() - offset) {
@@ -240,7 +239,7 @@ std::string fmt(double v) {
   return buf;
 }
 
-void resolve_frames(const Bytes& in, C3dFile& f) {
+void resolve_frames(C3dFile& f) {
   const Header& h = f.header;
   f.first_frame = h.first_frame;
   f.last_frame = h.last_frame;
@@ -261,9 +260,9 @@ void resolve_frames(const Bytes& in, C3dFile& f) {
     f.last_frame = f.first_frame + static_cast<long>(*lf) - 1;
   }
   if (f.last_frame < f.first_frame) {
-    in.fail("header", 6,
-            "last frame " + std::to_string(f.last_frame) + " is before first frame " +
-                std::to_string(f.first_frame));
+    fail(f.file, "header", 6,
+         "last frame " + std::to_string(f.last_frame) + " is before first frame " +
+             std::to_string(f.first_frame));
   }
   if (const auto pf = count_param(f, "POINT", "FRAMES");
       pf && f.frames() <= 65535 && *pf != f.frames()) {
@@ -360,10 +359,8 @@ bool looks_like_c3d(std::span<const std::uint8_t> bytes) {
   return p + 4 <= bytes.size() && bytes[p + 1] == 0x50 && bytes[p + 3] >= 84 && bytes[p + 3] <= 86;
 }
 
-C3dFile parse_c3d(std::span<const std::uint8_t> bytes, const std::string& file) {
-  C3dFile f;
-  f.file = file;
-  Bytes in(bytes, file);
+void parse_header(std::span<const std::uint8_t> bytes, C3dFile& f) {
+  Bytes in(bytes, f.file);
   in.need("header", 0, kBlock);
 
   // Header word 1: parameter block and the 0x50 key.
@@ -392,7 +389,13 @@ C3dFile parse_c3d(std::span<const std::uint8_t> bytes, const std::string& file) 
   h.data_block = in.u16("header", 16);
   h.analog_samples_per_frame = in.u16("header", 18);
   h.frame_rate_hz = in.f32("header", 20);
+}
 
+void parse_parameter_section(std::span<const std::uint8_t> bytes, C3dFile& f) {
+  Bytes in(bytes, f.file);
+  in.proc = f.processor;
+  const Header& h = f.header;
+  const std::size_t pstart = static_cast<std::size_t>(h.parameter_block - 1) * kBlock;
   // The parameter records: bounded by the declared section, or by the data
   // section when the declared block count is too small (some writers).
   std::size_t plimit = pstart + static_cast<std::size_t>(f.parameter_blocks) * kBlock;
@@ -401,7 +404,10 @@ C3dFile parse_c3d(std::span<const std::uint8_t> bytes, const std::string& file) 
   }
   plimit = std::min(plimit, in.size());
   parse_parameters(in, f, pstart, plimit);
+}
 
+void resolve_points(C3dFile& f) {
+  const Header& h = f.header;
   // Storage and scale: POINT:SCALE, or the header's when missing.
   if (const auto s = number(f, "POINT", "SCALE")) {
     f.point_scale = *s;
@@ -432,9 +438,9 @@ C3dFile parse_c3d(std::span<const std::uint8_t> bytes, const std::string& file) 
                          " Hz is used");
   }
   if (!(f.point_rate_hz > 0.0) || !std::isfinite(f.point_rate_hz)) {
-    in.fail("header", 20, "point frame rate " + fmt(f.point_rate_hz) + " Hz is not positive");
+    fail(f.file, "header", 20, "point frame rate " + fmt(f.point_rate_hz) + " Hz is not positive");
   }
-  resolve_frames(in, f);
+  resolve_frames(f);
 
   // Points: the header's count governs the data layout.
   const long npoints = h.points;
@@ -461,22 +467,25 @@ C3dFile parse_c3d(std::span<const std::uint8_t> bytes, const std::string& file) 
     if (l.empty()) l = "point_" + std::to_string(i + 1);
   }
   f.point_descriptions.resize(static_cast<std::size_t>(npoints));
+}
 
+void resolve_analog(C3dFile& f) {
+  const Header& h = f.header;
   // Analog layout: header word 3 holds channels x samples per frame.
   int spf = h.analog_samples_per_frame;
   long nch = 0;
   if (h.analog_per_frame > 0) {
     if (spf <= 0) {
-      in.fail("header", 18,
-              "analog samples per frame is " + std::to_string(spf) + " but there are " +
-                  std::to_string(h.analog_per_frame) + " analog values per frame");
+      fail(f.file, "header", 18,
+           "analog samples per frame is " + std::to_string(spf) + " but there are " +
+               std::to_string(h.analog_per_frame) + " analog values per frame");
     }
     if (h.analog_per_frame % spf != 0) {
-      in.fail("header", 4,
-              std::to_string(h.analog_per_frame) +
-                  " analog values per frame is not a multiple "
-                  "of " +
-                  std::to_string(spf) + " samples per frame");
+      fail(f.file, "header", 4,
+           std::to_string(h.analog_per_frame) +
+               " analog values per frame is not a multiple "
+               "of " +
+               std::to_string(spf) + " samples per frame");
     }
     nch = h.analog_per_frame / spf;
   } else {
@@ -492,16 +501,16 @@ C3dFile parse_c3d(std::span<const std::uint8_t> bytes, const std::string& file) 
     if (nch > 0) {
       const double ratio = f.analog_rate_hz / f.point_rate_hz;
       if (std::fabs(ratio - std::round(ratio)) > 1e-6 * ratio) {
-        throw InputError(file, "ANALOG:RATE " + fmt(f.analog_rate_hz) +
-                                   " Hz is not an integer "
-                                   "multiple of POINT:RATE " +
-                                   fmt(f.point_rate_hz) + " Hz (ratio " + fmt(ratio) +
-                                   "); such files are refused");
+        throw InputError(f.file, "ANALOG:RATE " + fmt(f.analog_rate_hz) +
+                                     " Hz is not an integer "
+                                     "multiple of POINT:RATE " +
+                                     fmt(f.point_rate_hz) + " Hz (ratio " + fmt(ratio) +
+                                     "); such files are refused");
       }
       if (std::lround(ratio) != spf) {
-        throw InputError(file, "ANALOG:RATE / POINT:RATE = " + fmt(ratio) +
-                                   " but the header stores " + std::to_string(spf) +
-                                   " analog samples per frame (inconsistent file)");
+        throw InputError(f.file, "ANALOG:RATE / POINT:RATE = " + fmt(ratio) +
+                                     " but the header stores " + std::to_string(spf) +
+                                     " analog samples per frame (inconsistent file)");
       }
     }
   } else {
@@ -555,7 +564,16 @@ C3dFile parse_c3d(std::span<const std::uint8_t> bytes, const std::string& file) 
   } else if (nch > 0) {
     f.warnings.push_back("ANALOG:GEN_SCALE missing; taken as 1");
   }
+}
 
+void read_data_section(std::span<const std::uint8_t> bytes, C3dFile& f) {
+  Bytes in(bytes, f.file);
+  in.proc = f.processor;
+  const Header& h = f.header;
+  const long npoints = h.points;
+  const int spf = f.samples_per_frame;
+  const std::size_t nchs = f.analog_labels.size();
+  const auto nch = static_cast<long>(nchs);
   // Data section.
   if (h.data_block < 2) {
     in.fail("header", 16,
@@ -637,38 +655,24 @@ C3dFile parse_c3d(std::span<const std::uint8_t> bytes, const std::string& file) 
       }
     }
   }
+}
+
+C3dFile parse_c3d(std::span<const std::uint8_t> bytes, const std::string& file) {
+  C3dFile f;
+  f.file = file;
+  parse_header(bytes, f);
+  parse_parameter_section(bytes, f);
+  resolve_points(f);
+  resolve_analog(f);
+  read_data_section(bytes, f);
   return f;
 }
 
-C3dFile read_c3d(const std::filesystem::path& path, std::string* sha256) {
-  const std::string name = path.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(name, "file not found");
-  const int fd = ::open(name.c_str(), O_RDONLY);
-  if (fd < 0) throw InputError(name, "cannot open file for reading");
-  struct stat st {};
-  if (::fstat(fd, &st) != 0) {
-    ::close(fd);
-    throw InputError(name, "cannot stat file");
-  }
-  const auto size = static_cast<std::size_t>(st.st_size);
-  if (size == 0) {
-    ::close(fd);
-    throw InputError(name, "header at byte offset 0: file is empty");
-  }
-  void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
-  ::close(fd);
-  if (map == MAP_FAILED) throw InputError(name, "cannot map file into memory");
-  struct Unmap {
-    void* p;
-    std::size_t n;
-    ~Unmap() { ::munmap(p, n); }
-  } guard{map, size};
-  const std::span<const std::uint8_t> bytes(static_cast<const std::uint8_t*>(map), size);
-  if (sha256) {
-    *sha256 = sha256_hex(std::string_view(reinterpret_cast<const char*>(bytes.data()), size));
-  }
-  return parse_c3d(bytes, name);
+C3dFile read_c3d(const std::filesystem::path& path, FileCache* files) {
+  FileCache own;
+  const std::string& bytes = (files ? *files : own).bytes(path);
+  if (bytes.empty()) throw InputError(path.string(), "header at byte offset 0: file is empty");
+  return parse_c3d(std::string_view(bytes), path.string());
 }
 
 }  // namespace quadwalk::c3d

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "stages/load/c3d.hpp"
+#include "stages/load/formats/c3d/c3d.hpp"
 #include "stages/load/raw.hpp"
 
 namespace quadwalk::c3d {

@@ -19,6 +19,8 @@
 #include <string_view>
 #include <vector>
 
+#include "stages/load/file_cache.hpp"
+
 namespace quadwalk::c3d {
 
 // Byte 4 of the parameter section: 84 Intel, 85 DEC (VAX floats), 86 MIPS (big-endian).
@@ -131,9 +133,28 @@ inline C3dFile parse_c3d(std::string_view bytes, const std::string& file) {
                    file);
 }
 
-// Reads a C3D file from disk (memory-mapped, so large files are not copied
-// first); sets `sha256` to the hex digest of its bytes when non-null.
-C3dFile read_c3d(const std::filesystem::path& path, std::string* sha256 = nullptr);
+// The steps of parse_c3d, in order (as ezc3d splits its reader: header, parameters, data, with
+// the resolution of the parameters that shape the data a step of its own). Each fills its part
+// of `f` from the whole file's `bytes` (f.file names the file in errors) and relies on the
+// steps before it.
+//   header: the 512-byte header block, the processor (byte 4 of the parameter section) and
+//   the parameter section's block count.
+void parse_header(std::span<const std::uint8_t> bytes, C3dFile& f);
+//   parameters: the groups and parameters (any type, up to 7 dimensions); parameters of an
+//   undefined group are kept under GROUPn with a warning.
+void parse_parameter_section(std::span<const std::uint8_t> bytes, C3dFile& f);
+//   resolution of the points: POINT:SCALE (storage and scale), POINT:RATE, the frame range
+//   (header, TRIAL:ACTUAL_*_FIELD, POINT:LONG_FRAMES), POINT:UNITS, labels and descriptions.
+void resolve_points(C3dFile& f);
+//   resolution of the analog channels: their count, ANALOG:RATE, labels, units, SCALE, OFFSET,
+//   GEN_SCALE and FORMAT.
+void resolve_analog(C3dFile& f);
+//   data: the points, residuals, camera masks and the scaled analog samples of every frame.
+void read_data_section(std::span<const std::uint8_t> bytes, C3dFile& f);
+
+// Reads a C3D file through the trial's FileCache (a private one when null): the file is read
+// once and its bytes serve the hash and the parse.
+C3dFile read_c3d(const std::filesystem::path& path, FileCache* files = nullptr);
 
 // True when the bytes look like a C3D file (header byte 2 is 0x50 and the
 // parameter section it points to starts with the 0x50 key).

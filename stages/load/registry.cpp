@@ -1,0 +1,32 @@
+// The one list of input formats. Each line names a folder stages/load/formats/<name>/ whose
+// reader.cpp defines `const FormatReader& <name>_reader()`; the order is the precedence when a
+// trial folder holds several formats' files (docs/formats.md).
+#define QUADWALK_LOAD_FORMATS(X) \
+  X(plain_text)                  \
+  X(c3d)                         \
+  X(qtm_tsv)                     \
+  X(opensim)
+
+#include "stages/load/reader.hpp"
+
+namespace quadwalk {
+
+#define QUADWALK_DECLARE_READER(name) const FormatReader& name##_reader();
+QUADWALK_LOAD_FORMATS(QUADWALK_DECLARE_READER)
+#undef QUADWALK_DECLARE_READER
+
+const std::vector<const FormatReader*>& format_readers() {
+#define QUADWALK_LIST_READER(name) &name##_reader(),
+  static const std::vector<const FormatReader*> readers = {
+      QUADWALK_LOAD_FORMATS(QUADWALK_LIST_READER)};
+#undef QUADWALK_LIST_READER
+  return readers;
+}
+
+const std::string& read_source(Raw& raw, const std::filesystem::path& path, FileCache& cache) {
+  const std::string& bytes = cache.bytes(path);
+  raw.sources.push_back({path.string(), cache.sha256(path)});
+  return bytes;
+}
+
+}  // namespace quadwalk
