@@ -2,7 +2,7 @@
 // OpenSim's two text formats, as stored: `.trc` (marker trajectories) and
 // `.mot` / `.sto` (a table with a header ending in `endheader`, e.g. ground
 // reaction forces). OpenSim's ground frame has y up; the axis change to
-// quadwalk's z-up lab is made by the trial loader (lab_trial.hpp).
+// quadwalk's z-up lab is made by the format's reader (reader.cpp).
 
 #include <Eigen/Core>
 

@@ -3,7 +3,7 @@
 // (`<name>.tsv` or `<name>_3d.tsv`) and the force export (`<name>_f_<N>.tsv`,
 // one file per plate). Pure parsers of the text; units are QTM's (mm, N,
 // N.m, local plate axes for forces) and are converted only by the trial
-// loader (lab_trial.hpp).
+// format's reader (reader.cpp) with the shared plate module (stages/load/force_plate.hpp).
 
 #include <Eigen/Core>
 
