@@ -17,11 +17,11 @@ std::string read_file_bytes(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), "cannot open file for reading");
   // One read into a string of the file's size, then whatever is left (a file that grew, or
-  // one whose size is unknown, e.g. a pipe).
+  // one whose size is unknown, e.g. a pipe, which cannot seek).
   std::string bytes;
-  if (std::filesystem::is_regular_file(status)) {
-    bytes.resize(static_cast<std::size_t>(std::filesystem::file_size(path, ec)));
-    if (ec) bytes.clear();
+  const auto end = in.rdbuf()->pubseekoff(0, std::ios::end, std::ios::in);
+  if (end > 0 && in.rdbuf()->pubseekpos(0, std::ios::in) == 0) {
+    bytes.resize(static_cast<std::size_t>(end));
     in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     bytes.resize(static_cast<std::size_t>(in.gcount()));
   }

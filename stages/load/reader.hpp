@@ -6,6 +6,8 @@
 // format is one folder and one line there (docs/stages/load.md).
 
 #include <filesystem>
+#include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -19,16 +21,31 @@ struct LoadOptions {
   ForcePlateParams plates;  // every format's plates (C3D, QTM force exports, OpenSim forces)
 };
 
+// A trial folder as the readers see it when claiming: its files, listed on first use, and
+// whether a named file is there, asked of the trial's FileCache (no system call for a file
+// the provenance already read).
+class TrialFolder {
+ public:
+  TrialFolder(std::filesystem::path dir, const FileCache& cache)
+      : dir_(std::move(dir)), cache_(cache) {}
+  const std::filesystem::path& dir() const { return dir_; }
+  bool has(const std::string& name) const { return cache_.exists(dir_ / name); }
+  // The folder's regular files, sorted.
+  const std::vector<std::filesystem::path>& files() const;
+
+ private:
+  std::filesystem::path dir_;
+  const FileCache& cache_;
+  mutable std::optional<std::vector<std::filesystem::path>> files_;
+};
+
 struct FormatReader {
   const char* name;   // "plain-text", "c3d", "qtm-tsv", "opensim"
   const char* files;  // what a trial of this format is, for messages ("one .c3d file")
-  // The files of the trial folder `dir` (its regular files, sorted, in `entries`) this reader
-  // loads, found by their names; empty when the folder is not this format's. `fallback`: no
-  // reader claimed the folder; the first reader then claims it anyway, so that its error
-  // names what a trial folder needs.
-  std::vector<std::filesystem::path> (*claim_folder)(
-      const std::filesystem::path& dir, const std::vector<std::filesystem::path>& entries,
-      bool fallback);
+  // The files of the trial folder this reader loads, found by their names; empty when the
+  // folder is not this format's. `fallback`: no reader claimed the folder; the first reader
+  // then claims it anyway, so that its error names what a trial folder needs.
+  std::vector<std::filesystem::path> (*claim_folder)(const TrialFolder& folder, bool fallback);
   // True when one file, by its name and bytes, is this format's.
   bool (*claims_file)(const std::filesystem::path& path, std::string_view bytes);
   // Loads the claimed files into Raw: samples, markers_file, force_file, warnings and each

@@ -9,6 +9,8 @@
 
 #include "stages/load/reader.hpp"
 
+#include <algorithm>
+
 namespace quadwalk {
 
 #define QUADWALK_DECLARE_READER(name) const FormatReader& name##_reader();
@@ -21,6 +23,18 @@ const std::vector<const FormatReader*>& format_readers() {
       QUADWALK_LOAD_FORMATS(QUADWALK_LIST_READER)};
 #undef QUADWALK_LIST_READER
   return readers;
+}
+
+const std::vector<std::filesystem::path>& TrialFolder::files() const {
+  if (!files_) {
+    files_.emplace();
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(dir_, ec)) {
+      if (e.is_regular_file(ec)) files_->push_back(e.path());
+    }
+    std::sort(files_->begin(), files_->end());
+  }
+  return *files_;
 }
 
 const std::string& read_source(Raw& raw, const std::filesystem::path& path, FileCache& cache) {

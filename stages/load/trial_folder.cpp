@@ -1,7 +1,5 @@
 #include "stages/load/trial_folder.hpp"
 
-#include <algorithm>
-
 #include "stages/common/errors.hpp"
 #include "stages/load/trial_yaml.hpp"
 
@@ -18,17 +16,13 @@ Raw load_trial_folder(const fs::path& dir, FileCache* files, const LoadOptions& 
                      "trial folder not found (expected a directory holding "
                      "grf.csv and markers.csv)");
   }
-  std::vector<fs::path> entries;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    if (e.is_regular_file(ec)) entries.push_back(e.path());
-  }
-  std::sort(entries.begin(), entries.end());
+  const TrialFolder folder(dir, cache);
 
   const auto& readers = format_readers();
   const FormatReader* reader = nullptr;
   std::vector<fs::path> claimed;
   for (const FormatReader* r : readers) {
-    claimed = r->claim_folder(dir, entries, false);
+    claimed = r->claim_folder(folder, false);
     if (!claimed.empty()) {
       reader = r;
       break;
@@ -36,7 +30,7 @@ Raw load_trial_folder(const fs::path& dir, FileCache* files, const LoadOptions& 
   }
   if (!reader) {
     reader = readers.front();
-    claimed = reader->claim_folder(dir, entries, true);
+    claimed = reader->claim_folder(folder, true);
   }
   // The names chose the reader; the content must agree (a .tsv that is no QTM export).
   for (const auto& p : claimed) {

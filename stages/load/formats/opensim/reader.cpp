@@ -22,9 +22,9 @@ std::string lower_ext(const fs::path& p) {
   return e;
 }
 
-std::vector<fs::path> claim_folder(const fs::path&, const std::vector<fs::path>& entries, bool) {
+std::vector<fs::path> claim_folder(const TrialFolder& folder, bool) {
   std::vector<fs::path> out;
-  for (const auto& p : entries) {
+  for (const auto& p : folder.files()) {
     const std::string x = lower_ext(p);
     if (x == ".trc" || x == ".mot") out.push_back(p);
   }

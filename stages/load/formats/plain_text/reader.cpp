@@ -1,9 +1,7 @@
 // The plain-text trial format as a registered reader: grf.csv + markers.csv, found by name.
 
-#include <algorithm>
-
-#include "stages/load/formats/plain_text/plain_text.hpp"
 #include "stages/load/reader.hpp"
+#include "stages/load/formats/plain_text/plain_text.hpp"
 
 namespace fs = std::filesystem;
 
@@ -16,11 +14,9 @@ bool is_plain_name(const fs::path& p) {
 }
 
 // The pair, whenever either is present (a missing partner is then an error naming it).
-std::vector<fs::path> claim_folder(const fs::path& dir, const std::vector<fs::path>& entries,
-                                   bool fallback) {
-  const bool present = std::any_of(entries.begin(), entries.end(), is_plain_name);
-  if (!present && !fallback) return {};
-  return {dir / "grf.csv", dir / "markers.csv"};
+std::vector<fs::path> claim_folder(const TrialFolder& folder, bool fallback) {
+  if (!fallback && !folder.has("grf.csv") && !folder.has("markers.csv")) return {};
+  return {folder.dir() / "grf.csv", folder.dir() / "markers.csv"};
 }
 
 bool claims_file(const fs::path& path, std::string_view) {

@@ -18,9 +18,9 @@ bool has_tsv_extension(const fs::path& p) {
   return e == ".tsv";
 }
 
-std::vector<fs::path> claim_folder(const fs::path&, const std::vector<fs::path>& entries, bool) {
+std::vector<fs::path> claim_folder(const TrialFolder& folder, bool) {
   std::vector<fs::path> out;
-  for (const auto& p : entries) {
+  for (const auto& p : folder.files()) {
     if (has_tsv_extension(p)) out.push_back(p);
   }
   return out;
