@@ -10,10 +10,10 @@
 #include "stages/common/errors.hpp"
 #include "stages/load/formats/c3d/c3d.hpp"
 #include "stages/load/formats/c3d/c3d_forceplate.hpp"
-#include "stages/load/formats/plain_text/csv_table.hpp"
-#include "stages/load/lab_files.hpp"
 #include "stages/load/formats/opensim/opensim.hpp"
+#include "stages/load/formats/plain_text/csv_table.hpp"
 #include "stages/load/formats/qtm_tsv/qtm_tsv.hpp"
+#include "stages/load/lab_files.hpp"
 #include "stages/load/trial_folder.hpp"
 
 namespace quadwalk::cli {
