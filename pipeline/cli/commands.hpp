@@ -18,5 +18,6 @@ void add_model_command(CLI::App& app, int& exit_code);
 void add_sweep_command(CLI::App& app, int& exit_code);
 void add_limit_command(CLI::App& app, int& exit_code);
 void add_simulate_command(CLI::App& app, int& exit_code);
+void add_params_command(CLI::App& app, int& exit_code);
 
 }  // namespace quadwalk::cli

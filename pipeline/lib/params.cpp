@@ -112,6 +112,20 @@ std::vector<ParamRow> param_rows(const Registry& registry) {
   return rows;
 }
 
+namespace {
+
+// Table cells: a '|' inside one would end it.
+std::string cell(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string param_reference_markdown(const Registry& registry) {
   std::string out;
   std::string current = "\x01";
@@ -125,8 +139,21 @@ std::string param_reference_markdown(const Registry& registry) {
       if (!r.section.empty() && s) out += s->doc + " (stage `" + s->name + "`).\n\n";
       out += "| key | type | unit | default | valid | meaning |\n|---|---|---|---|---|---|\n";
     }
-    out += "| `" + r.key + "` | " + r.type + " | " + (r.unit.empty() ? "" : r.unit) + " | `" +
-           r.default_value + "` | " + r.range + " | " + r.doc + " |\n";
+    out += "| `" + r.key + "` | " + cell(r.type) + " | " + cell(r.unit) + " | `" +
+           r.default_value + "` | " + cell(r.range) + " | " + cell(r.doc) + " |\n";
+  }
+  return out;
+}
+
+std::string layout_reference_markdown(const Registry& registry) {
+  std::string out;
+  for (const StageDecl* s : registry.stages()) {
+    out += "\n### `/" + s->name + "` (stage version " + std::to_string(s->version) + ")\n\n" +
+           s->doc + ".\n\n| name | kind | unit | meaning |\n|---|---|---|---|\n";
+    for (const auto& item : s->layout) {
+      out += "| `" + item.name + "` | " + item.kind + " | " + cell(item.unit) + " | " +
+             cell(item.doc) + " |\n";
+    }
   }
   return out;
 }

@@ -61,5 +61,8 @@ struct ParamRow {
 std::vector<ParamRow> param_rows(const Registry& registry = builtin_registry());
 // The reference tables of docs/configuration.md (between its generated-section markers).
 std::string param_reference_markdown(const Registry& registry = builtin_registry());
+// Every stage group's HDF5 layout (name, kind, unit, meaning), from the declarations'
+// layouts: the tables at the end of docs/pipeline.md.
+std::string layout_reference_markdown(const Registry& registry = builtin_registry());
 
 }  // namespace quadwalk

@@ -8,7 +8,7 @@ namespace quadwalk {
 
 const StageDecl& load_stage() {
   static const StageDecl decl =
-      StageBuilder<NoParams, Raw>("raw", 3, "the trial's force and marker files as read")
+      StageBuilder<NoParams, Raw>("raw", kLoadVersion, "the trial's force and marker files as read")
           .reads_trial_files()
           .compute([](const StageContext& c, const StageData&, const NoParams&) {
             return load_trial_folder(c.trial_dir, c.files);

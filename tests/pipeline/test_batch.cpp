@@ -130,7 +130,7 @@ TEST(Batch, AWorkerKilledMidTrialCostsThatTrialOnlyAndTheNextRunRecomputesIt) {
     EXPECT_TRUE(s.status == "failed: worker crashed (signal 9) while processing this trial" ||
                 s.status == "failed: worker stopped while processing this trial")
         << s.status;
-    EXPECT_FALSE(s.V_mps || s.ER || s.CR) << "a failed trial's row carries no numbers";
+    EXPECT_TRUE(s.numbers.empty()) << "a failed trial's row carries no numbers";
   }
   ASSERT_LT(lost_job, jobs.size());
   // The trials after the kill were done by the replacement worker and the survivor: all ok

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
+
 using namespace quadwalk;
 
 TEST(Summary, HeaderStartsWithTheInterfaceColumns) {
@@ -28,9 +31,46 @@ TEST(Summary, FailedRowQuotesReasonAndLeavesNumbersEmpty) {
 
 TEST(Summary, NumbersWithSixSignificantDigits) {
   TrialSummary s;
-  s.V_mps = 1.23456789;
-  s.direction = "+x";
+  s.set_number("V_mps", 1.23456789);
+  s.texts["direction"] = "+x";
   const std::string row = summary_csv_row(s);
   EXPECT_NE(row.find(",+x,1.23457,"), std::string::npos);
   EXPECT_DOUBLE_EQ(summary_json(s)["V_mps"].get<double>(), 1.23456789);
+}
+
+// One representation of "no value" everywhere: a NaN (a duty factor without a complete contact
+// cycle) is an empty CSV field and a JSON null, the same whether the row was computed in this
+// process or came back through JSON from a batch worker.
+TEST(Summary, NaNIsAnEmptyFieldInEveryPath) {
+  TrialSummary s;
+  s.set_number("duty_factor_hind", std::numeric_limits<double>::quiet_NaN());
+  s.set_number("V_mps", 1.5);
+  EXPECT_FALSE(s.number("duty_factor_hind"));
+  const auto cols = summary_columns();
+  const auto at = std::find(cols.begin(), cols.end(), "duty_factor_hind") - cols.begin();
+  const std::string row = summary_csv_row(s);
+  std::vector<std::string> fields;
+  std::string f;
+  for (char c : row + ",") {
+    if (c == ',') {
+      fields.push_back(f);
+      f.clear();
+    } else {
+      f += c;
+    }
+  }
+  ASSERT_EQ(fields.size(), cols.size());
+  EXPECT_EQ(fields[static_cast<std::size_t>(at)], "");
+  EXPECT_TRUE(summary_json(s)["duty_factor_hind"].is_null());
+  const TrialSummary back = summary_from_json(nlohmann::json::parse(summary_json(s).dump()));
+  EXPECT_EQ(summary_csv_row(back), row);
+}
+
+// The full column list: the interface's 15 in order, flags, then the 7 extra columns in the
+// order trials.csv has always had (docs/spec/interface.md).
+TEST(Summary, ColumnsAreTheContractedOnes) {
+  EXPECT_EQ(summary_csv_header(),
+            "dog,trial,status,direction,V_mps,T_s,phase_pct,theta_hind_deg,froude,ER,CR,"
+            "Ep_amp_obs_J,Ep_amp_mod_J,dvx_resid_mps,dvz_resid_mps,flags,plate_mass_kg,Ek_amp_J,"
+            "duty_factor_hind,duty_factor_fore,CR_biped,dE_hind_mod_J,dE_fore_mod_J");
 }

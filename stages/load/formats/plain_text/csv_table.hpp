@@ -28,8 +28,8 @@ struct CsvTable {
 // the wrong number of fields, a field that is not a number.
 CsvTable parse_csv_table(std::string_view text, const std::string& file);
 
-// A whole, finite decimal number (a leading '+' allowed), read as std::from_chars reads it
-// (correctly rounded). False for anything else, including NaN and infinities.
+// A whole, finite decimal number (a leading '+' allowed), read by std::from_chars (correctly
+// rounded). False for anything else, including NaN and infinities.
 bool parse_number(std::string_view s, double& value);
 
 // The uniform sampling of a time column, checked: strictly increasing, every
