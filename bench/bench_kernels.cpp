@@ -240,7 +240,7 @@ void BM_TrialChain(benchmark::State& state) {
   for (auto _ : state) {
     TrialRun r = process_trial(t.dir, t.dog, out, TrialOptions{.force = true});
     if (!r.summary.ok()) state.SkipWithError(r.summary.status.c_str());
-    benchmark::DoNotOptimize(r.summary.ER);
+    benchmark::DoNotOptimize(r.summary.number("ER"));
   }
   fs::remove_all(out);
   state.SetLabel(t.dog.id + "/" + trial_name(t.dir) + ", all stages + HDF5 write");

@@ -18,6 +18,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // A relative trials glob is resolved against the file's folder; the file
   // need not exist for parsing.
   quadwalk::fuzz::expect_clean_rejection(
-      [&] { (void)quadwalk::parse_dog(root, "/nonexistent/fuzz/dog.yaml", {}); });
+      [&] { (void)quadwalk::parse_dog(root, "/nonexistent/fuzz/dog.yaml", quadwalk::ParamSet()); });
   return 0;
 }

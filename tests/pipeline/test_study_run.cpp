@@ -112,8 +112,8 @@ TEST(StudyRun, TablesMatchIndependentValuesAndBrokenTrialFails) {
   for (const char* t : {"trial_01", "trial_02"}) {
     const TrialRun run = process_trial(s.root / "trials/dogA" / t, dogA, s.root / "independent");
     ASSERT_EQ(run.summary.status, "ok");
-    theta.push_back(*run.summary.theta_hind_deg);
-    phase.push_back(*run.summary.phase_pct);
+    theta.push_back(*run.summary.number("theta_hind_deg"));
+    phase.push_back(*run.summary.number("phase_pct"));
   }
 
   const auto trials = read_csv(out / "summary/trials.csv");

@@ -16,8 +16,8 @@ namespace {
 std::string status_of(const fs::path& dir) {
   const DogConfig dog = load_dog_file(fixture::source_dir() / "config/dogs/dog3.yaml");
   const TrialRun run = process_trial(dir, dog, dir / "out");
-  EXPECT_FALSE(run.summary.V_mps.has_value());
-  EXPECT_FALSE(run.summary.ER.has_value());
+  EXPECT_FALSE(run.summary.number("V_mps").has_value());
+  EXPECT_FALSE(run.summary.number("ER").has_value());
   return run.summary.status;
 }
 

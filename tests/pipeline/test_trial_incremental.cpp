@@ -47,7 +47,7 @@ TEST(TrialIncremental, FilterChangeRecomputesFromFilterOn) {
   ASSERT_EQ(second.summary.status, "ok");
   EXPECT_EQ(second.reused, (Names{"raw"}));
   EXPECT_EQ(second.recomputed, (Names{"filter", "events", "com", "energetics", "model"}));
-  EXPECT_NE(*second.summary.ER, *first.summary.ER);  // a 15 Hz cutoff changes the energetics
+  EXPECT_NE(*second.summary.number("ER"), *first.summary.number("ER"));  // a 15 Hz cutoff changes the energetics
   // The same result as computing from scratch with the new setting.
   const TrialRun scratch = process_trial(dir, changed, tmp / "scratch");
   EXPECT_EQ(summary_csv_row(second.summary), summary_csv_row(scratch.summary));
@@ -86,8 +86,8 @@ TEST(TrialIncremental, ModelSettingRecomputesOnlyTheModel) {
   const TrialRun second = process_trial(dir, changed, out);
   EXPECT_EQ(second.reused, (Names{"raw", "filter", "events", "com", "energetics"}));
   EXPECT_EQ(second.recomputed, (Names{"model"}));
-  EXPECT_EQ(*second.summary.ER, *first.summary.ER);
-  EXPECT_NE(*second.summary.Ep_amp_mod_J, *first.summary.Ep_amp_mod_J);
+  EXPECT_EQ(*second.summary.number("ER"), *first.summary.number("ER"));
+  EXPECT_NE(*second.summary.number("Ep_amp_mod_J"), *first.summary.number("Ep_amp_mod_J"));
 }
 
 TEST(TrialIncremental, ForceRecomputesAll) {
@@ -106,5 +106,5 @@ TEST(TrialIncremental, StoredSummaryReadsBack) {
   const TrialRun run = process_trial(dir, dog3(), tmp / "out");
   const TrialSummary back = read_trial_summary(run.h5_file);
   EXPECT_EQ(summary_csv_row(back), summary_csv_row(run.summary));
-  EXPECT_DOUBLE_EQ(*back.ER, *run.summary.ER);
+  EXPECT_DOUBLE_EQ(*back.ER, *run.summary.number("ER"));
 }

@@ -37,23 +37,23 @@ TEST(TrialRunner, SampleTrialMatchesItsTruth) {
     EXPECT_EQ(s.trial, name);
     const double V = fixture::truth_value(dir, "V_mps");
     const double T = fixture::truth_value(dir, "T_s");
-    EXPECT_NEAR(*s.V_mps, V, 0.01 * V);
-    EXPECT_NEAR(*s.T_s, T, 0.010);
-    EXPECT_NEAR(*s.phase_pct, fixture::truth_value(dir, "phase_pct"), 1.0);
-    EXPECT_NEAR(*s.theta_hind_deg, fixture::truth_value(dir, "theta_hind_deg"), 0.5);
-    EXPECT_NEAR(*s.ER, fixture::truth_value(dir, "ER"), 0.03);
+    EXPECT_NEAR(*s.number("V_mps"), V, 0.01 * V);
+    EXPECT_NEAR(*s.number("T_s"), T, 0.010);
+    EXPECT_NEAR(*s.number("phase_pct"), fixture::truth_value(dir, "phase_pct"), 1.0);
+    EXPECT_NEAR(*s.number("theta_hind_deg"), fixture::truth_value(dir, "theta_hind_deg"), 0.5);
+    EXPECT_NEAR(*s.number("ER"), fixture::truth_value(dir, "ER"), 0.03);
     const double ep = fixture::truth_value(dir, "Ep_amp_J");
-    EXPECT_NEAR(*s.Ep_amp_obs_J, ep, 0.05 * ep);
+    EXPECT_NEAR(*s.number("Ep_amp_obs_J"), ep, 0.05 * ep);
     // The generator adds a plate offset to the lab Fx (truth Fx_offset_N,
     // magnitude 1-2 N) and no net horizontal impulse otherwise: offset / m x
     // step, negative in the direction of travel when the dog walks towards -x.
-    const double sign = s.direction == "+x" ? 1.0 : -1.0;
+    const double sign = s.text("direction") == "+x" ? 1.0 : -1.0;
     const double offset_N = fixture::truth_value(dir, "Fx_offset_N");
-    EXPECT_NEAR(*s.dvx_resid_mps, sign * offset_N / 21.7 * T / 2, 0.01);
-    EXPECT_NEAR(*s.plate_mass_kg, 21.7, 0.05);
+    EXPECT_NEAR(*s.number("dvx_resid_mps"), sign * offset_N / 21.7 * T / 2, 0.01);
+    EXPECT_NEAR(*s.number("plate_mass_kg"), 21.7, 0.05);
     EXPECT_TRUE(fs::exists(run.h5_file));
     // Eq. 9 from the row's own amplitudes.
-    EXPECT_DOUBLE_EQ(*s.CR, *s.Ep_amp_obs_J / *s.Ep_amp_mod_J);
+    EXPECT_DOUBLE_EQ(*s.number("CR"), *s.number("Ep_amp_obs_J") / *s.number("Ep_amp_mod_J"));
   }
 }
 
@@ -92,9 +92,9 @@ TEST(TrialRunner, HdfFileHasEveryStageWithUnitsAndProvenance) {
   EXPECT_EQ(h5::attr_string(f.openGroup("events"), "direction"), "-x");
   EXPECT_EQ(h5::attr_string(f.openGroup("/"), "status"), "ok");
   // Scalar results are attributes of their group, named with their units (write_scalar).
-  EXPECT_DOUBLE_EQ(h5::attr_double(f.openGroup("events"), "V_mps"), *run.summary.V_mps);
-  EXPECT_DOUBLE_EQ(h5::attr_double(f.openGroup("energetics"), "energy_recovery"), *run.summary.ER);
-  EXPECT_DOUBLE_EQ(h5::attr_double(com, "plate_mass_kg"), *run.summary.plate_mass_kg);
+  EXPECT_DOUBLE_EQ(h5::attr_double(f.openGroup("events"), "V_mps"), *run.summary.number("V_mps"));
+  EXPECT_DOUBLE_EQ(h5::attr_double(f.openGroup("energetics"), "energy_recovery"), *run.summary.number("ER"));
+  EXPECT_DOUBLE_EQ(h5::attr_double(com, "plate_mass_kg"), *run.summary.number("plate_mass_kg"));
   // Per-event lists too: the model has two hind and two fore contacts per stride.
   EXPECT_EQ(h5::read_list(f.openGroup("model"), "contact_is_fore"),
             (std::vector<double>{0, 1, 0, 1}));
