@@ -1,6 +1,7 @@
 // `quadwalk run CONFIG.yaml [-o OUT] [-j N] [--force] [--shard K/N] [-q|-v]`:
 // every trial of a study (or of one dog file) through every stage, then the
-// summaries under OUT/summary/.
+// study stages (pipeline/lib/study_stages.hpp): the summaries under OUT/summary/, each
+// rebuilt only when what it reads changed.
 
 #include <unistd.h>
 
@@ -12,7 +13,7 @@
 
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/lib/batch.hpp"
-#include "pipeline/lib/summaries.hpp"
+#include "pipeline/lib/study_stages.hpp"
 #include "stages/common/errors.hpp"
 
 namespace quadwalk::cli {
@@ -52,7 +53,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   sub->add_option("-j,--jobs", opt->jobs, "trials processed in parallel (default: cores)")
       ->check(CLI::PositiveNumber);
-  sub->add_flag("--force", opt->force, "recompute every stage, even fresh ones");
+  sub->add_flag("--force", opt->force,
+                "recompute every stage, even fresh ones, and rebuild every summary");
   sub->add_option("--shard", opt->shard,
                   "K/N: process only the K-th of N deterministic slices of the trials "
                   "(then `quadwalk summarize OUT`)");
@@ -135,8 +137,12 @@ void add_run_command(CLI::App& app, int& exit_code) {
         s.trial_files.push_back(r.h5_file);
       }
       s.fig3_trials = study.fig3_trials;
-      const SummaryFiles files = write_summaries(s, out, !opt->no_figures);
-      for (const auto& n : files.notes) std::cerr << "quadwalk: " << n << "\n";
+      StudyStageOptions so;
+      so.figures = !opt->no_figures;
+      so.force = opt->force;
+      const StudyStagesResult built = run_study_stages(s, out, so);
+      for (const auto& n : built.notes) std::cerr << "quadwalk: " << n << "\n";
+      if (opt->verbose) std::cerr << "quadwalk: " << study_stages_line(built) << "\n";
       if (!opt->quiet) std::cerr << "quadwalk: summaries in " << (out / "summary").string() << "\n";
     }
     exit_code = result.failed > 0 ? 1 : 0;

@@ -6,10 +6,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 
-#include "pipeline/lib/fig3.hpp"
 #include "pipeline/lib/plots.hpp"
 #include "pipeline/lib/trial_runner.hpp"
 #include "stages/common/h5store.hpp"
@@ -176,42 +174,35 @@ StudySummary collect_trial_files(const fs::path& out_dir) {
   return s;
 }
 
-SummaryFiles write_summaries(const StudySummary& s, const fs::path& out_dir, bool figures) {
-  SummaryFiles files;
-  const fs::path dir = out_dir / "summary";
-  fs::create_directories(dir);
-  auto put = [&](const fs::path& p, const std::string& text) {
-    // Written whole then renamed: a summary is never half-written.
-    const fs::path tmp = fs::path(p.string() + ".tmp");
-    std::ofstream(tmp, std::ios::binary) << text;
-    fs::rename(tmp, p);
-    files.written.push_back(p);
-  };
-
-  // trials.csv
+std::string trials_csv(const StudySummary& s) {
   std::string trials = summary_csv_header() + "\n";
   for (const auto& t : s.trials) trials += summary_csv_row(t) + "\n";
-  put(dir / "trials.csv", trials);
+  return trials;
+}
 
-  // table1.csv
+std::string table1_csv(const StudySummary& s) {
   std::string t1 =
       "dog,breed,sex,mass_kg,hindlimb_m,back_m,forelimb_m,n_trials,theta_hind_mean_deg,"
       "theta_hind_sd_deg,phase_mean_pct,phase_sd_pct\n";
-  const auto rows = table1(s);
-  for (const auto& r : rows) {
+  for (const auto& r : table1(s)) {
     t1 += csv_text(r.dog.id) + "," + csv_text(r.dog.breed) + "," + csv_text(r.dog.sex) + "," +
           exact(r.dog.mass_kg) + "," + exact(r.dog.hindlimb_m) + "," + exact(r.dog.back_m) + "," +
           exact(r.dog.forelimb_m) + "," + std::to_string(r.n_trials) + "," +
           g6(r.theta_hind_mean_deg) + "," + g6(r.theta_hind_sd_deg) + "," + g6(r.phase_mean_pct) +
           "," + g6(r.phase_sd_pct) + "\n";
   }
-  put(dir / "table1.csv", t1);
+  return t1;
+}
 
-  // Fig. 4: fits, data, caption, figure.
+Fig4Texts fig4_texts(const StudySummary& s) {
+  Fig4Texts out;
   const auto f4 = fig4(s);
-  std::string fits = "dog,quantity,included,n,c0,c1,c2,r2,froude_min,froude_max\n";
-  std::string data = "dog,froude,ER,CR\n";
-  std::string caption =
+  std::string& fits = out.fits;
+  std::string& data = out.data;
+  std::string& caption = out.caption;
+  fits = "dog,quantity,included,n,c0,c1,c2,r2,froude_min,froude_max\n";
+  data = "dog,froude,ER,CR\n";
+  caption =
       "Fig. 4. Compression ratio CR (left axis, filled symbols) and energy recovery ER (right "
       "axis, open symbols) against Froude number, with quadratic least-squares fits per dog.\n";
   std::string plot_data, plot_cmds;
@@ -235,7 +226,8 @@ SummaryFiles write_summaries(const StudySummary& s, const fs::path& out_dir, boo
     fit_row("ER", f.er_fit, f.froude);
     for (const auto& t : s.trials) {
       if (t.dog == f.dog && t.ok() && t.number("froude")) {
-        data += f.dog + "," + g6(*t.number("froude")) + "," + (t.number("ER") ? g6(*t.number("ER")) : "") + "," +
+        data += f.dog + "," + g6(*t.number("froude")) + "," +
+                (t.number("ER") ? g6(*t.number("ER")) : "") + "," +
                 (t.number("CR") ? g6(*t.number("CR")) : "") + "\n";
       }
     }
@@ -271,41 +263,34 @@ SummaryFiles write_summaries(const StudySummary& s, const fs::path& out_dir, boo
     curve(f.cr_fit, f.froude_cr, id + "crfit", "x1y1", "1");
   }
   caption += "Fits (c0 + c1 Fr + c2 Fr^2) and R^2 in fig4_fits.csv; points in fig4_data.csv.\n";
-  put(dir / "fig4_fits.csv", fits);
-  put(dir / "fig4_data.csv", data);
-  put(dir / "fig4_caption.txt", caption);
-  if (figures && !plot_cmds.empty()) {
+  if (!plot_cmds.empty()) {
     plot_cmds.erase(plot_cmds.size() - 2);
-    const std::string body = plot_data +
-                             "set title 'Fig. 4: compression ratio and energy recovery'\n"
-                             "set xlabel 'Froude number V^2/(g L_{hind})'\n"
-                             "set ylabel 'Compression ratio CR'\n"
-                             "set y2label 'Energy recovery ER'\n"
-                             "set yrange [0:1.2]\nset y2range [0:1]\nset ytics nomirror\n"
-                             "set y2tics\nset grid\nset key outside right top\n"
-                             "plot " +
-                             plot_cmds + "\n";
-    std::string note;
-    for (const auto& p : render_gnuplot(dir / "fig4", body, 900, 560, note))
-      files.written.push_back(p);
-    if (!note.empty()) files.notes.push_back(note);
+    out.gnuplot_body = plot_data +
+                       "set title 'Fig. 4: compression ratio and energy recovery'\n"
+                       "set xlabel 'Froude number V^2/(g L_{hind})'\n"
+                       "set ylabel 'Compression ratio CR'\n"
+                       "set y2label 'Energy recovery ER'\n"
+                       "set yrange [0:1.2]\nset y2range [0:1]\nset ytics nomirror\n"
+                       "set y2tics\nset grid\nset key outside right top\n"
+                       "plot " +
+                       plot_cmds + "\n";
   }
+  return out;
+}
 
-  // Fig. 3: the study's example trials.
-  std::vector<std::string> fig3_made;
-  for (const auto& name : figures ? s.fig3_trials : std::vector<std::string>{}) {
-    for (std::size_t i = 0; i < s.trials.size(); ++i) {
+std::vector<Fig3Trial> fig3_selection(const StudySummary& s) {
+  std::vector<Fig3Trial> out;
+  for (const auto& name : s.fig3_trials) {
+    for (std::size_t i = 0; i < s.trials.size() && i < s.trial_files.size(); ++i) {
       if (s.trials[i].dog + "/" + s.trials[i].trial != name || !s.trials[i].ok()) continue;
-      std::string note;
-      const std::string stem = "fig3_" + s.trials[i].dog + "_" + s.trials[i].trial;
-      for (const auto& p : plot_trial(s.trial_files[i], dir / stem, note))
-        files.written.push_back(p);
-      if (!note.empty()) files.notes.push_back(note);
-      fig3_made.push_back(stem);
+      out.push_back({i, "fig3_" + s.trials[i].dog + "_" + s.trials[i].trial});
     }
   }
+  return out;
+}
 
-  // report.html: one page, relative links, no server needed.
+std::string report_html(const StudySummary& s, bool figures) {
+  // One page, relative links, no server needed.
   std::string html =
       "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>quadwalk: " +
       html_escape(s.study) +
@@ -318,7 +303,7 @@ SummaryFiles write_summaries(const StudySummary& s, const fs::path& out_dir, boo
       "<th>back (m)</th><th>forelimb (m)</th><th>n trials</th><th>&theta;<sub>hind</sub> "
       "(&deg;)</th>"
       "<th>phase (%)</th></tr>\n";
-  for (const auto& r : rows) {
+  for (const auto& r : table1(s)) {
     html += "<tr><td class=l>" + html_escape(r.dog.id) + "</td><td class=l>" +
             html_escape(r.dog.breed) + "</td><td class=l>" + html_escape(r.dog.sex) + "</td><td>" +
             exact(r.dog.mass_kg) + "</td><td>" + exact(r.dog.hindlimb_m) + "</td><td>" +
@@ -333,10 +318,12 @@ SummaryFiles write_summaries(const StudySummary& s, const fs::path& out_dir, boo
   html +=
       "<h2>Fig. 4</h2>\n<img src=\"fig4.svg\" alt=\"Fig. 4 (fig4.svg; see fig4.gp)\" "
       "width=900>\n<pre>" +
-      html_escape(caption) + "</pre>\n";
-  for (const auto& stem : fig3_made) {
-    html += "<h2>Fig. 3: " + html_escape(stem.substr(5)) + "</h2>\n<img src=\"" + stem +
-            ".svg\" alt=\"" + stem + "\" width=900>\n";
+      html_escape(fig4_texts(s).caption) + "</pre>\n";
+  if (figures) {
+    for (const auto& f : fig3_selection(s)) {
+      html += "<h2>Fig. 3: " + html_escape(f.stem.substr(5)) + "</h2>\n<img src=\"" + f.stem +
+              ".svg\" alt=\"" + f.stem + "\" width=900>\n";
+    }
   }
   html += "<h2>Failed trials</h2>\n<ul>\n";
   int failed = 0;
@@ -347,8 +334,7 @@ SummaryFiles write_summaries(const StudySummary& s, const fs::path& out_dir, boo
   }
   if (failed == 0) html += "<li>none</li>\n";
   html += "</ul>\n</body></html>\n";
-  put(dir / "report.html", html);
-  return files;
+  return html;
 }
 
 }  // namespace quadwalk

@@ -1,5 +1,5 @@
 #pragma once
-// The study's summaries under OUT/summary/ (docs/spec/interface.md):
+// The study's summaries under OUT/summary/ (docs/spec/interface.md; docs/batch.md):
 // trials.csv, table1.csv (the paper's Table 1), Fig. 4 (CR and ER against
 // Froude number with per-dog quadratic fits; fig4_fits.csv), Fig. 3 for the
 // study's example trials, and report.html tying them together.
@@ -55,16 +55,26 @@ std::vector<Fig4Dog> fig4(const StudySummary& s);
 // the trial files' root attributes.
 StudySummary collect_trial_files(const std::filesystem::path& out_dir);
 
-struct SummaryFiles {
-  std::vector<std::filesystem::path> written;
-  std::vector<std::string> notes;  // e.g. "gnuplot not found: ..."
-};
+// The texts of the files under OUT/summary/, each a pure function of the study: the study
+// stages (pipeline/lib/study_stages.hpp) write them, and rebuild them only when what they read
+// changed.
+std::string trials_csv(const StudySummary& s);  // trials.csv: header, one row per trial
+std::string table1_csv(const StudySummary& s);  // table1.csv
 
-// Writes everything under out_dir/summary/. Figures need gnuplot; without
-// it the tables, figure data and gnuplot scripts are still written and a
-// note says how to draw them. figures = false skips Fig. 3 and Fig. 4's
-// scripts and drawings (tables and figure data are still written).
-SummaryFiles write_summaries(const StudySummary& s, const std::filesystem::path& out_dir,
-                             bool figures = true);
+struct Fig4Texts {
+  std::string fits, data, caption;  // fig4_fits.csv, fig4_data.csv, fig4_caption.txt
+  std::string gnuplot_body;         // Fig. 4's script after the terminal lines; empty: no dog drawn
+};
+Fig4Texts fig4_texts(const StudySummary& s);
+
+// The trials drawn as Fig. 3: those fig3_trials names that passed, in fig3_trials' order.
+struct Fig3Trial {
+  std::size_t trial = 0;  // index into trials and trial_files
+  std::string stem;       // "fig3_<dog>_<trial>"
+};
+std::vector<Fig3Trial> fig3_selection(const StudySummary& s);
+
+// report.html; `figures` = false leaves out the Fig. 3 sections (no figure is drawn).
+std::string report_html(const StudySummary& s, bool figures);
 
 }  // namespace quadwalk

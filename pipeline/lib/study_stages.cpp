@@ -1,0 +1,351 @@
+#include "pipeline/lib/study_stages.hpp"
+
+#include <H5Cpp.h>
+
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <stdexcept>
+
+#include "pipeline/lib/fig3.hpp"
+#include "pipeline/lib/plots.hpp"
+#include "stages/common/h5store.hpp"
+#include "stages/common/sha256.hpp"
+#include "stages/common/version.hpp"
+
+namespace fs = std::filesystem;
+
+namespace quadwalk {
+namespace {
+
+using Names = std::vector<std::string>;
+
+std::function<Names(const StudySummary&)> fixed(Names names) {
+  return [names = std::move(names)](const StudySummary&) { return names; };
+}
+
+const Names kFigureSuffixes = {".gp", ".png", ".svg"};
+
+Names figure_files(const std::string& stem) {
+  Names out;
+  for (const auto& suffix : kFigureSuffixes) out.push_back(stem + suffix);
+  return out;
+}
+
+// Draws stem.gp/.png/.svg from a gnuplot body, recording what was made.
+void draw(StudyBuild& b, const std::string& stem, const std::string& body, int width_px,
+          int height_px) {
+  std::string note;
+  for (const auto& p : render_gnuplot(b.dir / stem, body, width_px, height_px, note)) b.made(p);
+  if (!note.empty()) b.note(note);
+}
+
+// The run_hash root attribute of a trial file ("" when it has none, "unreadable" when it
+// cannot be opened): it changes whenever anything the trial file was computed from changes.
+std::string trial_run_hash(const fs::path& file) {
+  try {
+    h5::quiet_errors();
+    const H5::H5File f(file.string(), H5F_ACC_RDONLY);
+    const H5::Group root = f.openGroup("/");
+    return h5::has_attr(root, "run_hash") ? h5::attr_string(root, "run_hash") : "";
+  } catch (const H5::Exception&) {
+    return "unreadable";
+  }
+}
+
+std::string section(const std::string& name, const std::string& text) {
+  return name + " " + std::to_string(text.size()) + "\n" + text + "\n";
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : ",") + s;
+  return out.empty() ? "-" : out;
+}
+
+}  // namespace
+
+std::string study_stages_line(const StudyStagesResult& r) {
+  std::string line = "summaries: rebuilt " + join(r.rebuilt) + "; up to date " + join(r.up_to_date);
+  if (!r.skipped.empty()) line += "; skipped " + join(r.skipped);
+  if (!r.failed.empty()) line += "; failed " + join(r.failed) + " (built again by the next run)";
+  return line;
+}
+
+const char* study_input_name(StudyInput in) {
+  switch (in) {
+    case StudyInput::trial_rows:
+      return "trial_rows";
+    case StudyInput::dogs:
+      return "dogs";
+    case StudyInput::study_name:
+      return "study_name";
+    case StudyInput::fig3_trials:
+      return "fig3_trials";
+    case StudyInput::fig3_trial_files:
+      return "fig3_trial_files";
+    case StudyInput::figures:
+      return "figures";
+  }
+  return "?";
+}
+
+void StudyBuild::put(const std::string& name, const std::string& text) {
+  // Written whole then renamed: a summary is never half-written.
+  const fs::path p = dir / name;
+  const fs::path tmp = fs::path(p.string() + ".tmp");
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, p);
+  written_.push_back(p);
+}
+
+void StudyBuild::made(const fs::path& file) {
+  written_.push_back(file);
+}
+
+void StudyBuild::note(const std::string& text) {
+  notes_.push_back(text);
+}
+
+const std::vector<StudyStage>& study_stages() {
+  static const std::vector<StudyStage> stages = {
+      {"trials",
+       1,
+       {StudyInput::trial_rows},
+       {},
+       false,
+       fixed({"trials.csv"}),
+       [](StudyBuild& b) { b.put("trials.csv", trials_csv(b.study)); }},
+      {"table1",
+       1,
+       {StudyInput::trial_rows, StudyInput::dogs},
+       {},
+       false,
+       fixed({"table1.csv"}),
+       [](StudyBuild& b) { b.put("table1.csv", table1_csv(b.study)); }},
+      {"fig4_fits",
+       1,
+       {StudyInput::trial_rows, StudyInput::dogs},
+       {},
+       false,
+       fixed({"fig4_fits.csv", "fig4_data.csv", "fig4_caption.txt"}),
+       [](StudyBuild& b) {
+         const Fig4Texts t = fig4_texts(b.study);
+         b.put("fig4_fits.csv", t.fits);
+         b.put("fig4_data.csv", t.data);
+         b.put("fig4_caption.txt", t.caption);
+       }},
+      // The figure is drawn from what fig4_fits computes: its hash covers the rows and dogs.
+      {"fig4",
+       1,
+       {},
+       {"fig4_fits"},
+       true,
+       [](const StudySummary& s) {
+         return fig4_texts(s).gnuplot_body.empty() ? Names{} : figure_files("fig4");
+       },
+       [](StudyBuild& b) {
+         const std::string body = fig4_texts(b.study).gnuplot_body;
+         if (!body.empty()) draw(b, "fig4", body, 900, 560);
+       }},
+      {"fig3",
+       1,
+       {StudyInput::fig3_trials, StudyInput::fig3_trial_files},
+       {},
+       true,
+       [](const StudySummary& s) {
+         Names out;
+         for (const auto& f : fig3_selection(s)) {
+           for (const auto& n : figure_files(f.stem)) out.push_back(n);
+         }
+         return out;
+       },
+       [](StudyBuild& b) {
+         for (const auto& f : fig3_selection(b.study)) {
+           std::string note;
+           for (const auto& p : plot_trial(b.study.trial_files[f.trial], b.dir / f.stem, note))
+             b.made(p);
+           if (!note.empty()) b.note(note);
+         }
+       }},
+      {"report",
+       1,
+       {StudyInput::study_name, StudyInput::trial_rows, StudyInput::dogs, StudyInput::fig3_trials,
+        StudyInput::figures},
+       {"table1", "fig4_fits"},
+       false,
+       fixed({"report.html"}),
+       [](StudyBuild& b) { b.put("report.html", report_html(b.study, b.figures)); }},
+  };
+  return stages;
+}
+
+std::string study_stage_input_text(const StudyStage& stage, const StudySummary& s,
+                                   const StudyStageOptions& options,
+                                   const std::vector<std::string>& after_hashes) {
+  std::string text =
+      section("stage", stage.name) + section("version", std::to_string(stage.version)) +
+      section("quadwalk_version", kQuadwalkVersion) + section("build_commit", kBuildCommit);
+  for (const StudyInput in : stage.reads) {
+    std::string v;
+    switch (in) {
+      case StudyInput::trial_rows:
+        v = trials_csv(s);
+        break;
+      case StudyInput::dogs: {
+        nlohmann::ordered_json dogs = nlohmann::ordered_json::array();
+        for (const DogInfo& d : s.dogs) {
+          dogs.push_back({{"id", d.id},
+                          {"breed", d.breed},
+                          {"sex", d.sex},
+                          {"mass_kg", d.mass_kg},
+                          {"hindlimb_m", d.hindlimb_m},
+                          {"back_m", d.back_m},
+                          {"forelimb_m", d.forelimb_m},
+                          {"exclude_from_fig4", d.exclude_from_fig4}});
+        }
+        v = dogs.dump();
+        break;
+      }
+      case StudyInput::study_name:
+        v = s.study;
+        break;
+      case StudyInput::fig3_trials:
+        v = nlohmann::json(s.fig3_trials).dump();
+        break;
+      case StudyInput::fig3_trial_files:
+        for (std::size_t i = 0; i < s.trials.size(); ++i) {
+          const std::string name = s.trials[i].dog + "/" + s.trials[i].trial;
+          bool named = false;
+          for (const auto& f : s.fig3_trials) named = named || f == name;
+          if (!named) continue;
+          v += section("row", summary_csv_row(s.trials[i]));
+          v +=
+              section("run_hash", i < s.trial_files.size() ? trial_run_hash(s.trial_files[i]) : "");
+        }
+        break;
+      case StudyInput::figures:
+        v = options.figures ? "true" : "false";
+        break;
+    }
+    text += section(study_input_name(in), v);
+  }
+  for (std::size_t i = 0; i < stage.after.size(); ++i) {
+    text += section("after " + stage.after[i], i < after_hashes.size() ? after_hashes[i] : "");
+  }
+  return text;
+}
+
+StudyStagesResult run_study_stages(const StudySummary& s, const fs::path& out_dir,
+                                   const StudyStageOptions& options,
+                                   const std::vector<StudyStage>& stages) {
+  const fs::path dir = out_dir / "summary";
+  fs::create_directories(dir);
+  const fs::path record_file = dir / kStudyProvenanceFile;
+
+  // The records of the last builds; an unreadable record file means nothing is up to date.
+  nlohmann::ordered_json old_records = nlohmann::ordered_json::object();
+  if (fs::exists(record_file)) {
+    try {
+      std::ifstream in(record_file, std::ios::binary);
+      const auto j = nlohmann::ordered_json::parse(in);
+      if (j.contains("stages") && j["stages"].is_object()) old_records = j["stages"];
+    } catch (const nlohmann::json::exception&) {
+      old_records = nlohmann::ordered_json::object();
+    }
+  }
+
+  StudyStagesResult result;
+  std::map<std::string, std::string> hashes;
+  nlohmann::ordered_json records = nlohmann::ordered_json::object();
+  for (const StudyStage& stage : stages) {
+    if (hashes.count(stage.name)) {
+      throw std::logic_error("study stage '" + stage.name + "' is declared twice");
+    }
+    std::vector<std::string> after_hashes;
+    for (const auto& a : stage.after) {
+      const auto it = hashes.find(a);
+      if (it == hashes.end()) {
+        throw std::logic_error("study stage '" + stage.name + "' comes after '" + a +
+                               "', which is not an earlier study stage");
+      }
+      after_hashes.push_back(it->second);
+    }
+    const std::string hash = sha256_hex(study_stage_input_text(stage, s, options, after_hashes));
+    hashes[stage.name] = hash;
+    const nlohmann::ordered_json* old =
+        old_records.contains(stage.name) && old_records[stage.name].is_object()
+            ? &old_records[stage.name]
+            : nullptr;
+
+    if (stage.figure && !options.figures) {
+      if (old) records[stage.name] = *old;
+      result.skipped.push_back(stage.name);
+      continue;
+    }
+    const std::vector<std::string> outputs = stage.outputs(s);
+    bool fresh = !options.force && old && old->value("input_hash", "") == hash &&
+                 old->value("version", -1) == stage.version;
+    for (const auto& o : outputs) fresh = fresh && fs::exists(dir / o);
+    if (fresh) {
+      records[stage.name] = *old;
+      result.up_to_date.push_back(stage.name);
+      continue;
+    }
+
+    result.rebuilt.push_back(stage.name);
+    StudyBuild b(s, dir, options.figures);
+    bool ok = true;
+    try {
+      stage.build(b);
+    } catch (const std::exception& e) {
+      ok = false;
+      b.note("study stage '" + stage.name + "' failed: " + e.what());
+    } catch (const H5::Exception& e) {
+      ok = false;
+      b.note("study stage '" + stage.name + "' failed: " + e.getDetailMsg());
+    }
+    std::set<fs::path> written(b.written().begin(), b.written().end());
+    std::string missing;
+    for (const auto& o : outputs) {
+      if (!written.count(dir / o)) missing += (missing.empty() ? "" : ", ") + o;
+    }
+    result.written.insert(result.written.end(), b.written().begin(), b.written().end());
+    result.notes.insert(result.notes.end(), b.notes().begin(), b.notes().end());
+    if (ok && !missing.empty()) {
+      ok = false;
+      if (b.notes().empty()) {
+        result.notes.push_back("study stage '" + stage.name + "' did not write " + missing);
+      }
+    }
+    if (!ok) {
+      result.failed.push_back(stage.name);
+      continue;  // no record: built again next run
+    }
+    records[stage.name] = {{"version", stage.version}, {"input_hash", hash}, {"outputs", outputs}};
+  }
+
+  if (records != old_records) {
+    nlohmann::ordered_json j;
+    j["quadwalk_version"] = kQuadwalkVersion;
+    j["build_commit"] = kBuildCommit;
+    j["stages"] = records;
+    const fs::path tmp = fs::path(record_file.string() + ".tmp");
+    {
+      std::ofstream out(tmp, std::ios::binary);
+      out << j.dump(2) << "\n";
+      out.close();
+      if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    }
+    fs::rename(tmp, record_file);
+  }
+  return result;
+}
+
+}  // namespace quadwalk

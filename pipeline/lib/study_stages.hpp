@@ -1,0 +1,107 @@
+#pragma once
+// Study-level stages: the files under OUT/summary/ (trials.csv, Table 1, Fig. 4, Fig. 3, the
+// report), each declared once in study_stages() with its name, version, what it reads, the
+// files it writes and its build function. run_study_stages() hashes each stage's inputs and
+// rebuilds a stage only when that hash differs from the one recorded at its last build in
+// OUT/summary/provenance.json, or one of its files is missing (docs/batch.md).
+//
+// A stage's input hash is the SHA-256 of (study_stage_input_text): its name and version, the
+// quadwalk version and build commit (stages/common/version.hpp), the canonical text of each
+// input it declares, and the input hashes of the study stages it declares in `after`.
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "pipeline/lib/summaries.hpp"
+
+namespace quadwalk {
+
+// What a study stage may read; the runner hashes exactly what a stage declares.
+enum class StudyInput {
+  trial_rows,        // every trial's trials.csv row (summary_csv_header() and the rows, in order)
+  dogs,              // the study's dogs (morphology, exclude_from_fig4), in the study's order
+  study_name,        // the study file's `study`
+  fig3_trials,       // the study file's `fig3_trials` (or summarize's --fig3)
+  fig3_trial_files,  // for each trial fig3_trials names: its row and its file's run_hash
+  figures,           // whether figures are drawn (run's --no-figures)
+};
+const char* study_input_name(StudyInput in);
+
+// What a build function gets: the study, the summary folder, and where it records what it did.
+class StudyBuild {
+ public:
+  StudyBuild(const StudySummary& study_summary, std::filesystem::path summary_dir,
+             bool draw_figures)
+      : study(study_summary), dir(std::move(summary_dir)), figures(draw_figures) {}
+  const StudySummary& study;
+  const std::filesystem::path dir;  // OUT/summary
+  const bool figures;               // figures drawn in this run (StudyInput::figures)
+
+  // Writes dir/name whole, through a temporary file renamed into place.
+  void put(const std::string& name, const std::string& text);
+  // A file made some other way (gnuplot): recorded as written.
+  void made(const std::filesystem::path& file);
+  void note(const std::string& text);
+
+  const std::vector<std::filesystem::path>& written() const { return written_; }
+  const std::vector<std::string>& notes() const { return notes_; }
+
+ private:
+  std::vector<std::filesystem::path> written_;
+  std::vector<std::string> notes_;
+};
+
+struct StudyStage {
+  std::string name;
+  int version = 1;                 // bump when the stage's output changes for the same inputs
+  std::vector<StudyInput> reads;   // hashed into its input hash
+  std::vector<std::string> after;  // earlier study stages whose results it uses (their hashes)
+  bool figure = false;             // drawn through gnuplot: skipped when figures are off
+  // The files it writes (names under OUT/summary/), which may depend on the study.
+  std::function<std::vector<std::string>(const StudySummary&)> outputs;
+  // Writes every file of outputs() through StudyBuild::put/made; a file not written (gnuplot
+  // missing or failing) or an exception makes the build a failure: no hash is recorded, so the
+  // stage is built again by the next run.
+  std::function<void(StudyBuild&)> build;
+};
+
+// The registry, in build order (a stage comes after every stage in its `after`).
+const std::vector<StudyStage>& study_stages();
+
+struct StudyStageOptions {
+  bool figures = true;  // false: the figure stages are skipped (their records are kept)
+  bool force = false;   // rebuild every stage whatever its record says
+};
+
+struct StudyStagesResult {
+  std::vector<std::string> rebuilt;     // stages built in this run (registry order)
+  std::vector<std::string> failed;      // built but failed (a subset of rebuilt): no hash
+  std::vector<std::string> up_to_date;  // hash and files as recorded: not built
+  std::vector<std::string> skipped;     // figure stages with figures off
+  std::vector<std::filesystem::path> written;
+  std::vector<std::string> notes;  // the builds' notes ("gnuplot not found: ...") and failures
+};
+
+// Builds the stale stages of `stages` under out_dir/summary/ and records their hashes in
+// out_dir/summary/provenance.json (written whole, then renamed; untouched when nothing changed).
+// Throws std::logic_error for a malformed registry (a duplicate name, `after` naming no
+// earlier stage).
+StudyStagesResult run_study_stages(const StudySummary& s, const std::filesystem::path& out_dir,
+                                   const StudyStageOptions& options = {},
+                                   const std::vector<StudyStage>& stages = study_stages());
+
+// One line for -v: "summaries: rebuilt a,b; up to date c[; skipped d][; failed e (...)]".
+std::string study_stages_line(const StudyStagesResult& r);
+
+// The text a stage's input hash is taken over; `after_hashes` are the input hashes of the
+// stages in stage.after, in that order.
+std::string study_stage_input_text(const StudyStage& stage, const StudySummary& s,
+                                   const StudyStageOptions& options,
+                                   const std::vector<std::string>& after_hashes);
+
+// The provenance record's file name under OUT/summary/.
+inline constexpr const char* kStudyProvenanceFile = "provenance.json";
+
+}  // namespace quadwalk
