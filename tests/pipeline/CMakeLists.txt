@@ -23,3 +23,9 @@ add_test(NAME cli_formats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_formats.s
 # The bundled study against the paper's Table 1, its truth and Fig. 4 (docs/validation.md).
 quadwalk_test(test_study_acceptance SOURCES test_study_acceptance.cpp trial_fixture.cpp
   DEPS quadwalk_pipeline)
+
+# The study-level stages (pipeline/lib/study_stages.hpp): provenance, rebuild only what is stale.
+quadwalk_test(test_study_stages SOURCES test_study_stages.cpp trial_fixture.cpp
+  DEPS quadwalk_pipeline)
+target_compile_definitions(test_study_stages PRIVATE QUADWALK_BINARY="$<TARGET_FILE:quadwalk>")
+add_dependencies(test_study_stages quadwalk)
