@@ -10,8 +10,9 @@ For each repetition, in a fresh temporary OUT:
   summary  the same after deleting OUT/summary/: trials up to date, every study stage rebuilt.
 Prints the median and minimum wall time of each, and the gnuplot calls each made (gnuplot is
 reached through a logging wrapper put first on PATH). Fails (exit 1) when a re-run calls
-gnuplot or rebuilds a study stage. Needs gnuplot for the figures; without it the figure stages
-fail and are retried on every run, which the script reports.
+gnuplot or rebuilds a study stage; not checked for a quadwalk older than the study stages
+(`--quadwalk` pointing at a build of an earlier commit, to compare). Needs gnuplot for the
+figures; without it the figure stages fail and are retried on every run, which it reports.
 """
 
 import argparse
@@ -79,7 +80,8 @@ try:
         print("  %-42s median %.3f  min %.3f  gnuplot calls %d" % (
             what, statistics.median(times[mode]), min(times[mode]), gp[mode]))
         print("      %s" % lines[mode])
-    if gp["rerun"] != 0 or "rebuilt -;" not in lines["rerun"]:
+    # A quadwalk before the study stages (to compare with) prints no "summaries:" line.
+    if lines["first"] != "?" and (gp["rerun"] != 0 or "rebuilt -;" not in lines["rerun"]):
         sys.exit("the up-to-date re-run rebuilt something")
 finally:
     shutil.rmtree(work, ignore_errors=True)

@@ -115,73 +115,72 @@ void StudyBuild::note(const std::string& text) {
 
 const std::vector<StudyStage>& study_stages() {
   static const std::vector<StudyStage> stages = {
-      {"trials",
-       1,
-       {StudyInput::trial_rows},
-       {},
-       false,
-       fixed({"trials.csv"}),
-       [](StudyBuild& b) { b.put("trials.csv", trials_csv(b.study)); }},
-      {"table1",
-       1,
-       {StudyInput::trial_rows, StudyInput::dogs},
-       {},
-       false,
-       fixed({"table1.csv"}),
-       [](StudyBuild& b) { b.put("table1.csv", table1_csv(b.study)); }},
-      {"fig4_fits",
-       1,
-       {StudyInput::trial_rows, StudyInput::dogs},
-       {},
-       false,
-       fixed({"fig4_fits.csv", "fig4_data.csv", "fig4_caption.txt"}),
-       [](StudyBuild& b) {
-         const Fig4Texts t = fig4_texts(b.study);
-         b.put("fig4_fits.csv", t.fits);
-         b.put("fig4_data.csv", t.data);
-         b.put("fig4_caption.txt", t.caption);
-       }},
-      // The figure is drawn from what fig4_fits computes: its hash covers the rows and dogs.
-      {"fig4",
-       1,
-       {},
-       {"fig4_fits"},
-       true,
-       [](const StudySummary& s) {
-         return fig4_texts(s).gnuplot_body.empty() ? Names{} : figure_files("fig4");
-       },
-       [](StudyBuild& b) {
-         const std::string body = fig4_texts(b.study).gnuplot_body;
-         if (!body.empty()) draw(b, "fig4", body, 900, 560);
-       }},
-      {"fig3",
-       1,
-       {StudyInput::fig3_trials, StudyInput::fig3_trial_files},
-       {},
-       true,
-       [](const StudySummary& s) {
-         Names out;
-         for (const auto& f : fig3_selection(s)) {
-           for (const auto& n : figure_files(f.stem)) out.push_back(n);
-         }
-         return out;
-       },
-       [](StudyBuild& b) {
-         for (const auto& f : fig3_selection(b.study)) {
-           std::string note;
-           for (const auto& p : plot_trial(b.study.trial_files[f.trial], b.dir / f.stem, note))
-             b.made(p);
-           if (!note.empty()) b.note(note);
-         }
-       }},
-      {"report",
-       1,
-       {StudyInput::study_name, StudyInput::trial_rows, StudyInput::dogs, StudyInput::fig3_trials,
-        StudyInput::figures},
-       {"table1", "fig4_fits"},
-       false,
-       fixed({"report.html"}),
-       [](StudyBuild& b) { b.put("report.html", report_html(b.study, b.figures)); }},
+      {.name = "trials",
+       .version = 1,
+       .reads = {StudyInput::trial_rows},
+       .outputs = fixed({"trials.csv"}),
+       .build = [](StudyBuild& b) { b.put("trials.csv", trials_csv(b.study)); }},
+      {.name = "table1",
+       .version = 1,
+       .reads = {StudyInput::trial_rows, StudyInput::dogs},
+       .outputs = fixed({"table1.csv"}),
+       .build = [](StudyBuild& b) { b.put("table1.csv", table1_csv(b.study)); }},
+      {.name = "fig4_fits",
+       .version = 1,
+       .reads = {StudyInput::trial_rows, StudyInput::dogs},
+       .outputs = fixed({"fig4_fits.csv", "fig4_data.csv", "fig4_caption.txt"}),
+       .build =
+           [](StudyBuild& b) {
+             const Fig4Texts t = fig4_texts(b.study);
+             b.put("fig4_fits.csv", t.fits);
+             b.put("fig4_data.csv", t.data);
+             b.put("fig4_caption.txt", t.caption);
+           }},
+      // Drawn from what fig4_fits computes: fig4_fits' hash covers the rows and dogs.
+      {.name = "fig4",
+       .version = 1,
+       .after = {"fig4_fits"},
+       .figure = true,
+       .outputs =
+           [](const StudySummary& s) {
+             return fig4_texts(s).gnuplot_body.empty() ? Names{} : figure_files("fig4");
+           },
+       .build =
+           [](StudyBuild& b) {
+             const std::string body = fig4_texts(b.study).gnuplot_body;
+             if (!body.empty()) draw(b, "fig4", body, 900, 560);
+           }},
+      {.name = "fig3",
+       .version = 1,
+       .reads = {StudyInput::fig3_trials, StudyInput::fig3_trial_files},
+       .figure = true,
+       .outputs =
+           [](const StudySummary& s) {
+             Names out;
+             for (const auto& f : fig3_selection(s)) {
+               for (const auto& n : figure_files(f.stem)) out.push_back(n);
+             }
+             return out;
+           },
+       .build =
+           [](StudyBuild& b) {
+             for (const auto& f : fig3_selection(b.study)) {
+               std::string note;
+               for (const auto& p :
+                    plot_trial(b.study.trial_files[f.trial], b.dir / f.stem, note)) {
+                 b.made(p);
+               }
+               if (!note.empty()) b.note(note);
+             }
+           }},
+      // Embeds Table 1 and Fig. 4's caption, and links to every figure.
+      {.name = "report",
+       .version = 1,
+       .reads = {StudyInput::study_name, StudyInput::trial_rows, StudyInput::dogs,
+                 StudyInput::fig3_trials, StudyInput::figures},
+       .after = {"table1", "fig4_fits"},
+       .outputs = fixed({"report.html"}),
+       .build = [](StudyBuild& b) { b.put("report.html", report_html(b.study, b.figures)); }},
   };
   return stages;
 }

@@ -53,18 +53,19 @@ class StudyBuild {
   std::vector<std::string> notes_;
 };
 
+// Declared with designated initializers (study_stages.cpp); every field has a default.
 struct StudyStage {
-  std::string name;
-  int version = 1;                 // bump when the stage's output changes for the same inputs
-  std::vector<StudyInput> reads;   // hashed into its input hash
-  std::vector<std::string> after;  // earlier study stages whose results it uses (their hashes)
-  bool figure = false;             // drawn through gnuplot: skipped when figures are off
+  std::string name = {};
+  int version = 1;                      // bump when the stage's output changes for the same inputs
+  std::vector<StudyInput> reads = {};   // hashed into its input hash
+  std::vector<std::string> after = {};  // earlier study stages whose results it uses (their hashes)
+  bool figure = false;                  // drawn through gnuplot: skipped when figures are off
   // The files it writes (names under OUT/summary/), which may depend on the study.
-  std::function<std::vector<std::string>(const StudySummary&)> outputs;
+  std::function<std::vector<std::string>(const StudySummary&)> outputs = {};
   // Writes every file of outputs() through StudyBuild::put/made; a file not written (gnuplot
   // missing or failing) or an exception makes the build a failure: no hash is recorded, so the
   // stage is built again by the next run.
-  std::function<void(StudyBuild&)> build;
+  std::function<void(StudyBuild&)> build = {};
 };
 
 // The registry, in build order (a stage comes after every stage in its `after`).

@@ -79,16 +79,14 @@ const StudyStage& stage_named(const std::vector<StudyStage>& stages, const std::
 
 // A test-only stage writing `file`; it throws while *fail is true.
 StudyStage flaky_stage(const std::string& name, const std::string& file, const bool* fail) {
-  return {name,
-          1,
-          {StudyInput::trial_rows},
-          {},
-          false,
-          [file](const StudySummary&) { return Names{file}; },
-          [file, fail](StudyBuild& b) {
-            if (*fail) throw std::runtime_error("made to fail");
-            b.put(file, "rows: " + std::to_string(b.study.trials.size()) + "\n");
-          }};
+  return {.name = name,
+          .reads = {StudyInput::trial_rows},
+          .outputs = [file](const StudySummary&) { return Names{file}; },
+          .build =
+              [file, fail](StudyBuild& b) {
+                if (*fail) throw std::runtime_error("made to fail");
+                b.put(file, "rows: " + std::to_string(b.study.trials.size()) + "\n");
+              }};
 }
 
 }  // namespace
@@ -221,13 +219,9 @@ TEST(StudyStages, FailedStageRecordsNoHashAndIsRetried) {
   std::vector<StudyStage> stages = study_stages();
   stages.push_back(flaky_stage("flaky", "flaky.txt", &fail));
   // A stage that does not write a file it declares (as a figure without gnuplot) failed too.
-  stages.push_back({"lazy",
-                    1,
-                    {},
-                    {},
-                    false,
-                    [](const StudySummary&) { return Names{"lazy.txt"}; },
-                    [](StudyBuild&) {}});
+  stages.push_back({.name = "lazy",
+                    .outputs = [](const StudySummary&) { return Names{"lazy.txt"}; },
+                    .build = [](StudyBuild&) {}});
 
   const StudyStagesResult first = run_study_stages(s, out.path(), tables_only(), stages);
   EXPECT_EQ(first.failed, (Names{"flaky", "lazy"}));
