@@ -64,6 +64,14 @@ std::string join(const std::vector<std::string>& v) {
   return out.empty() ? "-" : out;
 }
 
+// Whether a record (from provenance.json, so of any shape) says this version and hash.
+bool recorded_as(const nlohmann::ordered_json& record, int version, const std::string& hash) {
+  const auto v = record.find("version");
+  const auto h = record.find("input_hash");
+  return v != record.end() && v->is_number_integer() && v->get<int>() == version &&
+         h != record.end() && h->is_string() && h->get<std::string>() == hash;
+}
+
 }  // namespace
 
 std::string study_stages_line(const StudyStagesResult& r) {
@@ -289,8 +297,7 @@ StudyStagesResult run_study_stages(const StudySummary& s, const fs::path& out_di
       continue;
     }
     const std::vector<std::string> outputs = stage.outputs(s);
-    bool fresh = !options.force && old && old->value("input_hash", "") == hash &&
-                 old->value("version", -1) == stage.version;
+    bool fresh = !options.force && old && recorded_as(*old, stage.version, hash);
     for (const auto& o : outputs) fresh = fresh && fs::exists(dir / o);
     if (fresh) {
       records[stage.name] = *old;

@@ -182,9 +182,15 @@ TEST(StudyStages, DeletedOutputRebuildsItsStageOnlyWithTheSameBytes) {
   EXPECT_EQ(run_study_stages(s, out.path(), tables_only()).rebuilt, (Names{"fig4_fits"}));
   EXPECT_EQ(fixture::read_text(out / "summary/fig4_caption.txt"), caption);
 
-  // Without its record file every stage is built again; --force does the same.
+  // Without its record file, or with a broken one, every stage is built again; --force too.
   fs::remove(out / "summary" / kStudyProvenanceFile);
   EXPECT_EQ(run_study_stages(s, out.path(), tables_only()).rebuilt.size(), 4u);
+  fixture::write_text(out / "summary" / kStudyProvenanceFile, "{\"stages\": {\"trials\": 3,");
+  EXPECT_EQ(run_study_stages(s, out.path(), tables_only()).rebuilt.size(), 4u);
+  fixture::write_text(out / "summary" / kStudyProvenanceFile,
+                      "{\"stages\": {\"trials\": {\"version\": \"1\", \"input_hash\": 5}}}");
+  EXPECT_EQ(run_study_stages(s, out.path(), tables_only()).rebuilt.size(), 4u);
+  EXPECT_TRUE(run_study_stages(s, out.path(), tables_only()).rebuilt.empty());
   StudyStageOptions force = tables_only();
   force.force = true;
   EXPECT_EQ(run_study_stages(s, out.path(), force).rebuilt.size(), 4u);
