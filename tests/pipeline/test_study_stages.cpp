@@ -37,14 +37,14 @@ StudySummary synthetic_study(const fs::path& out) {
       TrialSummary t;
       t.dog = d.id;
       t.trial = "trial_0" + std::to_string(k + 1);
-      t.direction = "+x";
-      t.V_mps = 1.0 + 0.1 * k;
-      t.T_s = 0.6;
-      t.phase_pct = 10.0 + k;
-      t.theta_hind_deg = 24.0 + k;
-      t.froude = 0.2 + 0.05 * k;
-      t.ER = 0.6 + 0.02 * k;
-      t.CR = 0.3 + 0.01 * k;
+      t.texts["direction"] = "+x";
+      t.set_number("V_mps", 1.0 + 0.1 * k);
+      t.set_number("T_s", 0.6);
+      t.set_number("phase_pct", 10.0 + k);
+      t.set_number("theta_hind_deg", 24.0 + k);
+      t.set_number("froude", 0.2 + 0.05 * k);
+      t.set_number("ER", 0.6 + 0.02 * k);
+      t.set_number("CR", 0.3 + 0.01 * k);
       s.trials.push_back(t);
       s.trial_files.push_back(out / d.id / (t.trial + ".h5"));
     }
@@ -149,7 +149,7 @@ TEST(StudyStages, ChangedInputsRebuildExactlyTheStagesReadingThem) {
   StudySummary s = synthetic_study(out.path());
   run_study_stages(s, out.path(), tables_only());
 
-  s.trials[5].ER = 0.9;  // one trial's row
+  s.trials[5].set_number("ER", 0.9);  // one trial's row
   EXPECT_EQ(run_study_stages(s, out.path(), tables_only()).rebuilt,
             (Names{"trials", "table1", "fig4_fits", "report"}));
   EXPECT_NE(fixture::read_text(out / "summary/fig4_data.csv").find("dogB,0.25,0.9,0.31\n"),
@@ -309,12 +309,12 @@ TEST(StudyStages, FiguresRebuildOnlyWhenTheirTrialsChange) {
   EXPECT_EQ(mtimes(out / "summary"), before);
 
   // trial_02 is not an example trial: Fig. 3 stays.
-  s.trials[1].ER = *s.trials[1].ER + 0.01;
+  s.trials[1].set_number("ER", *s.trials[1].number("ER") + 0.01);
   EXPECT_EQ(run_study_stages(s, out.path()).rebuilt,
             (Names{"trials", "table1", "fig4_fits", "fig4", "report"}));
   EXPECT_EQ(fs::last_write_time(out / "summary/fig3_dog3_trial_01.png"),
             before.at("fig3_dog3_trial_01.png"));
-  s.trials[0].ER = *s.trials[0].ER + 0.01;
+  s.trials[0].set_number("ER", *s.trials[0].number("ER") + 0.01);
   EXPECT_EQ(run_study_stages(s, out.path()).rebuilt,
             (Names{"trials", "table1", "fig4_fits", "fig4", "fig3", "report"}));
 
