@@ -39,12 +39,18 @@ std::vector<std::string> attribute_names(const H5::Group& g) {
 
 // An attribute or dataset's values as doubles (numbers) or as text (strings).
 std::string attribute_text(const H5::Attribute& a) {
+  const auto n = static_cast<std::size_t>(a.getSpace().getSimpleExtentNpoints());
   if (a.getTypeClass() == H5T_STRING) {
+    // quadwalk writes variable-length strings: one or a list of them (a table's units).
+    std::vector<char*> ptrs(n, nullptr);
+    if (n > 0) a.read(a.getStrType(), ptrs.data());
     std::string s;
-    a.read(a.getStrType(), s);
+    for (char* p : ptrs) {
+      s += std::string(p ? p : "") + "\n";
+      H5free_memory(p);
+    }
     return s;
   }
-  const auto n = static_cast<std::size_t>(a.getSpace().getSimpleExtentNpoints());
   std::vector<double> v(n);
   if (n > 0) a.read(H5::PredType::NATIVE_DOUBLE, v.data());
   std::string s;

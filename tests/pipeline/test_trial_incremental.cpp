@@ -106,5 +106,5 @@ TEST(TrialIncremental, StoredSummaryReadsBack) {
   const TrialRun run = process_trial(dir, dog3(), tmp / "out");
   const TrialSummary back = read_trial_summary(run.h5_file);
   EXPECT_EQ(summary_csv_row(back), summary_csv_row(run.summary));
-  EXPECT_DOUBLE_EQ(*back.ER, *run.summary.number("ER"));
+  EXPECT_DOUBLE_EQ(*back.number("ER"), *run.summary.number("ER"));
 }

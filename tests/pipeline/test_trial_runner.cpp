@@ -69,10 +69,8 @@ TEST(TrialRunner, HdfFileHasEveryStageWithUnitsAndProvenance) {
     SCOPED_TRACE(g);
     H5::Group grp = f.openGroup(g);
     EXPECT_EQ(h5::attr_string(grp, "stage"), g);
-    // The versions of trial_runner.cpp: raw, filter 2; events 3; com, energetics 3; model 4.
-    const std::map<std::string, long> version = {{"raw", 2}, {"filter", 2},     {"events", 3},
-                                                 {"com", 3}, {"energetics", 3}, {"model", 4}};
-    EXPECT_EQ(h5::attr_long(grp, "stage_version"), version.at(g));
+    // The version its declaration gives (tests/golden/versions.txt records them too).
+    EXPECT_EQ(h5::attr_long(grp, "stage_version"), builtin_registry().find(g)->version);
     EXPECT_EQ(h5::attr_string(grp, "config_hash").size(), 64u);
     EXPECT_EQ(h5::attr_string(grp, "input_hash").size(), 64u);
   }
