@@ -155,4 +155,18 @@ TEST(BadTrial, MarkerRoleNotInFile) {
   const std::string s = status_of(d);
   EXPECT_TRUE(contains(s, "no marker 'trunk' for role trunk")) << s;
   EXPECT_TRUE(contains(s, "markers in the file: T10, LH, RH, LF, RF")) << s;
+  // The error names the file the markers came from.
+  EXPECT_TRUE(contains(s, "failed: " + (d / "markers.csv").string() + ":")) << s;
+}
+
+// A C3D trial's markers come from its .c3d: a marker the dog file names but the file lacks is
+// reported against the .c3d (not trial.yaml or a made-up markers.csv).
+TEST(BadTrial, MarkerRoleNotInC3dNamesTheC3d) {
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path d = tmp / "c3d_trial";
+  fs::create_directories(d);
+  fs::copy_file(fixture::source_dir() / "tests/data/c3d-org/Eb015pi.c3d", d / "Eb015pi.c3d");
+  const std::string s = status_of(d);
+  EXPECT_TRUE(contains(s, "failed: " + (d / "Eb015pi.c3d").string() + ":")) << s;
+  EXPECT_TRUE(contains(s, "no marker 'trunk' for role trunk")) << s;
 }
