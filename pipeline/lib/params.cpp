@@ -139,8 +139,8 @@ std::string param_reference_markdown(const Registry& registry) {
       if (!r.section.empty() && s) out += s->doc + " (stage `" + s->name + "`).\n\n";
       out += "| key | type | unit | default | valid | meaning |\n|---|---|---|---|---|---|\n";
     }
-    out += "| `" + r.key + "` | " + cell(r.type) + " | " + cell(r.unit) + " | `" +
-           r.default_value + "` | " + cell(r.range) + " | " + cell(r.doc) + " |\n";
+    out += "| `" + r.key + "` | " + cell(r.type) + " | " + cell(r.unit) + " | `" + r.default_value +
+           "` | " + cell(r.range) + " | " + cell(r.doc) + " |\n";
   }
   return out;
 }

@@ -7,19 +7,12 @@
 #include "stages/load/formats/c3d/c3d.hpp"
 #include "stages/load/formats/opensim/opensim.hpp"
 #include "stages/load/formats/qtm_tsv/qtm_tsv.hpp"
+#include "stages/load/reader.hpp"
 
 namespace fs = std::filesystem;
 
 namespace quadwalk {
-namespace {
-
-std::string lower_ext(const fs::path& p) {
-  std::string e = p.extension().string();
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 const char* lab_format_name(LabFormat f) {
   switch (f) {
@@ -49,7 +42,7 @@ LabFormat sniff_lab_format(const fs::path& path, std::string_view bytes) {
   }
   if (opensim::looks_like_trc(bytes)) return LabFormat::trc;
   if (opensim::looks_like_mot(bytes)) return LabFormat::mot;
-  const std::string e = lower_ext(path);
+  const std::string e = lower_extension(path);
   if (e == ".csv") return LabFormat::csv;
   if (e == ".c3d") return LabFormat::c3d;  // let the C3D reader say what is wrong
   return LabFormat::unknown;

@@ -60,4 +60,7 @@ const std::vector<const FormatReader*>& format_readers();
 // Reads `path` through the cache and records it in raw.sources.
 const std::string& read_source(Raw& raw, const std::filesystem::path& path, FileCache& cache);
 
+// A file's extension in lower case (".c3d", ".tsv"): lab tools write both cases.
+std::string lower_extension(const std::filesystem::path& p);
+
 }  // namespace quadwalk

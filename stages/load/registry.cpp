@@ -10,6 +10,7 @@
 #include "stages/load/reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 
 namespace quadwalk {
 
@@ -41,6 +42,12 @@ const std::string& read_source(Raw& raw, const std::filesystem::path& path, File
   const std::string& bytes = cache.bytes(path);
   raw.sources.push_back({path.string(), cache.sha256(path)});
   return bytes;
+}
+
+std::string lower_extension(const std::filesystem::path& p) {
+  std::string e = p.extension().string();
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
 }
 
 }  // namespace quadwalk

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "stages/common/errors.hpp"
 #include "stages/com/params.hpp"
+#include "stages/common/errors.hpp"
 #include "stages/filter/params.hpp"
 #include "tests/pipeline/trial_fixture.hpp"
 #include "tests/support/temp_dir.hpp"

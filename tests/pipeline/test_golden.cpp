@@ -34,10 +34,14 @@ const fs::path kGolden = fixture::source_dir() / "tests/golden";
 
 // The scalars kept per trial: (stage, attribute).
 const std::vector<std::pair<std::string, std::string>> kScalars = {
-    {"energetics", "energy_recovery"}, {"energetics", "Ep_amp_obs_J"},
-    {"energetics", "sum_pos_Em_J"},    {"model", "Ep_amp_mod_J"},
-    {"model", "E_total_J"},            {"model", "dE_hind_J"},
-    {"model", "dE_fore_J"},            {"model", "compression_ratio"},
+    {"energetics", "energy_recovery"},
+    {"energetics", "Ep_amp_obs_J"},
+    {"energetics", "sum_pos_Em_J"},
+    {"model", "Ep_amp_mod_J"},
+    {"model", "E_total_J"},
+    {"model", "dE_hind_J"},
+    {"model", "dE_fore_J"},
+    {"model", "compression_ratio"},
     {"model", "compression_ratio_biped"}};
 
 struct Actual {
@@ -65,8 +69,8 @@ const Actual& actual() {
       if (!run.summary.ok()) continue;
       const H5::H5File f(run.h5_file.string(), H5F_ACC_RDONLY);
       for (const auto& [stage, attr] : kScalars) {
-        out.scalars += run.summary.dog + "/" + run.summary.trial + " " + stage + "." + attr +
-                       " " + g8(h5::read_scalar(f.openGroup(stage), attr)) + "\n";
+        out.scalars += run.summary.dog + "/" + run.summary.trial + " " + stage + "." + attr + " " +
+                       g8(h5::read_scalar(f.openGroup(stage), attr)) + "\n";
       }
     }
     for (const StageDecl* s : builtin_registry().stages()) {

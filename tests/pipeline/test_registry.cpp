@@ -61,8 +61,8 @@ const fs::path kTrial = fixture::source_dir() / "sample_trials/dog3/trial_01";
 // dog3's file with extra YAML appended, read against `registry`.
 DogConfig dog3_with(const TempDir& tmp, const std::string& extra, const Registry& registry) {
   const fs::path f = tmp / "dog3.yaml";
-  fixture::write_text(f, fixture::read_text(fixture::source_dir() / "config/dogs/dog3.yaml") +
-                             "\n" + extra);
+  fixture::write_text(
+      f, fixture::read_text(fixture::source_dir() / "config/dogs/dog3.yaml") + "\n" + extra);
   return load_dog_file(f, ParamSet(registry));
 }
 
@@ -136,9 +136,8 @@ TEST(Registry, RefusesDeclarationsThatDoNotFit) {
   static const StageDecl early =
       StageBuilder<NoParams, WorkOutput>("early", 1, "reads a later stage")
           .reads({"stride_work"})
-          .compute([](const StageContext&, const StageData&, const NoParams&) {
-            return WorkOutput{};
-          })
+          .compute(
+              [](const StageContext&, const StageData&, const NoParams&) { return WorkOutput{}; })
           .layout(h5::Layout<WorkOutput>())
           .build();
   EXPECT_THROW(builtin_registry().with(&early), std::logic_error);
@@ -161,8 +160,8 @@ TEST(Registry, EveryParameterDefaultIsValidAndRoundTrips) {
       }
       if (p.range.lo) {
         const double below = p.range.lo_open ? *p.range.lo : *p.range.lo - 1.0;
-        EXPECT_THROW(
-            p.set(copy, ParamValue{canonical_number(below), "t.yaml", p.key, 3, 4}), ConfigError)
+        EXPECT_THROW(p.set(copy, ParamValue{canonical_number(below), "t.yaml", p.key, 3, 4}),
+                     ConfigError)
             << s->name << "." << p.key;
       }
     }

@@ -47,7 +47,8 @@ TEST(TrialIncremental, FilterChangeRecomputesFromFilterOn) {
   ASSERT_EQ(second.summary.status, "ok");
   EXPECT_EQ(second.reused, (Names{"raw"}));
   EXPECT_EQ(second.recomputed, (Names{"filter", "events", "com", "energetics", "model"}));
-  EXPECT_NE(*second.summary.number("ER"), *first.summary.number("ER"));  // a 15 Hz cutoff changes the energetics
+  EXPECT_NE(*second.summary.number("ER"),
+            *first.summary.number("ER"));  // a 15 Hz cutoff changes the energetics
   // The same result as computing from scratch with the new setting.
   const TrialRun scratch = process_trial(dir, changed, tmp / "scratch");
   EXPECT_EQ(summary_csv_row(second.summary), summary_csv_row(scratch.summary));

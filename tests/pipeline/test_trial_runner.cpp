@@ -91,7 +91,8 @@ TEST(TrialRunner, HdfFileHasEveryStageWithUnitsAndProvenance) {
   EXPECT_EQ(h5::attr_string(f.openGroup("/"), "status"), "ok");
   // Scalar results are attributes of their group, named with their units (write_scalar).
   EXPECT_DOUBLE_EQ(h5::attr_double(f.openGroup("events"), "V_mps"), *run.summary.number("V_mps"));
-  EXPECT_DOUBLE_EQ(h5::attr_double(f.openGroup("energetics"), "energy_recovery"), *run.summary.number("ER"));
+  EXPECT_DOUBLE_EQ(h5::attr_double(f.openGroup("energetics"), "energy_recovery"),
+                   *run.summary.number("ER"));
   EXPECT_DOUBLE_EQ(h5::attr_double(com, "plate_mass_kg"), *run.summary.number("plate_mass_kg"));
   // Per-event lists too: the model has two hind and two fore contacts per stride.
   EXPECT_EQ(h5::read_list(f.openGroup("model"), "contact_is_fore"),

@@ -16,16 +16,10 @@ namespace fs = std::filesystem;
 namespace quadwalk {
 namespace {
 
-std::string lower_ext(const fs::path& p) {
-  std::string e = p.extension().string();
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
 std::vector<fs::path> claim_folder(const TrialFolder& folder, bool) {
   std::vector<fs::path> out;
   for (const auto& p : folder.files()) {
-    const std::string x = lower_ext(p);
+    const std::string x = lower_extension(p);
     if (x == ".trc" || x == ".mot") out.push_back(p);
   }
   return out;
