@@ -7,19 +7,14 @@
 #include <iostream>
 
 #include "pipeline/cli/commands.hpp"
-#include "pipeline/lib/exit_now.hpp"
-#include "pipeline/lib/heap.hpp"
 #include "stages/common/errors.hpp"
 #include "stages/common/version.hpp"
 
 int main(int argc, char** argv) {
-  // Grow the heap in large steps, populated where trials are processed: page faults are this
-  // tool's largest fixed cost on VMs (pipeline/lib/heap.hpp, docs/performance.md).
-  quadwalk::prepare_heap();
   CLI::App app{"quadwalk: forceplate mechanics of quadrupedal walking (Usherwood et al.)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("quadwalk ") + quadwalk::kQuadwalkVersion +
-                                         " (" + quadwalk::kBuildCommit + ")");
+  app.set_version_flag("--version", std::string("quadwalk ") + quadwalk::kQuadwalkVersion + " (" +
+                                        quadwalk::kBuildCommit + ")");
   int exit_code = 0;
   quadwalk::cli::add_run_command(app, exit_code);
   quadwalk::cli::add_trial_command(app, exit_code);
@@ -47,6 +42,5 @@ int main(int argc, char** argv) {
     std::cerr << "quadwalk: " << e.what() << "\n";
     return 1;
   }
-  // Every command has closed its files by now: skip the tear-down (pipeline/lib/exit_now.hpp).
-  quadwalk::exit_now(exit_code);
+  return exit_code;
 }

@@ -5,7 +5,6 @@
 
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/lib/config.hpp"
-#include "pipeline/lib/heap.hpp"
 #include "pipeline/lib/trial_runner.hpp"
 
 namespace quadwalk::cli {
@@ -29,7 +28,6 @@ void add_trial_command(CLI::App& app, int& exit_code) {
   sub->add_flag("--no-header", opt->no_header, "print the CSV row without the header line");
   sub->callback([opt, &exit_code] {
     const DogConfig dog = load_dog_file(opt->dog_file);
-    populate_heap();  // pipeline/lib/heap.hpp
     const TrialRun run = process_trial(opt->trial_dir, dog, opt->out_dir);
     for (const auto& line : run.log) std::cerr << "quadwalk: " << line << "\n";
     if (opt->json) {

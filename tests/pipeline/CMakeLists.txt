@@ -8,11 +8,6 @@ add_dependencies(test_pipeline quadwalk)
 # The batch's worker processes (one killed on purpose): its own binary, as it forks.
 quadwalk_test(test_batch SOURCES test_batch.cpp trial_fixture.cpp DEPS quadwalk_pipeline)
 
-# The heap warm-up (pipeline/lib/heap.hpp): its own binary, as it changes the allocator.
-quadwalk_test(test_heap SOURCES test_heap.cpp DEPS quadwalk_pipeline)
-# Ending the process without tear-down (pipeline/lib/exit_now.hpp).
-quadwalk_test(test_exit_now SOURCES test_exit_now.cpp DEPS quadwalk_pipeline)
-
 # The command line: exit statuses and the printed row.
 add_test(NAME cli_trial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trial.sh $<TARGET_FILE:quadwalk>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_trial_out)
