@@ -1,22 +1,21 @@
 #include "pipeline/lib/batch.hpp"
 
+#include <fcntl.h>
 #include <poll.h>
-#include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstdint>
 #include <cstring>
-#include <map>
+#include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "pipeline/lib/heap.hpp"
 #include "stages/common/errors.hpp"
 
 namespace fs = std::filesystem;
@@ -61,64 +60,20 @@ TrialRun crashed(const BatchJob& job, const std::string& why) {
   return r;
 }
 
-// Long-lived worker processes, forked once per batch. They claim jobs themselves from a counter
-// in memory shared with the batch (no round trip to the parent between trials: with jobs handed
-// out on a pipe, each worker of the bundled study waited 2-9 ms in all for its next job) and
-// answer each with a report on their own pipe. A worker per trial (the first design) paid fork,
-// HDF5 start-up and a fresh heap on every trial: -j 2 ran the bundled study 2.4x slower than -j 1.
-// A crash still costs only the trial the worker was on: the parent reports it and starts a new
-// worker while jobs remain.
-constexpr std::uint64_t kIdle = ~std::uint64_t{0};
-
-// The counters shared by the batch and its workers, in an anonymous shared mapping made before
-// the first fork: next() is the next job to claim, current(k) the job worker slot k is on (kIdle
-// between jobs). Lock-free atomics work across processes.
-static_assert(std::atomic<std::uint64_t>::is_always_lock_free,
-              "the job board needs lock-free 64-bit atomics to be shared between processes");
-
-class JobBoard {
- public:
-  explicit JobBoard(std::size_t slots) : bytes_((slots + 1) * sizeof(std::atomic<std::uint64_t>)) {
-    void* p = ::mmap(nullptr, bytes_, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
-    if (p == MAP_FAILED) return;
-    cells_ = static_cast<std::atomic<std::uint64_t>*>(p);
-    new (&cells_[0]) std::atomic<std::uint64_t>(0);
-    for (std::size_t k = 1; k <= slots; ++k) new (&cells_[k]) std::atomic<std::uint64_t>(kIdle);
-  }
-  ~JobBoard() {
-    if (cells_ != nullptr) ::munmap(cells_, bytes_);
-  }
-  JobBoard(const JobBoard&) = delete;
-  JobBoard& operator=(const JobBoard&) = delete;
-  bool ok() const { return cells_ != nullptr; }
-  std::atomic<std::uint64_t>& next() { return cells_[0]; }
-  std::atomic<std::uint64_t>& current(std::size_t slot) { return cells_[1 + slot]; }
-
- private:
-  std::size_t bytes_;
-  std::atomic<std::uint64_t>* cells_ = nullptr;
-};
-
-// Workers of earlier batches in this process that had not finished exiting when their batch
-// returned.
-std::vector<pid_t>& unreaped_workers() {
-  static std::vector<pid_t> pids;
-  return pids;
-}
-
-void reap_earlier_workers() {
-  for (const pid_t pid : unreaped_workers()) {
-    while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
-    }
-  }
-  unreaped_workers().clear();
-}
-
+// Long-lived worker processes, forked once per batch (a process per trial would pay fork and
+// HDF5's start-up on every trial). The parent hands out work: it writes a job index on a
+// worker's job pipe whenever that worker is idle, and the worker answers on its result pipe
+// with (job index, length, report). The parent thus always knows which trial each worker is on,
+// so a worker that dies costs that trial only: the parent reports it, reaps the worker and
+// forks a new one while jobs remain. When no job is left a worker's job pipe is closed; the
+// worker reads end-of-file, exits, and is reaped with waitpid before run_batch returns.
 struct Worker {
   pid_t pid = -1;
-  std::size_t slot = 0;
-  int report_fd = -1;  // worker -> parent: reports
-  std::string buffer;
+  int job_fd = -1;                 // parent -> worker: job indices
+  int result_fd = -1;              // worker -> parent: reports
+  std::optional<std::size_t> job;  // the job handed to it and not yet answered
+  bool delivered = false;          // whether that job's index reached its pipe
+  std::string buffer;              // report bytes read so far
 };
 
 bool write_exact(int fd, const void* p, std::size_t n) {
@@ -131,6 +86,99 @@ bool write_exact(int fd, const void* p, std::size_t n) {
     done += static_cast<std::size_t>(k);
   }
   return true;
+}
+
+// Reads exactly n bytes; false at end-of-file or on an error.
+bool read_exact(int fd, void* p, std::size_t n) {
+  char* c = static_cast<char*>(p);
+  std::size_t done = 0;
+  while (done < n) {
+    const ssize_t k = ::read(fd, c + done, n - done);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) return false;
+    done += static_cast<std::size_t>(k);
+  }
+  return true;
+}
+
+void close_fd(int& fd) {
+  if (fd >= 0) ::close(fd);
+  fd = -1;
+}
+
+// Waits for the process to end; its status as waitpid gives it (0 if it cannot be had).
+int reap(pid_t pid) {
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return 0;
+  }
+  return status;
+}
+
+std::string death(int status) {
+  if (WIFSIGNALED(status)) {
+    return "worker crashed (signal " + std::to_string(WTERMSIG(status)) +
+           ") while processing this trial";
+  }
+  return "worker exited (status " + std::to_string(WEXITSTATUS(status)) +
+         ") while processing this trial";
+}
+
+// The batch's workers. Whatever way run_batch leaves (an exception from a progress callback
+// included), every worker's pipes are closed, which ends it, and it is reaped.
+struct WorkerPool {
+  std::vector<Worker> workers;
+  WorkerPool() = default;
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+  ~WorkerPool() {
+    for (Worker& w : workers) {
+      close_fd(w.job_fd);
+      close_fd(w.result_fd);
+    }
+    for (const Worker& w : workers) reap(w.pid);
+  }
+};
+
+// SIGPIPE ignored while it lives: a write to a worker that has died fails with EPIPE instead
+// of killing the batch (and a worker's report to a batch that is gone fails likewise: the
+// workers inherit the disposition).
+class IgnoreSigpipe {
+ public:
+  IgnoreSigpipe() {
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    ::sigaction(SIGPIPE, &ignore, &previous_);
+  }
+  ~IgnoreSigpipe() { ::sigaction(SIGPIPE, &previous_, nullptr); }
+  IgnoreSigpipe(const IgnoreSigpipe&) = delete;
+  IgnoreSigpipe& operator=(const IgnoreSigpipe&) = delete;
+
+ private:
+  struct sigaction previous_ {};
+};
+
+// The worker's side: answer every job index read from job_fd until it reaches end-of-file
+// (no job left, or the batch gone).
+void worker_loop(const std::vector<BatchJob>& jobs, const BatchOptions& options, int job_fd,
+                 int result_fd) {
+  std::uint64_t i = 0;
+  while (read_exact(job_fd, &i, sizeof i)) {
+    if (i >= jobs.size()) break;
+    std::string report;
+    try {
+      report = encode(run_one(jobs[i], options));
+    } catch (const std::exception& e) {
+      report = encode(crashed(jobs[i], e.what()));
+    } catch (...) {
+      report = encode(crashed(jobs[i], "unknown exception"));
+    }
+    const std::uint64_t head[2] = {i, report.size()};
+    if (!write_exact(result_fd, head, sizeof head) ||
+        !write_exact(result_fd, report.data(), report.size())) {
+      break;  // the batch is gone
+    }
+  }
 }
 
 }  // namespace
@@ -153,11 +201,13 @@ std::vector<BatchJob> shard_of(const std::vector<BatchJob>& jobs, int k, int n) 
 
 BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& options,
                       const BatchProgress& progress) {
-  reap_earlier_workers();
   BatchResult result;
   result.runs.resize(jobs.size());
+  std::vector<bool> finished(jobs.size(), false);
   std::size_t done = 0;
   auto finish = [&](std::size_t i, TrialRun run) {
+    if (i >= jobs.size() || finished[i]) return;
+    finished[i] = true;
     if (!run.summary.ok()) ++result.failed;
     result.runs[i] = std::move(run);
     ++done;
@@ -166,181 +216,170 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
 
   if (options.jobs <= 1) {
     // In-process: no fork needed for one worker.
-    populate_heap();
     for (std::size_t i = 0; i < jobs.size(); ++i) finish(i, run_one(jobs[i], options));
     return result;
   }
 
   const std::size_t n_workers =
       std::min(jobs.size(), static_cast<std::size_t>(std::max(1, options.jobs)));
-  JobBoard board(n_workers);
-  if (!board.ok()) {
-    for (std::size_t i = 0; i < jobs.size(); ++i) {
-      finish(i, crashed(jobs[i], std::string("cannot share the job counter with worker "
-                                             "processes: ") +
-                                     std::strerror(errno)));
+
+  const IgnoreSigpipe ignore_sigpipe;
+
+  std::size_t next = 0;               // the next job never handed out
+  std::vector<std::size_t> requeued;  // jobs handed to a worker that never started them
+  auto jobs_left = [&] { return !requeued.empty() || next < jobs.size(); };
+  auto take_job = [&]() -> std::size_t {
+    if (!requeued.empty()) {
+      const std::size_t i = requeued.back();
+      requeued.pop_back();
+      return i;
     }
-    return result;
-  }
-
-  // A report for a batch that is gone makes the write fail with EPIPE instead of killing the
-  // worker (the disposition is inherited by the workers).
-  struct sigaction ignore {
-  }, previous{};
-  ignore.sa_handler = SIG_IGN;
-  ::sigaction(SIGPIPE, &ignore, &previous);
-
-  const pid_t batch_pid = ::getpid();
-  std::vector<bool> finished(jobs.size(), false);
-  auto finish_once = [&](std::size_t i, TrialRun run) {
-    if (i >= jobs.size() || finished[i]) return;
-    finished[i] = true;
-    finish(i, std::move(run));
+    return next++;
   };
-  std::map<int, Worker> workers;  // by report fd
-  int spawn_errno = 0;            // why the last worker could not be started
-  auto spawn = [&](std::size_t slot) -> bool {
-    int report_pipe[2];
-    if (::pipe(report_pipe) != 0) {
-      spawn_errno = errno;
+
+  WorkerPool pool;
+  std::vector<Worker>& workers = pool.workers;
+  // Each delivered job costs at most one worker, each undelivered one at most one more: a cap
+  // that no healthy batch reaches, so that workers dying before they read anything cannot
+  // make the batch fork for ever.
+  std::size_t spawns_left = n_workers + 2 * jobs.size();
+  std::string spawn_failure;  // why the last worker could not be started
+  auto spawn = [&]() -> bool {
+    if (spawns_left == 0) {
+      spawn_failure = "too many worker processes died";
+      return false;
+    }
+    --spawns_left;
+    int job_pipe[2], result_pipe[2];
+    if (::pipe2(job_pipe, O_CLOEXEC) != 0) {
+      spawn_failure = std::string("cannot start a worker process: ") + std::strerror(errno);
+      return false;
+    }
+    if (::pipe2(result_pipe, O_CLOEXEC) != 0) {
+      spawn_failure = std::string("cannot start a worker process: ") + std::strerror(errno);
+      ::close(job_pipe[0]);
+      ::close(job_pipe[1]);
       return false;
     }
     const pid_t pid = ::fork();
     if (pid < 0) {
-      spawn_errno = errno;
-      ::close(report_pipe[0]);
-      ::close(report_pipe[1]);
+      spawn_failure = std::string("cannot start a worker process: ") + std::strerror(errno);
+      for (const int fd : {job_pipe[0], job_pipe[1], result_pipe[0], result_pipe[1]}) {
+        ::close(fd);
+      }
       return false;
     }
     if (pid == 0) {
-      populate_heap();
-      ::close(report_pipe[0]);
-      for (const auto& [fd, w] : workers) ::close(w.report_fd);  // the other workers' pipes
-      std::atomic<std::uint64_t>& current = board.current(slot);
-      // Stop when every job is claimed, or when the batch is gone (re-parented: nobody would
-      // read the reports).
-      while (::getppid() == batch_pid) {
-        const std::uint64_t i = board.next().fetch_add(1);
-        if (i >= jobs.size()) break;
-        current.store(i);
-        std::string report;
-        try {
-          report = encode(run_one(jobs[i], options));
-        } catch (const std::exception& e) {
-          report = encode(crashed(jobs[i], e.what()));
-        }
-        const std::uint64_t head[2] = {i, report.size()};
-        if (!write_exact(report_pipe[1], head, sizeof head) ||
-            !write_exact(report_pipe[1], report.data(), report.size())) {
-          break;
-        }
-        current.store(kIdle);
+      // The other workers' pipe ends: a worker holding another's job pipe open would keep it
+      // from ever seeing end-of-file.
+      for (Worker& w : workers) {
+        close_fd(w.job_fd);
+        close_fd(w.result_fd);
       }
-      // Close the report pipe first: the parent sees the end of this worker now rather than
-      // after the kernel has torn down its address space (~8 ms in this VM), which would
-      // otherwise sit on the batch's critical path.
-      ::close(report_pipe[1]);
-      ::_exit(0);  // the child must not run the parent's atexit handlers
+      ::close(job_pipe[1]);
+      ::close(result_pipe[0]);
+      int code = 0;
+      try {
+        worker_loop(jobs, options, job_pipe[0], result_pipe[1]);
+      } catch (...) {
+        code = 1;  // the job it was on is reported as lost with this status
+      }
+      // _exit, not exit: the parent's atexit handlers and static objects (HDF5's library state
+      // among them) belong to the parent; the worker's files are all closed by now.
+      ::_exit(code);
     }
-    ::close(report_pipe[1]);
-    workers[report_pipe[0]] = Worker{pid, slot, report_pipe[0], {}};
+    ::close(job_pipe[0]);
+    ::close(result_pipe[1]);
+    workers.push_back(Worker{pid, job_pipe[1], result_pipe[0], std::nullopt, false, {}});
     return true;
   };
 
-  for (std::size_t k = 0; k < n_workers; ++k) {
-    if (!spawn(k)) break;
-  }
-  if (workers.empty()) {
-    // Not even one worker: say why for every trial.
-    for (std::size_t i = 0; i < jobs.size(); ++i) {
-      finish_once(i, crashed(jobs[i], std::string("cannot start a worker process: ") +
-                                          std::strerror(spawn_errno)));
+  // Hands the idle worker its next job, or closes its job pipe when none is left (it exits).
+  auto hand_out = [&](Worker& w) {
+    if (!jobs_left()) {
+      close_fd(w.job_fd);
+      return;
     }
-    ::sigaction(SIGPIPE, &previous, nullptr);
-    return result;
+    const std::size_t i = take_job();
+    w.job = i;
+    const std::uint64_t index = i;
+    w.delivered = write_exact(w.job_fd, &index, sizeof index);
+    // A failed write means the worker is gone: its end-of-file on the result pipe follows and
+    // gives the job back (it never saw it).
+    if (!w.delivered) close_fd(w.job_fd);
+  };
+
+  for (std::size_t k = 0; k < n_workers; ++k) {
+    if (!spawn()) break;
   }
+  for (Worker& w : workers) hand_out(w);
 
   while (!workers.empty()) {
     std::vector<pollfd> pfds;
-    for (const auto& [fd, w] : workers) pfds.push_back({fd, POLLIN, 0});
+    for (const Worker& w : workers) pfds.push_back({w.result_fd, POLLIN, 0});
     if (::poll(pfds.data(), pfds.size(), -1) < 0) {
       if (errno == EINTR) continue;
-      throw std::runtime_error(std::string("poll failed: ") + std::strerror(errno));
+      throw std::runtime_error(std::string("waiting for the batch's workers: poll failed: ") +
+                               std::strerror(errno));
     }
-    for (const pollfd& p : pfds) {
-      if (!(p.revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      Worker& w = workers[p.fd];
+    std::vector<std::size_t> ended;  // workers whose result pipe reached end-of-file
+    for (std::size_t k = 0; k < pfds.size(); ++k) {
+      if (!(pfds[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      Worker& w = workers[k];
       char buf[65536];
-      const ssize_t n = ::read(p.fd, buf, sizeof buf);
+      const ssize_t n = ::read(w.result_fd, buf, sizeof buf);
       if (n < 0 && errno == EINTR) continue;
-      if (n > 0) {
-        w.buffer.append(buf, static_cast<std::size_t>(n));
-        // Every complete report in the buffer: (job index, length, the report).
-        std::uint64_t head[2];
-        while (w.buffer.size() >= sizeof head) {
-          std::memcpy(head, w.buffer.data(), sizeof head);
-          if (w.buffer.size() - sizeof head < head[1]) break;
-          const std::size_t job = head[0];
-          if (job < jobs.size()) {
-            TrialRun run;
-            try {
-              run = decode(w.buffer.substr(sizeof head, head[1]));
-            } catch (const std::exception& e) {
-              run = crashed(jobs[job], std::string("worker report unreadable: ") + e.what());
-            }
-            finish_once(job, std::move(run));
+      if (n <= 0) {
+        ended.push_back(k);
+        continue;
+      }
+      w.buffer.append(buf, static_cast<std::size_t>(n));
+      // Every complete report in the buffer: (job index, length, the report).
+      std::uint64_t head[2];
+      while (w.buffer.size() >= sizeof head) {
+        std::memcpy(head, w.buffer.data(), sizeof head);
+        if (w.buffer.size() - sizeof head < head[1]) break;
+        const std::size_t job = head[0];
+        TrialRun run;
+        bool known = job < jobs.size();
+        if (known) {
+          try {
+            run = decode(w.buffer.substr(sizeof head, head[1]));
+          } catch (const std::exception& e) {
+            run = crashed(jobs[job], std::string("worker report unreadable: ") + e.what());
           }
-          w.buffer.erase(0, sizeof head + head[1]);
         }
-        continue;
+        w.buffer.erase(0, sizeof head + head[1]);
+        if (w.job == job) w.job.reset();
+        // The worker first, so that it works while the parent records the result.
+        if (!w.job) hand_out(w);
+        if (known) finish(job, std::move(run));
       }
-      // EOF: the worker has stopped (every job claimed, or the batch gone) or died. Everything
-      // it reported has been read by now.
-      ::close(p.fd);
-      const std::uint64_t job = board.current(w.slot).load();
-      const bool all_claimed = board.next().load() >= jobs.size();
-      int status = 0;
-      if (job == kIdle && all_claimed) {
-        // Stopped as it should: do not wait for its exit to finish (see the end of this
-        // function).
-        if (::waitpid(w.pid, &status, WNOHANG) == 0) unreaped_workers().push_back(w.pid);
-        workers.erase(p.fd);
-        continue;
+    }
+    // Highest index first, so that the indices still to erase stay valid.
+    for (auto it = ended.rbegin(); it != ended.rend(); ++it) {
+      Worker w = std::move(workers[*it]);
+      workers.erase(workers.begin() + static_cast<std::ptrdiff_t>(*it));
+      close_fd(w.job_fd);
+      close_fd(w.result_fd);
+      const int status = reap(w.pid);
+      if (w.job) {
+        // A job whose index never reached the worker goes to another one; the job a worker
+        // was on when it died is reported as lost.
+        if (w.delivered) {
+          finish(*w.job, crashed(jobs[*w.job], death(status)));
+        } else {
+          requeued.push_back(*w.job);
+        }
       }
-      while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
-      }
-      const std::size_t slot = w.slot;
-      workers.erase(p.fd);
-      if (job < jobs.size()) {  // kIdle is not; finish_once skips a trial that has a result
-        finish_once(job,
-                    crashed(jobs[job],
-                            WIFSIGNALED(status)
-                                ? "worker crashed (signal " + std::to_string(WTERMSIG(status)) +
-                                      ") while processing this trial"
-                                : "worker exited (status " + std::to_string(WEXITSTATUS(status)) +
-                                      ") while processing this trial"));
-      }
-      board.current(slot).store(kIdle);
-      // Replace a lost worker while jobs remain unclaimed.
-      if (board.next().load() < jobs.size()) spawn(slot);
+      // Replace a lost worker while jobs remain.
+      if (jobs_left() && spawn()) hand_out(workers.back());
     }
   }
-  ::sigaction(SIGPIPE, &previous, nullptr);
-  // A job claimed by a worker that died before it could say which (between its claim and
-  // marking its slot) has no result: report it rather than drop it. Jobs never claimed (no
-  // worker could be started again) likewise.
-  const std::uint64_t claimed = std::min<std::uint64_t>(board.next().load(), jobs.size());
+  // Jobs never handed out: no worker could be started (again).
   for (std::size_t i = 0; i < jobs.size(); ++i) {
-    if (finished[i]) continue;
-    finish_once(i, crashed(jobs[i], i < claimed ? "worker stopped while processing this trial"
-                                                : std::string("cannot start a worker process: ") +
-                                                      std::strerror(spawn_errno)));
+    if (!finished[i]) finish(i, crashed(jobs[i], spawn_failure));
   }
-  // Workers still finishing their exit (unreaped_workers) are reaped at the start of the next
-  // batch in this process (or by init when the process ends), not waited for here: their
-  // address spaces' tear-down (~8 ms in this VM) would sit on the critical path. No thread is
-  // started for it: a thread alive at the next batch's fork could hold a lock (the allocator's,
-  // under AddressSanitizer) that the forked worker then waits for forever.
   return result;
 }
 

@@ -1,14 +1,18 @@
 // The batch's worker processes (pipeline/lib/batch.cpp): every job gets exactly one result, in
 // job order, whatever the number of workers; a worker killed in the middle of a trial costs
 // that trial only (reported as the worker's crash), a new worker takes the jobs left, and the
-// next run gives the lost trial its result.
+// next run gives the lost trial its result; no worker outlives its batch.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "pipeline/lib/batch.hpp"
 #include "pipeline/lib/summary.hpp"
@@ -91,6 +95,40 @@ TEST(Batch, EveryJobGetsOneResultInJobOrderForAnyNumberOfWorkers) {
   fs::remove_all(root);
 }
 
+// Every worker is reaped before run_batch returns: this process has no child left, not even a
+// zombie (waitpid would return one), after batches with fewer, as many and more workers than
+// jobs, and after a progress callback that throws.
+TEST(Batch, NoWorkerOutlivesItsBatch) {
+  const fs::path root = make_study("reap", 5);
+  const StudyConfig study = load_run_config(root / "study.yaml");
+  const std::vector<BatchJob> jobs = study_jobs(study);
+  ASSERT_EQ(jobs.size(), 5u);
+  for (const int j : {2, 5, 8}) {
+    BatchOptions opt;
+    opt.out_dir = root / "out";
+    opt.jobs = j;
+    opt.force = true;
+    const BatchResult r = run_batch(jobs, opt);
+    EXPECT_EQ(r.failed, 0) << "-j " << j;
+    errno = 0;
+    EXPECT_EQ(::waitpid(-1, nullptr, WNOHANG), -1) << "-j " << j << ": a child is left";
+    EXPECT_EQ(errno, ECHILD) << "-j " << j;
+  }
+  BatchOptions opt;
+  opt.out_dir = root / "out";
+  opt.jobs = 2;
+  opt.force = true;
+  EXPECT_THROW(run_batch(jobs, opt,
+                         [](std::size_t, std::size_t, const TrialRun&) {
+                           throw std::runtime_error("progress callback fails");
+                         }),
+               std::runtime_error);
+  errno = 0;
+  EXPECT_EQ(::waitpid(-1, nullptr, WNOHANG), -1) << "after a throwing callback: a child is left";
+  EXPECT_EQ(errno, ECHILD);
+  fs::remove_all(root);
+}
+
 TEST(Batch, AWorkerKilledMidTrialCostsThatTrialOnlyAndTheNextRunRecomputesIt) {
   const fs::path root = make_study("kill", 12);
   const StudyConfig study = load_run_config(root / "study.yaml");
@@ -132,6 +170,9 @@ TEST(Batch, AWorkerKilledMidTrialCostsThatTrialOnlyAndTheNextRunRecomputesIt) {
     EXPECT_FALSE(s.V_mps || s.ER || s.CR) << "a failed trial's row carries no numbers";
   }
   ASSERT_LT(lost_job, jobs.size());
+  errno = 0;
+  EXPECT_EQ(::waitpid(-1, nullptr, WNOHANG), -1) << "the killed worker or another is unreaped";
+  EXPECT_EQ(errno, ECHILD);
   // The trials after the kill were done by the replacement worker and the survivor: all ok
   // (checked above). The next run (no --force) finds every other trial up to date and gives
   // the lost one its result (recomputed, or up to date when the kill came after its file was
