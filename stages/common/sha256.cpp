@@ -3,12 +3,6 @@
 #include <array>
 #include <cstdio>
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <cpuid.h>
-#include <immintrin.h>
-#define QUADWALK_SHA_NI 1
-#endif
-
 namespace quadwalk {
 namespace {
 
@@ -64,94 +58,14 @@ void compress(std::array<std::uint32_t, 8>& h, const unsigned char* block) {
   h[7] += hh;
 }
 
-// Portable path: one 64-byte block at a time.
-void compress_blocks_portable(std::array<std::uint32_t, 8>& h, const unsigned char* data,
-                              std::size_t blocks) {
+void compress_blocks(std::array<std::uint32_t, 8>& h, const unsigned char* data,
+                     std::size_t blocks) {
   for (std::size_t i = 0; i < blocks; ++i) compress(h, data + 64 * i);
-}
-
-#ifdef QUADWALK_SHA_NI
-// The same compression with the x86 SHA extensions (Intel's SHA-NI, in every AMD Zen and
-// recent Intel core): hashing the input files was ~15% of a trial's instructions with the
-// portable code, ~6x fewer with these. Each sha256rnds2 does two rounds on the state held as
-// ABEF / CDGH; sha256msg1/msg2 extend the message schedule four words at a time
-// (W_t = sigma1(W_t-2) + W_t-7 + sigma0(W_t-15) + W_t-16, FIPS 180-4 6.2.2).
-__attribute__((target("sha,sse4.1,ssse3"))) void compress_blocks_shani(
-    std::array<std::uint32_t, 8>& h, const unsigned char* data, std::size_t blocks) {
-  const __m128i byte_swap = _mm_set_epi64x(0x0c0d0e0f08090a0bULL, 0x0405060700010203ULL);
-  __m128i tmp = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&h[0]));     // DCBA
-  __m128i state1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&h[4]));  // HGFE
-  tmp = _mm_shuffle_epi32(tmp, 0xB1);                                          // CDAB
-  state1 = _mm_shuffle_epi32(state1, 0x1B);                                    // EFGH
-  __m128i state0 = _mm_alignr_epi8(tmp, state1, 8);                            // ABEF
-  state1 = _mm_blend_epi16(state1, tmp, 0xF0);                                 // CDGH
-  for (std::size_t b = 0; b < blocks; ++b) {
-    const unsigned char* block = data + 64 * b;
-    const __m128i abef = state0;
-    const __m128i cdgh = state1;
-    __m128i w[4];  // the schedule's last 16 words, 4 per register (a ring)
-    for (int g = 0; g < 16; ++g) {
-      __m128i& x = w[g % 4];
-      if (g < 4) {
-        x = _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(block + 16 * g)),
-                             byte_swap);
-      } else {
-        const __m128i& prev = w[(g + 3) % 4];   // words 4g-4 .. 4g-1
-        const __m128i& prev2 = w[(g + 2) % 4];  // words 4g-8 .. 4g-5
-        __m128i t = _mm_sha256msg1_epu32(x, w[(g + 1) % 4]);  // W_t-16 + sigma0(W_t-15)
-        t = _mm_add_epi32(t, _mm_alignr_epi8(prev, prev2, 4));  // + W_t-7
-        x = _mm_sha256msg2_epu32(t, prev);                      // + sigma1(W_t-2)
-      }
-      __m128i msg =
-          _mm_add_epi32(x, _mm_loadu_si128(reinterpret_cast<const __m128i*>(&k[4 * g])));
-      state1 = _mm_sha256rnds2_epu32(state1, state0, msg);
-      msg = _mm_shuffle_epi32(msg, 0x0E);
-      state0 = _mm_sha256rnds2_epu32(state0, state1, msg);
-    }
-    state0 = _mm_add_epi32(state0, abef);
-    state1 = _mm_add_epi32(state1, cdgh);
-  }
-  tmp = _mm_shuffle_epi32(state0, 0x1B);        // FEBA
-  state1 = _mm_shuffle_epi32(state1, 0xB1);     // DCHG
-  state0 = _mm_blend_epi16(tmp, state1, 0xF0);  // DCBA
-  state1 = _mm_alignr_epi8(state1, tmp, 8);     // HGFE
-  _mm_storeu_si128(reinterpret_cast<__m128i*>(&h[0]), state0);
-  _mm_storeu_si128(reinterpret_cast<__m128i*>(&h[4]), state1);
-}
-#endif
-
-using CompressBlocks = void (*)(std::array<std::uint32_t, 8>&, const unsigned char*, std::size_t);
-
-CompressBlocks pick_compress() {
-#ifdef QUADWALK_SHA_NI
-  // CPUID directly: clang 14's __builtin_cpu_supports does not know "sha".
-  unsigned a = 0, b = 0, c = 0, d = 0;
-  if (__get_cpuid(1, &a, &b, &c, &d) == 0) return compress_blocks_portable;
-  const bool ssse3 = (c & (1U << 9)) != 0, sse41 = (c & (1U << 19)) != 0;
-  if (__get_cpuid_count(7, 0, &a, &b, &c, &d) == 0) return compress_blocks_portable;
-  const bool sha = (b & (1U << 29)) != 0;
-  if (sha && ssse3 && sse41) return compress_blocks_shani;
-#endif
-  return compress_blocks_portable;
-}
-
-CompressBlocks fast_compress() {
-  static const CompressBlocks fast = pick_compress();
-  return fast;
 }
 
 }  // namespace
 
-bool sha256_uses_cpu_extensions() {
-  return fast_compress() != compress_blocks_portable;
-}
-
 std::string sha256_hex(std::string_view bytes) {
-  return sha256_hex(bytes, true);
-}
-
-std::string sha256_hex(std::string_view bytes, bool cpu_extensions) {
-  const CompressBlocks compress_blocks = cpu_extensions ? fast_compress() : compress_blocks_portable;
   std::array<std::uint32_t, 8> h = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
                                     0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());

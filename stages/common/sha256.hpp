@@ -9,11 +9,7 @@
 
 namespace quadwalk {
 
-// Lower-case hex digest of the bytes. Uses the CPU's SHA extensions when it has them.
+// Lower-case hex digest of the bytes.
 std::string sha256_hex(std::string_view bytes);
-// The same, with `cpu_extensions = false` forcing the portable code (tests compare the two).
-std::string sha256_hex(std::string_view bytes, bool cpu_extensions);
-// True when this CPU has the SHA extensions quadwalk uses (x86 SHA-NI).
-bool sha256_uses_cpu_extensions();
 
 }  // namespace quadwalk
