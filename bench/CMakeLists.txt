@@ -12,7 +12,3 @@ target_link_libraries(bench_kernels PRIVATE quadwalk_pipeline benchmark::benchma
 target_compile_definitions(bench_kernels PRIVATE QUADWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 quadwalk_warnings(bench_kernels)
 
-# What a fresh process pays for memory here (4 KiB and transparent huge pages, populate, first
-# touch, copy-on-write after fork): the measurement behind pipeline/lib/heap.hpp.
-add_executable(bench_page_touch page_touch.cpp)
-quadwalk_warnings(bench_page_touch)

@@ -1,8 +1,8 @@
 // Speed of the kernels behind a trial (issue 7; numbers in docs/performance.md):
 //   - the zero-lag filter on 3 channels x 10^6 samples for both readings, in samples per
 //     second, beside two references measured in the same binary: a plain second-order
-//     section run forward and backward over interleaved channels (the issue's ~220 M
-//     samples/s figure) and the memory-bandwidth bound (the same two in-place passes with
+//     section run forward and backward over interleaved channels (the issue's reference)
+//     and the memory-bandwidth bound (the same two in-place passes with
 //     no arithmetic to speak of);
 //   - COM integration (run_com) and energetics (run_energetics) of a real sample trial;
 //   - loading a trial folder, and one trial's full stage chain in process

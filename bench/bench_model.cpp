@@ -1,6 +1,6 @@
-// Speed targets of the model stage (issue 3; numbers in docs/stages/model.md):
-// one matched run including the energy root find under 2 ms; the full Fig. 5 sweep
-// (4 panels x 101 phases x 3 strategies) under 3 s on one core.
+// Speed of the model stage, against the targets of issue 3 (docs/stages/model.md): one matched
+// run including the energy root find, and the full Fig. 5 sweep (4 panels x 101 phases x 3
+// strategies) on one core.
 
 #include <benchmark/benchmark.h>
 

@@ -12,6 +12,16 @@ runs alternate, so a change of the host's load affects both); both sides run on 
 trials, on the same machine, in the same invocation. Needs the bench build:
   cmake -S . -B build-bench -DQUADWALK_BUILD_BENCH=ON && cmake --build build-bench -j2 \\
       --target quadwalk bench_kernels
+
+    /usr/bin/python3 bench/compare.py --old OLD/quadwalk --new NEW/quadwalk [--repeat 10]
+
+compares two quadwalk binaries instead (e.g. the last release's build and the current one,
+both built the same way): the whole study with -j N and with -j 1 (fresh output folders,
+figures off), a re-run with every trial up to date, and, when each binary has a
+bench/bench_kernels beside it, one trial's chain in process (BM_TrialChain). The two binaries'
+runs alternate (old, new, old, new, ...) so that the shared host's load hits both alike; prints
+each side's median, the ratio new / old of the medians with the range of the per-pair ratios,
+and whether the two wrote byte-identical summaries.
 """
 
 import argparse
@@ -24,20 +34,117 @@ import sys
 import tempfile
 import time
 
-import numpy as np
-from scipy import signal
-
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-sys.path.insert(0, HERE)
-import baseline  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--build", default=os.path.join(ROOT, "build-bench"))
 ap.add_argument("--study", default=os.path.join(ROOT, "config", "study.yaml"))
 ap.add_argument("--repeat", type=int, default=5)
 ap.add_argument("--jobs", type=int, default=2)
+ap.add_argument("--old", help="a quadwalk binary to compare --new against (no baseline then)")
+ap.add_argument("--new", help="the quadwalk binary measured against --old")
 args = ap.parse_args()
+
+
+def run_quiet(cmd):
+    return subprocess.run(cmd, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+
+def trial_chain_seconds(bench, repeat):
+    """BM_TrialChain's best repetition, in seconds (real time)."""
+    out = subprocess.run([bench, "--benchmark_filter=^BM_TrialChain$", "--benchmark_format=json",
+                          "--benchmark_repetitions=%d" % repeat,
+                          "--benchmark_report_aggregates_only=false"],
+                         capture_output=True, text=True, check=True).stdout
+    runs = [b for b in json.loads(out)["benchmarks"] if b.get("run_type") == "iteration"]
+    unit = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[runs[0]["time_unit"]]
+    return min(b["real_time"] for b in runs) * unit
+
+
+def same_bytes(a, b):
+    if not (os.path.isfile(a) and os.path.isfile(b)):
+        return None
+    with open(a, "rb") as fa, open(b, "rb") as fb:
+        return fa.read() == fb.read()
+
+
+def old_vs_new():
+    old, new = os.path.abspath(args.old), os.path.abspath(args.new)
+    for q in (old, new):
+        if not os.access(q, os.X_OK):
+            sys.exit("compare.py: %s is not an executable" % q)
+    tmp = tempfile.mkdtemp(prefix="quadwalk_compare_")
+    print("compare: old %s, new %s; %s, %d alternating pairs, %d cores, load %s" %
+          (old, new, os.path.relpath(args.study, ROOT), args.repeat, os.cpu_count(),
+           " ".join("%.2f" % x for x in os.getloadavg())), flush=True)
+    verdicts = []
+
+    def line(what, t_old, t_new, note=""):
+        r = statistics.median(t_new) / statistics.median(t_old)
+        pairs = sorted(n / o for o, n in zip(t_old, t_new))
+        verdicts.append((what, r))
+        print("%-40s old %8.4f s   new %8.4f s   new/old %5.3f (pairs %.3f-%.3f)  %s" %
+              (what, statistics.median(t_old), statistics.median(t_new), r, pairs[0], pairs[-1],
+               note), flush=True)
+
+    def alternate(make_cmd, fresh):
+        """make_cmd(binary, out) -> argv; alternating old/new runs, wall seconds each."""
+        ts = {old: [], new: []}
+        outs = {old: os.path.join(tmp, "old"), new: os.path.join(tmp, "new")}
+        for _ in range(args.repeat):
+            for q in (old, new):
+                if fresh:
+                    shutil.rmtree(outs[q], ignore_errors=True)
+                t0 = time.perf_counter()
+                run_quiet(make_cmd(q, outs[q]))
+                ts[q].append(time.perf_counter() - t0)
+        return ts[old], ts[new], outs
+
+    def study(j):
+        return lambda q, out: [q, "run", args.study, "-o", out, "-j", str(j), "-q",
+                               "--no-figures"]
+
+    t_old, t_new, outs = alternate(study(args.jobs), fresh=True)
+    line("study, -j %d, empty output folder" % args.jobs, t_old, t_new)
+    identical = {name: same_bytes(os.path.join(outs[old], "summary", name),
+                                  os.path.join(outs[new], "summary", name))
+                 for name in ("trials.csv", "table1.csv")}
+    t_old, t_new, outs = alternate(study(1), fresh=True)
+    line("study, -j 1, empty output folder", t_old, t_new)
+    # The outputs of the last -j 1 runs stay: every trial is up to date for these.
+    t_old, t_new, _ = alternate(study(args.jobs), fresh=False)
+    line("study, -j %d, every trial up to date" % args.jobs, t_old, t_new)
+    benches = [os.path.join(os.path.dirname(q), "bench", "bench_kernels") for q in (old, new)]
+    if all(os.access(b, os.X_OK) for b in benches):
+        t_old, t_new = [], []
+        for _ in range(args.repeat):
+            t_old.append(trial_chain_seconds(benches[0], 3))
+            t_new.append(trial_chain_seconds(benches[1], 3))
+        line("one trial in process (BM_TrialChain)", t_old, t_new, "(best of 3 per side and pair)")
+    else:
+        print("one trial in process: no bench/bench_kernels beside both binaries, skipped")
+    for name, same in identical.items():
+        print("summary/%s: %s" % (name, {True: "byte-identical", False: "DIFFERENT",
+                                          None: "missing"}[same]))
+    worst = max(r for _, r in verdicts)
+    print("slowest ratio new/old: %.3f (%s)" % (worst, "within 15%" if worst <= 1.15
+                                                   else "MORE than 15% slower"))
+    shutil.rmtree(tmp, ignore_errors=True)
+
+
+if args.old or args.new:
+    if not (args.old and args.new):
+        sys.exit("compare.py: --old and --new go together")
+    old_vs_new()
+    sys.exit(0)
+
+import numpy as np  # noqa: E402
+from scipy import signal  # noqa: E402
+
+sys.path.insert(0, HERE)
+import baseline  # noqa: E402
+
 QW = os.path.join(args.build, "quadwalk")
 BENCH = os.path.join(args.build, "bench", "bench_kernels")
 tmp = tempfile.mkdtemp(prefix="quadwalk_compare_")

@@ -2,8 +2,8 @@
 # stand-alone fuzz project (tests/fuzz), so that both link HDF5 the same way.
 # quadwalk_hdf5: HDF5's C and C++ libraries. Debian's static archives are preferred: the shared
 # libhdf5 depends on libcurl (for its S3 driver, which quadwalk never uses) and through it on
-# ~30 more libraries, whose loading and relocation took ~17 ms of every process start
-# (docs/performance.md). The archives pull in only the objects quadwalk calls.
+# ~30 more libraries, all loaded and relocated at every process start although none is used
+# (CHANGELOG.md, fix 5). The archives pull in only the objects quadwalk calls.
 option(QUADWALK_STATIC_HDF5 "Link Debian's static HDF5 archives when they are installed" ON)
 add_library(quadwalk_hdf5 INTERFACE)
 set(_qw_hdf5_static "")
