@@ -10,11 +10,12 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  # -O2: fmt 9 + GCC 12 at -O3 raises a false -Wstringop-overflow (notes/dependencies.md).
-  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 
-option(QUADWALK_WERROR "Treat warnings in quadwalk's own code as errors" ON)
+# Warnings are on for every build (cmake/QuadwalkTargets.cmake); they are errors only where
+# asked for: the presets in CMakePresets.json that CI and development use (scripts/test.sh).
+option(QUADWALK_WERROR "Treat warnings in quadwalk's own code as errors" OFF)
 option(QUADWALK_BUILD_TESTS "Build the test suite" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

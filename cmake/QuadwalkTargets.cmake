@@ -1,6 +1,7 @@
 # Helpers so every quadwalk library and test gets the same warnings.
 # Third-party headers come in through imported targets (-isystem), so
-# -Werror only applies to the project's own code.
+# -Werror (QUADWALK_WERROR, or CMake's own CMAKE_COMPILE_WARNING_AS_ERROR)
+# only applies to the project's own code.
 
 function(quadwalk_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

@@ -3,9 +3,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh --deps-only
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo
-cmake --build build -j"$(nproc)"
-ctest --test-dir build --output-on-failure -j"$(nproc)"
+# The user's build (Release), with warnings as errors: the `ci` preset of CMakePresets.json.
+cmake --preset ci
+cmake --build --preset ci -j"$(nproc)"
+ctest --preset ci -j"$(nproc)"
 
 # The whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer (clang), then a
 # short smoke of every libFuzzer target from the same build (docs/robustness.md).

@@ -5,13 +5,27 @@
 namespace quadwalk {
 namespace {
 
+// ":line" and ":line:column" (each only when known), appended in place: no temporary string is
+// concatenated (GCC 12 warns, wrongly, about `":" + std::to_string(line)` at -O3 with -Wrestrict).
+void append_position(std::string& out, long line, long column) {
+  if (line <= 0) return;
+  out += ':';
+  out += std::to_string(line);
+  if (column <= 0) return;
+  out += ':';
+  out += std::to_string(column);
+}
+
 std::string format_input(const std::string& file, const std::string& message, long line,
                          long column, const std::string& field) {
   std::string out = file;
-  if (line > 0) out += ":" + std::to_string(line);
-  if (line > 0 && column > 0) out += ":" + std::to_string(column);
+  append_position(out, line, column);
   out += ": ";
-  if (!field.empty()) out += "field '" + field + "': ";
+  if (!field.empty()) {
+    out += "field '";
+    out += field;
+    out += "': ";
+  }
   out += message;
   return out;
 }
@@ -19,10 +33,13 @@ std::string format_input(const std::string& file, const std::string& message, lo
 std::string format_config(const std::string& file, const std::string& key,
                           const std::string& message, long line, long column) {
   std::string out = file.empty() ? std::string("<command line>") : file;
-  if (line > 0) out += ":" + std::to_string(line);
-  if (line > 0 && column > 0) out += ":" + std::to_string(column);
+  append_position(out, line, column);
   out += ": ";
-  if (!key.empty()) out += "key '" + key + "': ";
+  if (!key.empty()) {
+    out += "key '";
+    out += key;
+    out += "': ";
+  }
   out += message;
   return out;
 }
