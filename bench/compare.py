@@ -21,12 +21,14 @@ figures off), a re-run with every trial up to date, and, when each binary has a
 bench/bench_kernels beside it, one trial's chain in process (BM_TrialChain). The two binaries'
 runs alternate (old, new, old, new, ...) so that the shared host's load hits both alike; prints
 each side's median, the ratio new / old of the medians with the range of the per-pair ratios,
-and whether the two wrote byte-identical summaries.
+and whether the two wrote byte-identical summaries. Wall and CPU time (user + system of the
+run and its workers) are both given: on a loaded host the CPU time moves less.
 """
 
 import argparse
 import json
 import os
+import resource
 import shutil
 import statistics
 import subprocess
@@ -84,37 +86,48 @@ def old_vs_new():
         r = statistics.median(t_new) / statistics.median(t_old)
         pairs = sorted(n / o for o, n in zip(t_old, t_new))
         verdicts.append((what, r))
-        print("%-40s old %8.4f s   new %8.4f s   new/old %5.3f (pairs %.3f-%.3f)  %s" %
+        print("%-44s old %8.4f s   new %8.4f s   new/old %5.3f (pairs %.3f-%.3f)  %s" %
               (what, statistics.median(t_old), statistics.median(t_new), r, pairs[0], pairs[-1],
                note), flush=True)
 
+    def children_cpu():
+        ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+        return ru.ru_utime + ru.ru_stime
+
     def alternate(make_cmd, fresh):
-        """make_cmd(binary, out) -> argv; alternating old/new runs, wall seconds each."""
-        ts = {old: [], new: []}
+        """make_cmd(binary, out) -> argv; alternating old/new runs. Wall seconds and CPU
+        seconds (user + system, the process and its workers) of each run."""
+        wall = {old: [], new: []}
+        cpu = {old: [], new: []}
         outs = {old: os.path.join(tmp, "old"), new: os.path.join(tmp, "new")}
         for _ in range(args.repeat):
             for q in (old, new):
                 if fresh:
                     shutil.rmtree(outs[q], ignore_errors=True)
+                c0 = children_cpu()
                 t0 = time.perf_counter()
                 run_quiet(make_cmd(q, outs[q]))
-                ts[q].append(time.perf_counter() - t0)
-        return ts[old], ts[new], outs
+                wall[q].append(time.perf_counter() - t0)
+                cpu[q].append(children_cpu() - c0)
+        return wall[old], wall[new], cpu[old], cpu[new], outs
+
+    def both(what, measured):
+        w_old, w_new, c_old, c_new, outs = measured
+        line(what + ", wall", w_old, w_new)
+        line(what + ", CPU", c_old, c_new, "(user + system)")
+        return outs
 
     def study(j):
         return lambda q, out: [q, "run", args.study, "-o", out, "-j", str(j), "-q",
                                "--no-figures"]
 
-    t_old, t_new, outs = alternate(study(args.jobs), fresh=True)
-    line("study, -j %d, empty output folder" % args.jobs, t_old, t_new)
+    outs = both("study -j %d, empty output folder" % args.jobs, alternate(study(args.jobs), True))
     identical = {name: same_bytes(os.path.join(outs[old], "summary", name),
                                   os.path.join(outs[new], "summary", name))
                  for name in ("trials.csv", "table1.csv")}
-    t_old, t_new, outs = alternate(study(1), fresh=True)
-    line("study, -j 1, empty output folder", t_old, t_new)
+    both("study -j 1, empty output folder", alternate(study(1), True))
     # The outputs of the last -j 1 runs stay: every trial is up to date for these.
-    t_old, t_new, _ = alternate(study(args.jobs), fresh=False)
-    line("study, -j %d, every trial up to date" % args.jobs, t_old, t_new)
+    both("study -j %d, every trial up to date" % args.jobs, alternate(study(args.jobs), False))
     benches = [os.path.join(os.path.dirname(q), "bench", "bench_kernels") for q in (old, new)]
     if all(os.access(b, os.X_OK) for b in benches):
         t_old, t_new = [], []
