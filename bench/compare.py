@@ -22,7 +22,8 @@ bench/bench_kernels beside it, one trial's chain in process (BM_TrialChain). The
 runs alternate (old, new, old, new, ...) so that the shared host's load hits both alike; prints
 each side's median, the ratio new / old of the medians with the range of the per-pair ratios,
 and whether the two wrote byte-identical summaries. Wall and CPU time (user + system of the
-run and its workers) are both given: on a loaded host the CPU time moves less.
+run and its workers) are both given: on a loaded host the CPU time moves less. It counts the
+workers a run reaps (wait4), so a binary that leaves its workers unreaped shows less.
 """
 
 import argparse
@@ -114,7 +115,7 @@ def old_vs_new():
     def both(what, measured):
         w_old, w_new, c_old, c_new, outs = measured
         line(what + ", wall", w_old, w_new)
-        line(what + ", CPU", c_old, c_new, "(user + system)")
+        line(what + ", CPU", c_old, c_new, "(user + system of the run and the workers it reaped)")
         return outs
 
     def study(j):

@@ -10,7 +10,7 @@
 #include <csignal>
 #include <cstdint>
 #include <cstring>
-#include <optional>
+#include <deque>
 #include <stdexcept>
 #include <vector>
 
@@ -61,19 +61,25 @@ TrialRun crashed(const BatchJob& job, const std::string& why) {
 }
 
 // Long-lived worker processes, forked once per batch (a process per trial would pay fork and
-// HDF5's start-up on every trial). The parent hands out work: it writes a job index on a
-// worker's job pipe whenever that worker is idle, and the worker answers on its result pipe
-// with (job index, length, report). The parent thus always knows which trial each worker is on,
-// so a worker that dies costs that trial only: the parent reports it, reaps the worker and
-// forks a new one while jobs remain. When no job is left a worker's job pipe is closed; the
-// worker reads end-of-file, exits, and is reaped with waitpid before run_batch returns.
+// HDF5's start-up on every trial). The parent hands out work: it writes job indices on a
+// worker's job pipe, and the worker answers each, in order, on its result pipe with (job
+// index, length, report). A worker takes its jobs one after the other, so the first job it has
+// not answered is the one it is on: a worker that dies costs that trial only (the parent
+// reports it, reaps the worker, gives the worker's other jobs to others and forks a new worker
+// while jobs remain). When no job is left a worker's job pipe is closed; the worker reads
+// end-of-file, exits, and is reaped with waitpid before run_batch returns.
+//
+// One job is handed to a worker at a time, when it is idle. (A second one queued ahead in its
+// pipe, so that the worker need not wait for the parent between trials, made no measurable
+// difference: CHANGELOG.md.)
+constexpr std::size_t kJobsAhead = 1;
+
 struct Worker {
   pid_t pid = -1;
-  int job_fd = -1;                 // parent -> worker: job indices
-  int result_fd = -1;              // worker -> parent: reports
-  std::optional<std::size_t> job;  // the job handed to it and not yet answered
-  bool delivered = false;          // whether that job's index reached its pipe
-  std::string buffer;              // report bytes read so far
+  int job_fd = -1;                // parent -> worker: job indices
+  int result_fd = -1;             // worker -> parent: reports
+  std::deque<std::size_t> queue;  // jobs handed to it and not yet answered, in its order
+  std::string buffer;             // report bytes read so far
 };
 
 bool write_exact(int fd, const void* p, std::size_t n) {
@@ -226,7 +232,7 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
   const IgnoreSigpipe ignore_sigpipe;
 
   std::size_t next = 0;               // the next job never handed out
-  std::vector<std::size_t> requeued;  // jobs handed to a worker that never started them
+  std::vector<std::size_t> requeued;  // jobs given back: their worker never started them
   auto jobs_left = [&] { return !requeued.empty() || next < jobs.size(); };
   auto take_job = [&]() -> std::size_t {
     if (!requeued.empty()) {
@@ -239,7 +245,8 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
 
   WorkerPool pool;
   std::vector<Worker>& workers = pool.workers;
-  // Each delivered job costs at most one worker, each undelivered one at most one more: a cap
+  // Each job costs at most one worker when it is lost, at most one more when its index could
+  // not be written (the worker was gone) or its worker died on an earlier job: a cap
   // that no healthy batch reaches, so that workers dying before they read anything cannot
   // make the batch fork for ever.
   std::size_t spawns_left = n_workers + 2 * jobs.size();
@@ -290,23 +297,25 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
     }
     ::close(job_pipe[0]);
     ::close(result_pipe[1]);
-    workers.push_back(Worker{pid, job_pipe[1], result_pipe[0], std::nullopt, false, {}});
+    workers.push_back(Worker{pid, job_pipe[1], result_pipe[0], {}, {}});
     return true;
   };
 
-  // Hands the idle worker its next job, or closes its job pipe when none is left (it exits).
+  // Tops the worker's queue up to kJobsAhead jobs; closes its job pipe once no job is left (it
+  // still reads the indices in the pipe, then exits).
   auto hand_out = [&](Worker& w) {
-    if (!jobs_left()) {
-      close_fd(w.job_fd);
-      return;
+    while (w.job_fd >= 0 && w.queue.size() < kJobsAhead && jobs_left()) {
+      const std::size_t i = take_job();
+      const std::uint64_t index = i;
+      if (write_exact(w.job_fd, &index, sizeof index)) {
+        w.queue.push_back(i);
+      } else {
+        // The worker is gone (its end-of-file on the result pipe follows); it never saw i.
+        requeued.push_back(i);
+        close_fd(w.job_fd);
+      }
     }
-    const std::size_t i = take_job();
-    w.job = i;
-    const std::uint64_t index = i;
-    w.delivered = write_exact(w.job_fd, &index, sizeof index);
-    // A failed write means the worker is gone: its end-of-file on the result pipe follows and
-    // gives the job back (it never saw it).
-    if (!w.delivered) close_fd(w.job_fd);
+    if (!jobs_left()) close_fd(w.job_fd);
   };
 
   for (std::size_t k = 0; k < n_workers; ++k) {
@@ -350,9 +359,10 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
           }
         }
         w.buffer.erase(0, sizeof head + head[1]);
-        if (w.job == job) w.job.reset();
+        const auto it = std::find(w.queue.begin(), w.queue.end(), job);
+        if (it != w.queue.end()) w.queue.erase(it);
         // The worker first, so that it works while the parent records the result.
-        if (!w.job) hand_out(w);
+        hand_out(w);
         if (known) finish(job, std::move(run));
       }
     }
@@ -363,14 +373,10 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
       close_fd(w.job_fd);
       close_fd(w.result_fd);
       const int status = reap(w.pid);
-      if (w.job) {
-        // A job whose index never reached the worker goes to another one; the job a worker
-        // was on when it died is reported as lost.
-        if (w.delivered) {
-          finish(*w.job, crashed(jobs[*w.job], death(status)));
-        } else {
-          requeued.push_back(*w.job);
-        }
+      // The job it was on is lost; the ones behind it in its queue go to other workers.
+      if (!w.queue.empty()) {
+        finish(w.queue.front(), crashed(jobs[w.queue.front()], death(status)));
+        requeued.insert(requeued.end(), w.queue.begin() + 1, w.queue.end());
       }
       // Replace a lost worker while jobs remain.
       if (jobs_left() && spawn()) hand_out(workers.back());
