@@ -76,9 +76,9 @@ void add_convert_command(CLI::App& app, int& exit_code) {
     g += "\n";
     for (Eigen::Index i = 0; i < raw.force_N.rows(); ++i) {
       g += num(raw.force_t0_s + static_cast<double>(i) / raw.force_rate_hz);
-      for (int a = 0; a < 3; ++a) g += "," + num(raw.force_N(i, a));
+      for (int a = 0; a < 3; ++a) (g += ',') += num(raw.force_N(i, a));
       for (const auto& pf : raw.plate_force_N) {
-        for (int a = 0; a < 3; ++a) g += "," + num(pf(i, a));
+        for (int a = 0; a < 3; ++a) (g += ',') += num(pf(i, a));
       }
       g += "\n";
     }
@@ -92,7 +92,7 @@ void add_convert_command(CLI::App& app, int& exit_code) {
     for (Eigen::Index i = 0; i < nm; ++i) {
       m += num(raw.marker_t0_s + static_cast<double>(i) / raw.marker_rate_hz);
       for (const auto& pos : raw.markers_m) {
-        for (int a = 0; a < 3; ++a) m += "," + num(pos(i, a));
+        for (int a = 0; a < 3; ++a) (m += ',') += num(pos(i, a));
       }
       m += "\n";
     }

@@ -27,7 +27,10 @@ std::vector<std::filesystem::path> plot_fig5(const std::vector<Fig5Panel>& panel
         f.push_back(pt.dE_fore_J);
         st.push_back(pt.dE_step_J);
       }
-      const std::string block = "p" + std::to_string(p) + "s" + std::to_string(s);
+      std::string block = "p";
+      block += std::to_string(p);
+      block += 's';
+      block += std::to_string(s);
       body += data_block(block, {ph, h, f, st});
       const std::string c = colours[s];
       const bool key = p == 0;

@@ -26,7 +26,8 @@ std::string data_block(const std::string& name, const std::vector<std::vector<do
       } else {
         std::snprintf(buf, sizeof buf, "NaN");
       }
-      out += (c ? " " : "") + std::string(buf);
+      if (c) out += ' ';
+      out += buf;
     }
     out += "\n";
   }

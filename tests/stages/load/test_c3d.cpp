@@ -359,10 +359,10 @@ TEST(C3dSynthetic, MoreThan255PointsAndChannels) {
   std::vector<std::string> pl, al;
   for (int i = 0; i < 300; ++i) {
     s.points.push_back(Eigen::MatrixXd::Constant(2, 3, i));
-    pl.push_back("P" + std::to_string(i + 1));
+    pl.push_back(std::string("P").append(std::to_string(i + 1)));
   }
   s.analog = Eigen::MatrixXd::Constant(2, 270, 100.0);
-  for (int i = 0; i < 270; ++i) al.push_back("A" + std::to_string(i + 1));
+  for (int i = 0; i < 270; ++i) al.push_back(std::string("A").append(std::to_string(i + 1)));
   s.params = standard_parameters(s, {}, {});
   auto split = [](const std::vector<std::string>& v, std::size_t from, std::size_t to) {
     return std::vector<std::string>(v.begin() + static_cast<long>(from),
