@@ -1,7 +1,7 @@
 #pragma once
 // SHA-256 (FIPS 180-4), used to record the exact bytes of every source file
-// in /raw so each output can be traced to its inputs. Hand-written to avoid a
-// crypto dependency for a provenance hash.
+// in /raw so each output can be traced to its inputs. OpenSSL's implementation
+// (cmake/QuadwalkCrypto.cmake), checked against the FIPS vectors and hashlib.
 
 #include <cstdint>
 #include <string>
