@@ -150,8 +150,8 @@ std::vector<Eigen::MatrixXd> read_array3(const H5::Group& g, const std::string& 
 
 void write_scalar(H5::Group& g, const std::string& name, double value, const std::string& units) {
   // A scalar result is an attribute of its stage group, not a dataset: an HDF5 dataset costs
-  // an object header, a link and its own `units` attribute, and the ~45 scalars of a trial
-  // were ~15% of its run time (docs/performance.md). The name carries the units instead.
+  // an object header, a link and its own `units` attribute for one number (CHANGELOG.md, the
+  // performance work of 0.1.0). The name carries the units instead.
   require_units_in_name("h5::write_scalar", name, units);
   set_attr(g, name, value);
 }

@@ -17,8 +17,8 @@ struct ModelInput {
   double T_s = 0;        // stride period
   double phase_pct = 0;  // limb phase (Eq. 3 input; Eq. 1 with PhaseInput::timing)
   // Fill ModelOutput::series at params.sample_rate_hz. The pipeline samples the model on the
-  // observed stride's time base instead (sample_stride) and turns this off: the unused series
-  // was ~3% of a trial's run time.
+  // observed stride's time base instead (sample_stride) and turns this off: the series would be
+  // computed for nothing.
   bool sample_own_series = true;
 };
 
