@@ -23,8 +23,10 @@ fi
 
 if [ "${1:-}" = "--deps-only" ]; then exit 0; fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo
-cmake --build build -j"$(nproc)" --target quadwalk
+# The user's build: Release, warnings shown but never errors (the `release` preset of
+# CMakePresets.json; scripts/test.sh builds the same folder with warnings as errors).
+cmake --preset release
+cmake --build --preset release -j"$(nproc)" --target quadwalk
 
 # The main job: the bundled study through every stage; tables and figures
 # in out/summary/ (trials.csv, table1.csv, Fig. 4, Fig. 3, report.html).
