@@ -49,9 +49,7 @@ std::vector<std::string> ParamSet::validate() const {
   for (const StageDecl* s : registry_->stages()) {
     for (const auto& problem : s->validate(at(s->name))) {
       // Some stages' messages already name their section.
-      out.push_back(problem.rfind(s->name + ".", 0) == 0 || problem.rfind("mass_bias_p", 0) == 0
-                        ? problem
-                        : s->name + ": " + problem);
+      out.push_back(problem.rfind(s->name + ".", 0) == 0 ? problem : s->name + ": " + problem);
     }
   }
   return out;

@@ -150,10 +150,6 @@ void remove_stale_temporaries(const fs::path& dir) {
   }
 }
 
-std::vector<std::string> stage_groups(const Registry& registry) {
-  return registry.names();
-}
-
 std::string trial_name(const fs::path& trial_dir) {
   fs::path p = trial_dir.lexically_normal();
   if (p.filename().empty()) p = p.parent_path();
@@ -195,7 +191,7 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
         run.summary =
             summary_from_json(nlohmann::json::parse(h5::attr_string(old_root, "summary_json")));
         run.up_to_date = true;
-        run.reused = stage_groups(registry);
+        run.reused = registry.names();
         return run;
       }
       for (std::size_t i = 0; i < expected.size(); ++i) fresh[i] = group_fresh(*old, expected[i]);

@@ -45,9 +45,6 @@ struct TrialRun {
 // The trial's name: the last component of its folder.
 std::string trial_name(const std::filesystem::path& trial_dir);
 
-// The stage groups of a trial file, in pipeline order.
-std::vector<std::string> stage_groups(const Registry& registry = builtin_registry());
-
 // What every result depends on besides its inputs and settings: "quadwalk <version> <commit>"
 // (stages/common/version.hpp). Part of every stage's input hash, so an upgrade recomputes.
 std::string code_identity();

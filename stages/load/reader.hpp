@@ -32,6 +32,8 @@ class TrialFolder {
   bool has(const std::string& name) const { return cache_.exists(dir_ / name); }
   // The folder's regular files, sorted.
   const std::vector<std::filesystem::path>& files() const;
+  // Those whose extension is `ext` (".c3d"), in any case.
+  std::vector<std::filesystem::path> files_with_extension(const std::string& ext) const;
 
  private:
   std::filesystem::path dir_;

@@ -50,4 +50,12 @@ std::string lower_extension(const std::filesystem::path& p) {
   return e;
 }
 
+std::vector<std::filesystem::path> TrialFolder::files_with_extension(const std::string& ext) const {
+  std::vector<std::filesystem::path> out;
+  for (const auto& p : files()) {
+    if (lower_extension(p) == ext) out.push_back(p);
+  }
+  return out;
+}
+
 }  // namespace quadwalk

@@ -279,7 +279,8 @@ TEST(StudyStages, MalformedRegistryIsRefused) {
 
 // The real figures from real trial files (two trials of the bundled dog3): needs gnuplot.
 TEST(StudyStages, FiguresRebuildOnlyWhenTheirTrialsChange) {
-  if (!gnuplot_available()) GTEST_SKIP() << "gnuplot not installed";
+  // gnuplot is part of the install (scripts/setup.sh installs gnuplot-nox): never skipped.
+  ASSERT_TRUE(gnuplot_available()) << "gnuplot not found: scripts/setup.sh --deps-only installs it";
   const TempDir out = TempDir::for_current_test();
   const DogConfig dog = load_dog_file(fixture::source_dir() / "config/dogs/dog3.yaml");
   StudySummary s;
@@ -355,7 +356,8 @@ TEST(StudyStages, RunAndSummarizeShareTheRecords) {
                      "up to date -; failed fig4,fig3 (built again by the next run)"),
             std::string::npos)
       << log;
-  if (!gnuplot_available()) GTEST_SKIP() << "gnuplot not installed";
+  // gnuplot is part of the install (scripts/setup.sh installs gnuplot-nox): never skipped.
+  ASSERT_TRUE(gnuplot_available()) << "gnuplot not found: scripts/setup.sh --deps-only installs it";
   log = run(study_run);
   EXPECT_NE(log.find("quadwalk: summaries: rebuilt fig4,fig3; up to date trials,table1,"
                      "fig4_fits,report\n"),

@@ -37,24 +37,14 @@ Raw raw_from_c3d(const c3d::C3dFile& f, const c3d::PlateForces& plates) {
 
 namespace {
 
-bool has_c3d_extension(const fs::path& p) {
-  std::string e = p.extension().string();
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e == ".c3d";
-}
-
 std::vector<fs::path> claim_folder(const TrialFolder& folder, bool) {
-  std::vector<fs::path> out;
-  for (const auto& p : folder.files()) {
-    if (has_c3d_extension(p)) out.push_back(p);
-  }
-  return out;
+  return folder.files_with_extension(".c3d");
 }
 
 // By content (the 0x50 keys and the processor byte), or by the extension, so that the C3D
 // reader says what is wrong with a damaged .c3d.
 bool claims_file(const fs::path& path, std::string_view bytes) {
-  return has_c3d_extension(path) ||
+  return lower_extension(path) == ".c3d" ||
          c3d::looks_like_c3d({reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()});
 }
 

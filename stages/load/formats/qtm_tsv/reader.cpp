@@ -12,18 +12,8 @@ namespace fs = std::filesystem;
 namespace quadwalk {
 namespace {
 
-bool has_tsv_extension(const fs::path& p) {
-  std::string e = p.extension().string();
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e == ".tsv";
-}
-
 std::vector<fs::path> claim_folder(const TrialFolder& folder, bool) {
-  std::vector<fs::path> out;
-  for (const auto& p : folder.files()) {
-    if (has_tsv_extension(p)) out.push_back(p);
-  }
-  return out;
+  return folder.files_with_extension(".tsv");
 }
 
 bool claims_file(const fs::path&, std::string_view bytes) {
