@@ -76,7 +76,13 @@ void quiet_errors() {
 }
 
 H5::H5File create_file(const std::string& path) {
-  return H5::H5File(path, H5F_ACC_TRUNC);
+  // No data-sieve buffer: sieving gathers small partial reads and writes of one dataset, but
+  // quadwalk writes every dataset whole, once. With it HDF5 allocated and zeroed a buffer of
+  // each dataset's size for every write, only to copy the data through it (a sixth of a
+  // study's page faults, docs/performance.md). The file's bytes are the same.
+  H5::FileAccPropList access;
+  H5Pset_sieve_buf_size(access.getId(), 0);
+  return H5::H5File(path, H5F_ACC_TRUNC, H5::FileCreatPropList::DEFAULT, access);
 }
 
 H5::Group create_group(H5::Group& parent, const std::string& name) {

@@ -1,6 +1,6 @@
 #pragma once
 // SHA-256 (FIPS 180-4), used to record the exact bytes of every source file
-// in /raw so each output can be traced to its inputs. OpenSSL's implementation
+// in /raw so each output can be traced to its inputs. nettle's implementation
 // (cmake/QuadwalkCrypto.cmake), checked against the FIPS vectors and hashlib.
 
 #include <cstdint>
