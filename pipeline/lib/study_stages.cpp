@@ -284,18 +284,24 @@ StudyStagesResult run_study_stages(const StudySummary& s, const fs::path& out_di
       }
       after_hashes.push_back(it->second);
     }
-    const std::string hash = sha256_hex(study_stage_input_text(stage, s, options, after_hashes));
-    hashes[stage.name] = hash;
     const nlohmann::ordered_json* old =
         old_records.contains(stage.name) && old_records[stage.name].is_object()
             ? &old_records[stage.name]
             : nullptr;
 
     if (stage.figure && !options.figures) {
+      // Not built: what exists is the last build's result, so a later stage that comes after
+      // this one sees that build's hash. Its inputs are not even gathered (Fig. 3's would
+      // open the trials' HDF5 files).
       if (old) records[stage.name] = *old;
+      hashes[stage.name] = old && old->contains("input_hash") && (*old)["input_hash"].is_string()
+                               ? (*old)["input_hash"].get<std::string>()
+                               : std::string();
       result.skipped.push_back(stage.name);
       continue;
     }
+    const std::string hash = sha256_hex(study_stage_input_text(stage, s, options, after_hashes));
+    hashes[stage.name] = hash;
     const std::vector<std::string> outputs = stage.outputs(s);
     bool fresh = !options.force && old && recorded_as(*old, stage.version, hash);
     for (const auto& o : outputs) fresh = fresh && fs::exists(dir / o);
