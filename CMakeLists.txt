@@ -23,6 +23,7 @@ find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode kinsol nvecserial sunmatrixd
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 include(cmake/QuadwalkHdf5.cmake)  # the quadwalk_hdf5 target (static archives preferred)
 include(cmake/QuadwalkCrypto.cmake)  # quadwalk_crypto: nettle's SHA-256
+include(cmake/QuadwalkLibyaml.cmake)  # quadwalk_libyaml: the trial.yaml parser
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)

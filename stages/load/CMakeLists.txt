@@ -7,6 +7,6 @@ quadwalk_library(quadwalk_load SOURCES
   formats/c3d/c3d.cpp formats/c3d/c3d_forceplate.cpp formats/c3d/reader.cpp
   formats/qtm_tsv/qtm_tsv.cpp formats/qtm_tsv/reader.cpp
   formats/opensim/opensim.cpp formats/opensim/reader.cpp
-  DEPS quadwalk_common quadwalk_h5store Eigen3::Eigen yaml-cpp)
+  DEPS quadwalk_common quadwalk_h5store Eigen3::Eigen quadwalk_libyaml)
 # The load stage's declaration (its /raw layout is write_raw/read_raw).
 quadwalk_library(quadwalk_load_stage SOURCES load_stage.cpp DEPS quadwalk_load quadwalk_h5store)

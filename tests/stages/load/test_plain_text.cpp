@@ -168,6 +168,37 @@ TEST(TrialYaml, TruthBlockIgnoredLinesAsInTheFile) {
                InputError);
 }
 
+// The YAML corners the event parser resolves itself (stages/load/trial_yaml.cpp): aliases,
+// nulls, complex keys, empty files, further documents.
+TEST(TrialYaml, AliasesNullsKeysAndDocuments) {
+  std::vector<std::string> w;
+  // An alias to an anchored scalar is that scalar's text, inside the truth block or not.
+  EXPECT_EQ(parse_trial_yaml("truth: {label: &s slow}\nspeed_label: *s\n", "t.yaml", w).speed_label,
+            "slow");
+  EXPECT_EQ(parse_trial_yaml("dog: &d dog2\nnotes: *d\n", "t.yaml", w).notes, "dog2");
+  auto error_at = [&](const std::string& text) -> std::pair<long, std::string> {
+    try {
+      parse_trial_yaml(text, "t.yaml", w);
+    } catch (const InputError& e) {
+      return {e.line(), e.message()};
+    }
+    return {-1, "no error"};
+  };
+  const auto unknown = error_at("dog: dog1\nnotes: *nowhere\n");
+  EXPECT_EQ(unknown.first, 2);
+  EXPECT_NE(unknown.second.find("unknown anchor 'nowhere'"), std::string::npos) << unknown.second;
+  // YAML's nulls are no text; a quoted "null" is.
+  EXPECT_EQ(error_at("dog: ~\n").second, "expected a text value");
+  EXPECT_EQ(error_at("dog:\nnotes: x\n").first, 1);
+  EXPECT_EQ(parse_trial_yaml("dog: \"null\"\n", "t.yaml", w).dog, "null");
+  EXPECT_NE(error_at("? [a, b]\n: x\n").second.find("plain text key"), std::string::npos);
+  EXPECT_NE(error_at("- dog1\n").second.find("expected a mapping"), std::string::npos);
+  // Empty or comment-only files have no metadata; only the first document is read.
+  EXPECT_EQ(parse_trial_yaml("", "t.yaml", w).dog, "");
+  EXPECT_EQ(parse_trial_yaml("# nothing\n", "t.yaml", w).dog, "");
+  EXPECT_EQ(parse_trial_yaml("dog: a\n---\ndog: b\n", "t.yaml", w).dog, "a");
+}
+
 TEST(TrialYaml, BundledSampleParsesToTheSameMeta) {
   const std::string path =
       std::string(QUADWALK_SOURCE_DIR) + "/sample_trials/dog1/trial_01/trial.yaml";
