@@ -123,9 +123,11 @@ CsvTable parse_csv_table(std::string_view text, const std::string& file) {
       }
       // One row per remaining line at most: reserving that much once avoids regrowing every
       // column (each regrowth copies the column and touches fresh memory).
-      const std::string_view rest = pos < text.size() ? text.substr(pos) : std::string_view();
-      const auto rows_left =
-          static_cast<std::size_t>(std::count(rest.begin(), rest.end(), '\n')) + 1;
+      std::size_t rows_left = 1;
+      for (std::size_t at = text.find('\n', pos); at != std::string_view::npos;
+           at = text.find('\n', at + 1)) {
+        ++rows_left;
+      }
       table.values.resize(table.columns.size());
       for (auto& column : table.values) column.reserve(rows_left);
       table.line_of_row.reserve(rows_left);
