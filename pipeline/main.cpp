@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "pipeline/cli/commands.hpp"
+#include "pipeline/lib/run_lock.hpp"
 #include "stages/common/errors.hpp"
 #include "stages/common/version.hpp"
 
@@ -36,6 +37,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;
+  } catch (const quadwalk::LockBusy& e) {
+    // Another run holds the output folder: nothing was done (docs/spec/interface.md).
+    std::cerr << "quadwalk: " << e.what() << "\n";
+    return 3;
   } catch (const quadwalk::ConfigError& e) {
     std::cerr << "quadwalk: configuration error: " << e.what() << "\n";
     return 2;

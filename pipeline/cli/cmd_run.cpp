@@ -1,4 +1,4 @@
-// `quadwalk run CONFIG.yaml [-o OUT] [-j N] [--force] [--shard K/N] [-q|-v]`:
+// `quadwalk run CONFIG.yaml [-o OUT] [-j N] [--force] [--shard K/N] [--wait] [-q|-v]`:
 // every trial of a study (or of one dog file) through every stage, then the
 // study stages (pipeline/lib/study_stages.hpp): the summaries under OUT/summary/, each
 // rebuilt only when what it reads changed.
@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -34,6 +35,22 @@ std::string join(const std::vector<std::string>& v) {
 
 }  // namespace
 
+RunLock lock_out_dir(const std::filesystem::path& out, const std::string& command, bool wait,
+                     bool quiet) {
+  RunLock::Options lo;
+  lo.wait = wait;
+  lo.on_wait = [&](const LockHolder& h) {
+    std::cerr << "quadwalk: waiting for " << (out / kRunLockFile).string() << ", held by "
+              << describe(h) << "\n";
+  };
+  RunLock lock = RunLock::acquire(out, command, lo);
+  if (lock.taken_over() && !quiet) {
+    std::cerr << "quadwalk: took over " << lock.file().string() << " from "
+              << describe(*lock.taken_over()) << " (that process is gone)\n";
+  }
+  return lock;
+}
+
 void add_run_command(CLI::App& app, int& exit_code) {
   struct Options {
     std::string config;
@@ -44,6 +61,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     bool quiet = false;
     bool verbose = false;
     bool no_figures = false;
+    bool wait = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
@@ -62,6 +80,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_flag("-v,--verbose", opt->verbose, "print the stages recomputed and reused per trial");
   sub->add_flag("--no-figures", opt->no_figures,
                 "write the summary tables and figure data but draw no figure (no gnuplot)");
+  sub->add_flag("--wait", opt->wait,
+                "when another run holds OUT's lock, wait for it (default: exit with status 3)");
   sub->callback([opt, &exit_code] {
     int shard_k = 1, shard_n = 1;
     if (!opt->shard.empty()) {
@@ -76,6 +96,14 @@ void add_run_command(CLI::App& app, int& exit_code) {
     std::vector<BatchJob> jobs = study_jobs(study);  // validates every glob before any work
     if (shard_n > 1) jobs = shard_of(jobs, shard_k, shard_n);
     const std::filesystem::path out = opt->out_dir;
+    // Shards run side by side by design (no two write the same file, none the summaries);
+    // whole runs, which write the summaries, one at a time on an OUT.
+    std::optional<RunLock> lock;
+    if (shard_n == 1) {
+      std::filesystem::create_directories(out);
+      lock.emplace(lock_out_dir(out, "quadwalk run " + opt->config + " -o " + out.string(),
+                                opt->wait, opt->quiet));
+    }
     for (const auto& d : study.dogs) {
       std::filesystem::create_directories(out / d.id);
       remove_stale_temporaries(out / d.id);

@@ -205,6 +205,17 @@ std::vector<BatchJob> shard_of(const std::vector<BatchJob>& jobs, int k, int n) 
   return out;
 }
 
+std::vector<BatchJob> jobs_without_result(const std::vector<BatchJob>& jobs,
+                                          const fs::path& out_dir) {
+  std::vector<BatchJob> out;
+  for (const BatchJob& job : jobs) {
+    std::error_code ec;
+    const fs::path file = out_dir / job.dog->id / (trial_name(job.trial_dir) + ".h5");
+    if (!fs::is_regular_file(file, ec)) out.push_back(job);
+  }
+  return out;
+}
+
 BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& options,
                       const BatchProgress& progress) {
   BatchResult result;

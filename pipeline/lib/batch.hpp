@@ -39,6 +39,12 @@ std::vector<BatchJob> study_jobs(const StudyConfig& study);
 // shard (i mod N) + 1.
 std::vector<BatchJob> shard_of(const std::vector<BatchJob>& jobs, int k, int n);
 
+// The study's trials that have no trial file in out_dir (OUT/<dog>/<trial>.h5, the file
+// process_trial leaves complete or not at all), in job order: those of a shard that was
+// cancelled, timed out or never ran. A failed trial has a file (its row says why).
+std::vector<BatchJob> jobs_without_result(const std::vector<BatchJob>& jobs,
+                                          const std::filesystem::path& out_dir);
+
 // Called in the parent after each trial finishes (for progress and logs):
 // (index of the job, number done so far, the run).
 using BatchProgress = std::function<void(std::size_t, std::size_t, const TrialRun&)>;

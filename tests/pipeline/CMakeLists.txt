@@ -8,10 +8,15 @@ add_dependencies(test_pipeline quadwalk)
 # The batch's worker processes (one killed on purpose): its own binary, as it forks.
 quadwalk_test(test_batch SOURCES test_batch.cpp trial_fixture.cpp DEPS quadwalk_pipeline)
 
+# OUT's lock (pipeline/lib/run_lock.hpp): its holders are forked children.
+quadwalk_test(test_run_lock SOURCES test_run_lock.cpp DEPS quadwalk_pipeline)
+
 # The command line: exit statuses and the printed row.
 # Each script works in a fresh temporary folder of its own (mktemp -d), removed at exit.
 add_test(NAME cli_trial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trial.sh $<TARGET_FILE:quadwalk>
          ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_run_lock COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_lock.sh
+         $<TARGET_FILE:quadwalk> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_formats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_formats.sh $<TARGET_FILE:quadwalk>
          ${PROJECT_SOURCE_DIR})
 
