@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   quadwalk::cli::add_limit_command(app, exit_code);
   quadwalk::cli::add_simulate_command(app, exit_code);
   quadwalk::cli::add_params_command(app, exit_code);
+  quadwalk::cli::add_slurm_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -24,6 +24,7 @@ void add_sweep_command(CLI::App& app, int& exit_code);
 void add_limit_command(CLI::App& app, int& exit_code);
 void add_simulate_command(CLI::App& app, int& exit_code);
 void add_params_command(CLI::App& app, int& exit_code);
+void add_slurm_command(CLI::App& app, int& exit_code);
 
 // OUT's lock for a command that writes OUT's summaries (`run` without --shard, `summarize`):
 // waits for it with `wait` (saying so once on stderr), else throws LockBusy; says when it took

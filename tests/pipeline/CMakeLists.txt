@@ -17,6 +17,8 @@ add_test(NAME cli_trial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trial.sh $<
          ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_run_lock COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_lock.sh
          $<TARGET_FILE:quadwalk> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_slurm.sh $<TARGET_FILE:quadwalk>
+         ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_formats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_formats.sh $<TARGET_FILE:quadwalk>
          ${PROJECT_SOURCE_DIR})
 
