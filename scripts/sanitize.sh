@@ -39,4 +39,6 @@ cmake --build "$BUILD" -j"$JOBS"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/robustness/lsan.supp:print_suppressions=0}
-ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS"
+# Not the `cluster` tests (a real Slurm, tests/cluster/): they test the scheduling, not memory
+# safety, and take a minute that the Release leg has already spent.
+ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" --label-exclude cluster

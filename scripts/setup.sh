@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(cmake g++ pkg-config libeigen3-dev libsundials-dev libhdf5-dev hdf5-tools
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libfmt-dev
-  nlohmann-json3-dev libssl-dev gnuplot-nox python3-h5py python3-scipy python3-numpy)
+  nlohmann-json3-dev libssl-dev gnuplot-nox python3-h5py python3-scipy python3-numpy
+  slurm-wlm munge)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
