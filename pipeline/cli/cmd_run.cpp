@@ -154,7 +154,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
       if (!opt->quiet) {
         std::cerr << "quadwalk: shard " << shard_k << "/" << shard_n
                   << " done; when every shard has finished, run: quadwalk summarize "
-                  << out.string() << "\n";
+                  << out.string() << " --config " << opt->config << "\n";
       }
     } else {
       StudySummary s;

@@ -169,7 +169,7 @@ fs::path summary_script(const SlurmJob& j) {
 
 std::string header(const std::vector<std::string>& lines, const std::string& what) {
   std::string s = "#!/bin/bash\n# Written by `quadwalk slurm` (quadwalk " +
-                  std::string(kQuadwalkVersion) + ", " + kBuildCommit + "): " + what + "\n";
+                  std::string(kQuadwalkVersion) + ", " + kBuildCommit + ").\n# " + what + "\n";
   for (const auto& l : lines) s += "#SBATCH " + l + "\n";
   return s;
 }
@@ -180,7 +180,7 @@ std::string dependency(const std::string& array_id) {
 
 std::string array_text(const SlurmJob& j) {
   const std::string n = std::to_string(j.tasks);
-  return header(j.array_lines, "the study's " + std::to_string(j.trials) + " trials in " + n +
+  return header(j.array_lines, "The study's " + std::to_string(j.trials) + " trials in " + n +
                                    " array tasks;\n# task K computes shard K/" + n +
                                    " (trial i belongs to shard (i mod " + n +
                                    ") + 1). Then summarize.sbatch.") +
@@ -195,7 +195,7 @@ std::string summary_text(const SlurmJob& j) {
   const std::string a = shell_word(array_script(j).string());
   const std::string s = shell_word(summary_script(j).string());
   return header(j.summary_lines,
-                "the summaries, once every task of array.sbatch\n# has ended (" +
+                "The summaries, once every task of array.sbatch has ended\n# (" +
                     dependency("<array id>") +
                     ": a failed or cancelled task too, whose trials\n# are then listed as "
                     "having no result).") +
