@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "pipeline/cli/commands.hpp"
+#include "pipeline/lib/run_lock.hpp"
 #include "stages/common/errors.hpp"
 #include "stages/common/version.hpp"
 
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   quadwalk::cli::add_limit_command(app, exit_code);
   quadwalk::cli::add_simulate_command(app, exit_code);
   quadwalk::cli::add_params_command(app, exit_code);
+  quadwalk::cli::add_slurm_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -36,6 +38,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;
+  } catch (const quadwalk::LockBusy& e) {
+    // Another run holds the output folder: nothing was done (docs/spec/interface.md).
+    std::cerr << "quadwalk: " << e.what() << "\n";
+    return 3;
   } catch (const quadwalk::ConfigError& e) {
     std::cerr << "quadwalk: configuration error: " << e.what() << "\n";
     return 2;
