@@ -3,14 +3,27 @@
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <exception>
 #include <iostream>
 
 #include "pipeline/cli/commands.hpp"
+#include "pipeline/lib/interrupt.hpp"
 #include "stages/common/errors.hpp"
 #include "stages/common/version.hpp"
 
+namespace {
+
+int interrupted(int sig) {
+  std::cerr << "quadwalk: interrupted (" << (sig == SIGINT ? "SIGINT" : "SIGTERM")
+            << "): stopped; no temporary file is left and nothing half-made is kept\n";
+  return quadwalk::interrupted_exit_status(sig);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  quadwalk::install_interrupt_handlers();
   CLI::App app{"quadwalk: forceplate mechanics of quadrupedal walking (Usherwood et al.)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("quadwalk ") + quadwalk::kQuadwalkVersion + " (" +
@@ -36,6 +49,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;
+  } catch (const quadwalk::Interrupted& e) {
+    return interrupted(e.signal);
   } catch (const quadwalk::ConfigError& e) {
     std::cerr << "quadwalk: configuration error: " << e.what() << "\n";
     return 2;
@@ -43,5 +58,8 @@ int main(int argc, char** argv) {
     std::cerr << "quadwalk: " << e.what() << "\n";
     return 1;
   }
+  // A signal after the command's last safe point: its work is complete, but it was asked to
+  // stop, and says so as a shell expects.
+  if (const int sig = quadwalk::interrupt_signal()) return interrupted(sig);
   return exit_code;
 }

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <set>
 
 #include "pipeline/cli/commands.hpp"
+#include "pipeline/lib/output_file.hpp"
 #include "stages/common/errors.hpp"
 #include "stages/load/lab_files.hpp"
 
@@ -42,12 +42,6 @@ std::vector<std::string> csv_names(const std::vector<std::string>& names,
     out.push_back(u);
   }
   return out;
-}
-
-void write_file(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  if (!out) throw InputError(p.string(), "cannot write file");
 }
 
 }  // namespace
@@ -82,7 +76,7 @@ void add_convert_command(CLI::App& app, int& exit_code) {
       }
       g += "\n";
     }
-    write_file(dir / "grf.csv", g);
+    write_file_atomically(dir / "grf.csv", g);
 
     const std::vector<std::string> names = csv_names(raw.marker_names, raw.warnings);
     std::string m = "time";
@@ -96,7 +90,7 @@ void add_convert_command(CLI::App& app, int& exit_code) {
       }
       m += "\n";
     }
-    write_file(dir / "markers.csv", m);
+    write_file_atomically(dir / "markers.csv", m);
     for (const auto& w : raw.warnings) std::cerr << "quadwalk: " << w << "\n";
     std::cerr << "quadwalk: wrote " << (dir / "grf.csv").string() << " (" << raw.force_N.rows()
               << " samples at " << raw.force_rate_hz << " Hz, " << raw.plate_force_N.size()

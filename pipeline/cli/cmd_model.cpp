@@ -13,11 +13,12 @@
 #include <string>
 
 #include "pipeline/cli/commands.hpp"
+#include "pipeline/lib/output_file.hpp"
 #include "stages/common/constants.hpp"
 #include "stages/common/errors.hpp"
 #include "stages/common/h5store.hpp"
-#include "stages/model/model_stage.hpp"
 #include "stages/model/model.hpp"
+#include "stages/model/model_stage.hpp"
 
 namespace quadwalk::cli {
 
@@ -83,11 +84,17 @@ nlohmann::json to_json(const model::ModelOutput& o) {
 void write_h5(const std::string& path, const model::ModelOutput& o) {
   h5::quiet_errors();
   try {
-    H5::H5File file(path, H5F_ACC_TRUNC);
-    H5::Group root = file.openGroup("/");
-    H5::Group g = h5::create_group(root, "model");
-    // The same layout as a trial file's /model (the compression ratios stay NaN).
-    model_stage().write(g, std::any(matched_model(o, o.series)));
+    H5::H5File file = h5::create_in_memory(path);
+    std::string image;
+    {
+      H5::Group root = file.openGroup("/");
+      H5::Group g = h5::create_group(root, "model");
+      // The same layout as a trial file's /model (the compression ratios stay NaN).
+      model_stage().write(g, std::any(matched_model(o, o.series)));
+    }
+    image = h5::file_image(file);
+    file.close();
+    write_file_atomically(path, image);
   } catch (const H5::Exception& e) {
     throw std::runtime_error("cannot write " + path + ": " + e.getDetailMsg());
   }

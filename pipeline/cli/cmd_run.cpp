@@ -13,6 +13,7 @@
 
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/lib/batch.hpp"
+#include "pipeline/lib/output_file.hpp"
 #include "pipeline/lib/study_stages.hpp"
 #include "stages/common/errors.hpp"
 
@@ -76,10 +77,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
     std::vector<BatchJob> jobs = study_jobs(study);  // validates every glob before any work
     if (shard_n > 1) jobs = shard_of(jobs, shard_k, shard_n);
     const std::filesystem::path out = opt->out_dir;
-    for (const auto& d : study.dogs) {
-      std::filesystem::create_directories(out / d.id);
-      remove_stale_temporaries(out / d.id);
-    }
+    // Every folder written into, checked before any work: none may lead outside OUT.
+    for (const auto& d : study.dogs) remove_stale_temporaries(output_folder(out, d.id));
+    if (shard_n == 1) output_folder(out, "summary");
 
     const bool tty = ::isatty(STDERR_FILENO) != 0 && !opt->quiet;
     const auto t0 = std::chrono::steady_clock::now();
@@ -114,6 +114,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     bo.jobs = opt->jobs;
     bo.force = opt->force;
     const BatchResult result = run_batch(jobs, bo, progress);
+    bool summaries_failed = false;
     if (tty) std::cerr << "\n";
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -142,10 +143,15 @@ void add_run_command(CLI::App& app, int& exit_code) {
       so.force = opt->force;
       const StudyStagesResult built = run_study_stages(s, out, so);
       for (const auto& n : built.notes) std::cerr << "quadwalk: " << n << "\n";
+      for (const auto& e : built.errors) std::cerr << "quadwalk: error: summary " << e << "\n";
       if (opt->verbose) std::cerr << "quadwalk: " << study_stages_line(built) << "\n";
-      if (!opt->quiet) std::cerr << "quadwalk: summaries in " << (out / "summary").string() << "\n";
+      if (!opt->quiet || !built.errors.empty()) {
+        std::cerr << "quadwalk: summaries in " << (out / "summary").string()
+                  << (built.errors.empty() ? "" : " (incomplete: see the errors above)") << "\n";
+      }
+      if (!built.errors.empty()) summaries_failed = true;
     }
-    exit_code = result.failed > 0 ? 1 : 0;
+    exit_code = result.failed > 0 || summaries_failed ? 1 : 0;
   });
 }
 

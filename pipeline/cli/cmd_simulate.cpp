@@ -6,12 +6,12 @@
 #include <fmt/core.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <set>
 
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/lib/config.hpp"
+#include "pipeline/lib/output_file.hpp"
 #include "stages/common/errors.hpp"
 #include "stages/model/model_stage.hpp"
 #include "stages/simulate/simulate.hpp"
@@ -21,20 +21,6 @@
 namespace fs = std::filesystem;
 
 namespace quadwalk::cli {
-
-namespace {
-
-void write_file(const fs::path& p, const std::string& text) {
-  const fs::path tmp = p.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, p);
-}
-
-}  // namespace
 
 void add_simulate_command(CLI::App& app, int& exit_code) {
   struct Options {
@@ -73,9 +59,9 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
         const SimulatedTrial t = synthesize_trial(s);
         const fs::path dir = dog_dir / s.name;
         fs::create_directories(dir);
-        write_file(dir / "grf.csv", format_grf_csv(t));
-        write_file(dir / "markers.csv", format_markers_csv(t));
-        write_file(dir / "trial.yaml", format_trial_yaml(t, provenance));
+        write_file_atomically(dir / "grf.csv", format_grf_csv(t));
+        write_file_atomically(dir / "markers.csv", format_markers_csv(t));
+        write_file_atomically(dir / "trial.yaml", format_trial_yaml(t, provenance));
         const Truth& r = t.truth;
         std::cout << fmt::format(
             "{},{},{},{:.4f},{:.4f},{:.2f},{:.2f},{:.4f},{:.3f},{:.4f},{:.3f},{:.4f},{:.4f}\n",

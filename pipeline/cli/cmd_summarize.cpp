@@ -41,13 +41,14 @@ void add_summarize_command(CLI::App& app, int& exit_code) {
     so.force = opt->force;
     const StudyStagesResult built = run_study_stages(s, opt->out_dir, so);
     for (const auto& n : built.notes) std::cerr << "quadwalk: " << n << "\n";
+    for (const auto& e : built.errors) std::cerr << "quadwalk: error: summary " << e << "\n";
     if (opt->verbose) std::cerr << "quadwalk: " << study_stages_line(built) << "\n";
     int failed = 0;
     for (const auto& t : s.trials) failed += t.ok() ? 0 : 1;
     std::cerr << "quadwalk: " << s.trials.size() << " trials (" << failed
               << " failed) summarised in "
               << (std::filesystem::path(opt->out_dir) / "summary").string() << "\n";
-    exit_code = 0;
+    exit_code = built.errors.empty() ? 0 : 1;
   });
 }
 

@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -15,9 +14,10 @@
 #include <vector>
 
 #include "pipeline/cli/commands.hpp"
+#include "pipeline/lib/fig5.hpp"
+#include "pipeline/lib/output_file.hpp"
 #include "stages/common/constants.hpp"
 #include "stages/common/errors.hpp"
-#include "pipeline/lib/fig5.hpp"
 #include "stages/model/sweep.hpp"
 
 namespace quadwalk::cli {
@@ -68,9 +68,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
 
     std::filesystem::create_directories(opt->out);
     const std::filesystem::path csv = std::filesystem::path(opt->out) / "sweep.csv";
-    std::ofstream f(csv);
-    if (!f) throw std::runtime_error("cannot write " + csv.string());
-    f << "panel,phase_pct,strategy,dE_hind_J,dE_fore_J,dE_step_J\n";
+    std::string f = "panel,phase_pct,strategy,dE_hind_J,dE_fore_J,dE_step_J\n";
     std::size_t rows = 0;
     std::vector<Fig5Panel> figure;
     nlohmann::json settings;
@@ -83,7 +81,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       const auto pts = model::collision_sweep(m, th, opt->froude, phases, p);
       figure.push_back({panel, pts});
       for (const auto& r : pts) {
-        f << fmt::format("{},{:.6g},{},{:.10g},{:.10g},{:.10g}\n", panel, r.phase_pct,
+        f += fmt::format("{},{:.6g},{},{:.10g},{:.10g},{:.10g}\n", panel, r.phase_pct,
                          model::to_string(r.strategy), r.dE_hind_J, r.dE_fore_J, r.dE_step_J);
         ++rows;
       }
@@ -96,10 +94,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
                                                    {"V_mps", V},
                                                    {"T_s", 4.0 * m.hindlimb_m * std::sin(th) / V}};
     }
-    f.close();
-    if (!f) throw std::runtime_error("error writing " + csv.string());
-    std::ofstream js(std::filesystem::path(opt->out) / "sweep_settings.json");
-    js << settings.dump(2) << "\n";
+    write_file_atomically(csv, f);
+    write_file_atomically(std::filesystem::path(opt->out) / "sweep_settings.json",
+                          settings.dump(2) + "\n");
     std::cout << "wrote " << csv.string() << " (" << rows << " rows)\n";
     std::string note;
     for (const auto& made : plot_fig5(figure, std::filesystem::path(opt->out) / "fig5", note)) {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdint>
 #include <cstring>
@@ -16,6 +17,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pipeline/lib/interrupt.hpp"
+#include "pipeline/lib/output_file.hpp"
+#include "pipeline/lib/subprocess.hpp"
 #include "stages/common/errors.hpp"
 
 namespace fs = std::filesystem;
@@ -146,23 +150,33 @@ struct WorkerPool {
   }
 };
 
-// SIGPIPE ignored while it lives: a write to a worker that has died fails with EPIPE instead
-// of killing the batch (and a worker's report to a batch that is gone fails likewise: the
-// workers inherit the disposition).
-class IgnoreSigpipe {
- public:
-  IgnoreSigpipe() {
-    struct sigaction ignore {};
-    ignore.sa_handler = SIG_IGN;
-    ::sigaction(SIGPIPE, &ignore, &previous_);
-  }
-  ~IgnoreSigpipe() { ::sigaction(SIGPIPE, &previous_, nullptr); }
-  IgnoreSigpipe(const IgnoreSigpipe&) = delete;
-  IgnoreSigpipe& operator=(const IgnoreSigpipe&) = delete;
+// Stops every worker after SIGINT or SIGTERM: the signal passed on (a `kill` reaches the batch's
+// parent only; a Ctrl-C reaches them all), so that each stops at its next stage boundary and
+// removes its temporary; SIGKILL for one still running after kWorkerGrace; all reaped. Then the
+// temporaries of any killed one are removed.
+constexpr auto kWorkerGrace = std::chrono::seconds(5);
 
- private:
-  struct sigaction previous_ {};
-};
+void stop_workers(std::vector<Worker>& workers, int sig, const std::vector<fs::path>& out_dirs) {
+  for (Worker& w : workers) {
+    ::kill(w.pid, sig);
+    close_fd(w.job_fd);
+  }
+  const auto end = std::chrono::steady_clock::now() + kWorkerGrace;
+  for (Worker& w : workers) {
+    int status = 0;
+    while (::waitpid(w.pid, &status, WNOHANG) == 0) {
+      if (std::chrono::steady_clock::now() >= end) {
+        ::kill(w.pid, SIGKILL);
+        reap(w.pid);
+        break;
+      }
+      ::usleep(10000);
+    }
+    close_fd(w.result_fd);
+  }
+  workers.clear();
+  for (const auto& d : out_dirs) remove_stale_temporaries(d);
+}
 
 // The worker's side: answer every job index read from job_fd until it reaches end-of-file
 // (no job left, or the batch gone).
@@ -171,11 +185,14 @@ void worker_loop(const std::vector<BatchJob>& jobs, const BatchOptions& options,
   std::uint64_t i = 0;
   while (read_exact(job_fd, &i, sizeof i)) {
     if (i >= jobs.size()) break;
+    throw_if_interrupted();
     std::string report;
     try {
       report = encode(run_one(jobs[i], options));
     } catch (const std::exception& e) {
       report = encode(crashed(jobs[i], e.what()));
+    } catch (const Interrupted&) {
+      throw;
     } catch (...) {
       report = encode(crashed(jobs[i], "unknown exception"));
     }
@@ -221,15 +238,24 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
   };
 
   if (options.jobs <= 1) {
-    // In-process: no fork needed for one worker.
-    for (std::size_t i = 0; i < jobs.size(); ++i) finish(i, run_one(jobs[i], options));
+    // In-process: no fork needed for one worker. process_trial itself stops at a stage
+    // boundary after a signal.
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      throw_if_interrupted();
+      finish(i, run_one(jobs[i], options));
+    }
     return result;
   }
 
   const std::size_t n_workers =
       std::min(jobs.size(), static_cast<std::size_t>(std::max(1, options.jobs)));
 
-  const IgnoreSigpipe ignore_sigpipe;
+  const ScopedIgnoreSigpipe ignore_sigpipe;
+  std::vector<fs::path> out_dirs;
+  for (const BatchJob& j : jobs) {
+    const fs::path d = options.out_dir / j.dog->id;
+    if (std::find(out_dirs.begin(), out_dirs.end(), d) == out_dirs.end()) out_dirs.push_back(d);
+  }
 
   std::size_t next = 0;               // the next job never handed out
   std::vector<std::size_t> requeued;  // jobs given back: their worker never started them
@@ -288,6 +314,8 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
       int code = 0;
       try {
         worker_loop(jobs, options, job_pipe[0], result_pipe[1]);
+      } catch (const Interrupted& stop) {
+        code = interrupted_exit_status(stop.signal);  // its temporaries are gone by now
       } catch (...) {
         code = 1;  // the job it was on is reported as lost with this status
       }
@@ -326,7 +354,12 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
   while (!workers.empty()) {
     std::vector<pollfd> pfds;
     for (const Worker& w : workers) pfds.push_back({w.result_fd, POLLIN, 0});
-    if (::poll(pfds.data(), pfds.size(), -1) < 0) {
+    const int polled = ::poll(pfds.data(), pfds.size(), -1);
+    if (const int sig = interrupt_signal()) {
+      stop_workers(workers, sig, out_dirs);
+      throw Interrupted{sig};
+    }
+    if (polled < 0) {
       if (errno == EINTR) continue;
       throw std::runtime_error(std::string("waiting for the batch's workers: poll failed: ") +
                                std::strerror(errno));
@@ -382,6 +415,7 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
       if (jobs_left() && spawn()) hand_out(workers.back());
     }
   }
+  throw_if_interrupted();  // a signal after the last report: the batch did not finish as asked
   // Jobs never handed out: no worker could be started (again).
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     if (!finished[i]) finish(i, crashed(jobs[i], spawn_failure));

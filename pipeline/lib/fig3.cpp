@@ -9,7 +9,6 @@
 #include "pipeline/lib/plots.hpp"
 #include "stages/common/h5store.hpp"
 #include "stages/events/events.hpp"
-#include "stages/events/events.hpp"
 #include "stages/events/events_stage.hpp"
 
 namespace fs = std::filesystem;
@@ -76,7 +75,8 @@ std::vector<fs::path> plot_trial(const fs::path& h5_file, const fs::path& stem, 
     }
     return s + "\n";
   };
-  body += "set multiplot layout 6,1 title 'Fig. 3: " + title + " (stride from hind contact)'\n";
+  body += "set multiplot layout 6,1 title " +
+          gnuplot_quoted("Fig. 3: " + title + " (stride from hind contact)") + "\n";
   body += "set xrange [0:" + T + "]\nset grid\nset key right top\nset lmargin 12\n";
   body += "set format x ''\n";
   body += panel(2, "E_p (J)", "A") + panel(3, "E_k (J)", "B");

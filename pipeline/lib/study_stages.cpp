@@ -9,6 +9,8 @@
 #include <stdexcept>
 
 #include "pipeline/lib/fig3.hpp"
+#include "pipeline/lib/interrupt.hpp"
+#include "pipeline/lib/output_file.hpp"
 #include "pipeline/lib/plots.hpp"
 #include "stages/common/h5store.hpp"
 #include "stages/common/sha256.hpp"
@@ -54,6 +56,18 @@ std::string trial_run_hash(const fs::path& file) {
   }
 }
 
+// The figures the report can show: fig4 and the Fig. 3 stems whose .svg is in `dir`.
+std::set<std::string> figures_drawn(const StudySummary& s, const fs::path& dir) {
+  std::set<std::string> drawn;
+  std::vector<std::string> stems = {"fig4"};
+  for (const auto& f : fig3_selection(s)) stems.push_back(f.stem);
+  std::error_code ec;
+  for (const auto& stem : stems) {
+    if (fs::is_regular_file(dir / (stem + ".svg"), ec)) drawn.insert(stem);
+  }
+  return drawn;
+}
+
 std::string section(const std::string& name, const std::string& text) {
   return name + " " + std::to_string(text.size()) + "\n" + text + "\n";
 }
@@ -95,22 +109,16 @@ const char* study_input_name(StudyInput in) {
       return "fig3_trial_files";
     case StudyInput::figures:
       return "figures";
+    case StudyInput::figures_drawn:
+      return "figures_drawn";
   }
   return "?";
 }
 
 void StudyBuild::put(const std::string& name, const std::string& text) {
-  // Written whole then renamed: a summary is never half-written.
-  const fs::path p = dir / name;
-  const fs::path tmp = fs::path(p.string() + ".tmp");
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, p);
-  written_.push_back(p);
+  throw_if_interrupted();
+  write_file_atomically(dir / name, text);  // a summary is never half-written
+  written_.push_back(dir / name);
 }
 
 void StudyBuild::made(const fs::path& file) {
@@ -181,21 +189,26 @@ const std::vector<StudyStage>& study_stages() {
                if (!note.empty()) b.note(note);
              }
            }},
-      // Embeds Table 1 and Fig. 4's caption, and links to every figure.
+      // Embeds Table 1 and Fig. 4's caption, and links to every figure drawn (a placeholder
+      // for each one that is not).
       {.name = "report",
-       .version = 1,
+       .version = 2,
        .reads = {StudyInput::study_name, StudyInput::trial_rows, StudyInput::dogs,
-                 StudyInput::fig3_trials, StudyInput::figures},
+                 StudyInput::fig3_trials, StudyInput::figures, StudyInput::figures_drawn},
        .after = {"table1", "fig4_fits"},
        .outputs = fixed({"report.html"}),
-       .build = [](StudyBuild& b) { b.put("report.html", report_html(b.study, b.figures)); }},
+       .build =
+           [](StudyBuild& b) {
+             b.put("report.html", report_html(b.study, b.figures, figures_drawn(b.study, b.dir)));
+           }},
   };
   return stages;
 }
 
 std::string study_stage_input_text(const StudyStage& stage, const StudySummary& s,
                                    const StudyStageOptions& options,
-                                   const std::vector<std::string>& after_hashes) {
+                                   const std::vector<std::string>& after_hashes,
+                                   const fs::path& summary_dir) {
   std::string text =
       section("stage", stage.name) + section("version", std::to_string(stage.version)) +
       section("quadwalk_version", kQuadwalkVersion) + section("build_commit", kBuildCommit);
@@ -240,6 +253,9 @@ std::string study_stage_input_text(const StudyStage& stage, const StudySummary& 
       case StudyInput::figures:
         v = options.figures ? "true" : "false";
         break;
+      case StudyInput::figures_drawn:
+        for (const auto& stem : figures_drawn(s, summary_dir)) v += stem + "\n";
+        break;
     }
     text += section(study_input_name(in), v);
   }
@@ -252,8 +268,8 @@ std::string study_stage_input_text(const StudyStage& stage, const StudySummary& 
 StudyStagesResult run_study_stages(const StudySummary& s, const fs::path& out_dir,
                                    const StudyStageOptions& options,
                                    const std::vector<StudyStage>& stages) {
-  const fs::path dir = out_dir / "summary";
-  fs::create_directories(dir);
+  const fs::path dir = output_folder(out_dir, "summary");
+  remove_stale_temporaries(dir);
   const fs::path record_file = dir / kStudyProvenanceFile;
 
   // The records of the last builds; an unreadable record file means nothing is up to date.
@@ -272,6 +288,7 @@ StudyStagesResult run_study_stages(const StudySummary& s, const fs::path& out_di
   std::map<std::string, std::string> hashes;
   nlohmann::ordered_json records = nlohmann::ordered_json::object();
   for (const StudyStage& stage : stages) {
+    throw_if_interrupted();
     if (hashes.count(stage.name)) {
       throw std::logic_error("study stage '" + stage.name + "' is declared twice");
     }
@@ -284,7 +301,8 @@ StudyStagesResult run_study_stages(const StudySummary& s, const fs::path& out_di
       }
       after_hashes.push_back(it->second);
     }
-    const std::string hash = sha256_hex(study_stage_input_text(stage, s, options, after_hashes));
+    const std::string hash =
+        sha256_hex(study_stage_input_text(stage, s, options, after_hashes, dir));
     hashes[stage.name] = hash;
     const nlohmann::ordered_json* old =
         old_records.contains(stage.name) && old_records[stage.name].is_object()
@@ -312,10 +330,10 @@ StudyStagesResult run_study_stages(const StudySummary& s, const fs::path& out_di
       stage.build(b);
     } catch (const std::exception& e) {
       ok = false;
-      b.note("study stage '" + stage.name + "' failed: " + e.what());
+      result.errors.push_back(stage.name + ": " + e.what());
     } catch (const H5::Exception& e) {
       ok = false;
-      b.note("study stage '" + stage.name + "' failed: " + e.getDetailMsg());
+      result.errors.push_back(stage.name + ": " + e.getDetailMsg());
     }
     std::set<fs::path> written(b.written().begin(), b.written().end());
     std::string missing;
@@ -326,12 +344,20 @@ StudyStagesResult run_study_stages(const StudySummary& s, const fs::path& out_di
     result.notes.insert(result.notes.end(), b.notes().begin(), b.notes().end());
     if (ok && !missing.empty()) {
       ok = false;
-      if (b.notes().empty()) {
-        result.notes.push_back("study stage '" + stage.name + "' did not write " + missing);
-      }
+      // Without a note (gnuplot not installed: the documented way to have no figures), a
+      // file not made is an error.
+      if (b.notes().empty()) result.errors.push_back(stage.name + ": did not write " + missing);
     }
     if (!ok) {
       result.failed.push_back(stage.name);
+      // What is left of an earlier build no longer matches the inputs: removed, so that no
+      // file (the report's figures among them) shows a result this run could not make.
+      for (const auto& o : outputs) {
+        if (!written.count(dir / o)) {
+          std::error_code ec;
+          fs::remove(dir / o, ec);
+        }
+      }
       continue;  // no record: built again next run
     }
     records[stage.name] = {{"version", stage.version}, {"input_hash", hash}, {"outputs", outputs}};
@@ -342,14 +368,13 @@ StudyStagesResult run_study_stages(const StudySummary& s, const fs::path& out_di
     j["quadwalk_version"] = kQuadwalkVersion;
     j["build_commit"] = kBuildCommit;
     j["stages"] = records;
-    const fs::path tmp = fs::path(record_file.string() + ".tmp");
-    {
-      std::ofstream out(tmp, std::ios::binary);
-      out << j.dump(2) << "\n";
-      out.close();
-      if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    try {
+      write_file_atomically(record_file, j.dump(2) + "\n");
+    } catch (const OutputError& e) {
+      // The old record stays: it names the inputs of the files it was written for, so the
+      // stages rebuilt now are rebuilt again next run (never trusted unrecorded).
+      result.errors.push_back(std::string("provenance: ") + e.what());
     }
-    fs::rename(tmp, record_file);
   }
   return result;
 }

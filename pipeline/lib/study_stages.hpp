@@ -26,6 +26,7 @@ enum class StudyInput {
   fig3_trials,       // the study file's `fig3_trials` (or summarize's --fig3)
   fig3_trial_files,  // for each trial fig3_trials names: its row and its file's run_hash
   figures,           // whether figures are drawn (run's --no-figures)
+  figures_drawn,     // which figures' .svg files exist under OUT/summary/ (the report links them)
 };
 const char* study_input_name(StudyInput in);
 
@@ -64,7 +65,8 @@ struct StudyStage {
   std::function<std::vector<std::string>(const StudySummary&)> outputs = {};
   // Writes every file of outputs() through StudyBuild::put/made; a file not written (gnuplot
   // missing or failing) or an exception makes the build a failure: no hash is recorded, so the
-  // stage is built again by the next run.
+  // stage is built again by the next run, and the files of an earlier build it did not replace
+  // are removed (they no longer match the inputs).
   std::function<void(StudyBuild&)> build = {};
 };
 
@@ -82,13 +84,17 @@ struct StudyStagesResult {
   std::vector<std::string> up_to_date;  // hash and files as recorded: not built
   std::vector<std::string> skipped;     // figure stages with figures off
   std::vector<std::filesystem::path> written;
-  std::vector<std::string> notes;  // the builds' notes ("gnuplot not found: ...") and failures
+  std::vector<std::string> notes;   // the builds' notes ("gnuplot not found: ...")
+  std::vector<std::string> errors;  // "<stage>: <why>" for each failed stage but those a note
+                                    // explains: the command's exit status is then 1
 };
 
 // Builds the stale stages of `stages` under out_dir/summary/ and records their hashes in
 // out_dir/summary/provenance.json (written whole, then renamed; untouched when nothing changed).
-// Throws std::logic_error for a malformed registry (a duplicate name, `after` naming no
-// earlier stage).
+// out_dir/summary is refused (OutputError) when it is a link leading outside out_dir; the
+// temporaries dead runs left in it are removed first. Throws Interrupted between stages (and
+// from a figure being drawn) after SIGINT or SIGTERM. Throws std::logic_error for a malformed
+// registry (a duplicate name, `after` naming no earlier stage).
 StudyStagesResult run_study_stages(const StudySummary& s, const std::filesystem::path& out_dir,
                                    const StudyStageOptions& options = {},
                                    const std::vector<StudyStage>& stages = study_stages());
@@ -97,10 +103,11 @@ StudyStagesResult run_study_stages(const StudySummary& s, const std::filesystem:
 std::string study_stages_line(const StudyStagesResult& r);
 
 // The text a stage's input hash is taken over; `after_hashes` are the input hashes of the
-// stages in stage.after, in that order.
+// stages in stage.after, in that order; `summary_dir` is OUT/summary (for figures_drawn).
 std::string study_stage_input_text(const StudyStage& stage, const StudySummary& s,
                                    const StudyStageOptions& options,
-                                   const std::vector<std::string>& after_hashes);
+                                   const std::vector<std::string>& after_hashes,
+                                   const std::filesystem::path& summary_dir);
 
 // The provenance record's file name under OUT/summary/.
 inline constexpr const char* kStudyProvenanceFile = "provenance.json";

@@ -3,10 +3,12 @@
 #include <H5Cpp.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 
 #include "pipeline/lib/plots.hpp"
 #include "pipeline/lib/trial_runner.hpp"
@@ -31,28 +33,78 @@ std::string g6(double v) {
   return buf;
 }
 
-std::string csv_text(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
+// Text and attribute values alike: nothing in a name can end an attribute or open a tag.
 std::string html_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else if (c == '"')
-      out += "&quot;";
-    else
-      out += c;
+    switch (c) {
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
+    }
   }
   return out;
+}
+
+// A file name as a relative URL: every byte but RFC 3986's unreserved ones percent-encoded, so
+// '?', '#', ':' or '/' in a name stay part of the name.
+std::string url_encoded(const std::string& name) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out;
+  for (const char ch : name) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (std::isalnum(c) || c == '-' || c == '.' || c == '_' || c == '~') {
+      out += ch;
+    } else {
+      out += '%';
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out;
+}
+
+// Table 1's cells as the paper prints them: mean and s.d. to one decimal ("25.3&plusmn;2.2"),
+// the mean alone for one trial, a dash for none.
+std::string mean_sd_cell(double mean, double sd, int n) {
+  if (n < 1 || !std::isfinite(mean)) return "&ndash;";
+  char buf[64];
+  if (n == 1 || !std::isfinite(sd)) {
+    std::snprintf(buf, sizeof buf, "%.1f", mean);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.1f&plusmn;%.1f", mean, sd);
+  }
+  return buf;
+}
+
+// A figure's place in the report: the image when it was drawn, otherwise a placeholder saying
+// so, with a link to its script when there is one.
+std::string figure_html(const std::string& stem, const std::string& alt,
+                        const std::set<std::string>& drawn, bool has_script) {
+  if (drawn.count(stem)) {
+    return "<img src=\"" + html_escape(url_encoded(stem + ".svg")) + "\" alt=\"" +
+           html_escape(alt) + "\" width=900>\n";
+  }
+  std::string p = "<p class=missing>" + html_escape(alt) + " was not drawn";
+  if (has_script) {
+    p += " (gnuplot was not run or failed; its script and data: <a href=\"" +
+         html_escape(url_encoded(stem + ".gp")) + "\">" + html_escape(stem + ".gp") + "</a>)";
+  }
+  return p + ".</p>\n";
 }
 
 // The paper's colours are per dog; any distinct set will do.
@@ -210,7 +262,7 @@ Fig4Texts fig4_texts(const StudySummary& s) {
   for (const auto& f : f4) {
     auto fit_row = [&](const char* q, const std::optional<PolyFit>& fit,
                        const std::vector<double>& x) {
-      fits += f.dog + "," + q + "," + (f.included ? "true" : "false") + "," +
+      fits += csv_text(f.dog) + "," + q + "," + (f.included ? "true" : "false") + "," +
               std::to_string(x.size()) + ",";
       if (fit) {
         fits += g6(fit->coeffs[0]) + "," + g6(fit->coeffs[1]) + "," + g6(fit->coeffs[2]) + "," +
@@ -226,7 +278,7 @@ Fig4Texts fig4_texts(const StudySummary& s) {
     fit_row("ER", f.er_fit, f.froude);
     for (const auto& t : s.trials) {
       if (t.dog == f.dog && t.ok() && t.number("froude")) {
-        data += f.dog + "," + g6(*t.number("froude")) + "," +
+        data += csv_text(f.dog) + "," + g6(*t.number("froude")) + "," +
                 (t.number("ER") ? g6(*t.number("ER")) : "") + "," +
                 (t.number("CR") ? g6(*t.number("CR")) : "") + "\n";
       }
@@ -239,11 +291,11 @@ Fig4Texts fig4_texts(const StudySummary& s) {
     const std::string id = "d" + std::to_string(colour);
     plot_data += data_block(id + "er", {f.froude, f.er});
     plot_cmds += "$" + id + "er using 1:2 axes x1y2 with points pt 6 ps 1.3 lc rgb '" + c +
-                 "' title '" + f.dog + " ER', ";
+                 "' title " + gnuplot_quoted(f.dog + " ER") + ", ";
     if (!f.cr.empty()) {
       plot_data += data_block(id + "cr", {f.froude_cr, f.cr});
       plot_cmds += "$" + id + "cr using 1:2 axes x1y1 with points pt 7 ps 1.3 lc rgb '" + c +
-                   "' title '" + f.dog + " CR', ";
+                   "' title " + gnuplot_quoted(f.dog + " CR") + ", ";
     }
     auto curve = [&](const std::optional<PolyFit>& fit, const std::vector<double>& x,
                      const std::string& name, const char* axes, const char* dash) {
@@ -289,40 +341,42 @@ std::vector<Fig3Trial> fig3_selection(const StudySummary& s) {
   return out;
 }
 
-std::string report_html(const StudySummary& s, bool figures) {
+std::string report_html(const StudySummary& s, bool figures, const std::set<std::string>& drawn) {
   // One page, relative links, no server needed.
   std::string html =
       "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>quadwalk: " +
       html_escape(s.study) +
       "</title>\n<style>body{font-family:sans-serif;max-width:1000px;margin:2em auto}"
       "table{border-collapse:collapse}td,th{border:1px solid #aaa;padding:3px 8px;text-align:right}"
-      "th{background:#eee}td.l{text-align:left}</style></head><body>\n<h1>quadwalk study: " +
+      "th{background:#eee}td.l{text-align:left}img{max-width:100%;height:auto}"
+      "pre{white-space:pre-wrap;overflow-wrap:anywhere}p.missing{border:1px dashed #aaa;"
+      "padding:2em;color:#555}</style></head><body>\n<h1>quadwalk study: " +
       html_escape(s.study) +
       "</h1>\n<h2>Table 1. Morphology and key kinematic variables</h2>\n<table>"
       "<tr><th>dog</th><th>breed</th><th>sex</th><th>mass (kg)</th><th>hindlimb (m)</th>"
-      "<th>back (m)</th><th>forelimb (m)</th><th>n trials</th><th>&theta;<sub>hind</sub> "
-      "(&deg;)</th>"
-      "<th>phase (%)</th></tr>\n";
+      "<th>back (m)</th><th>forelimb (m)</th><th>number of trials</th><th>mean &plusmn; 1 s.d. "
+      "&theta;<sub>hind</sub> (&deg;)</th><th>mean phase &plusmn; 1 s.d. (%)</th></tr>\n";
   for (const auto& r : table1(s)) {
     html += "<tr><td class=l>" + html_escape(r.dog.id) + "</td><td class=l>" +
             html_escape(r.dog.breed) + "</td><td class=l>" + html_escape(r.dog.sex) + "</td><td>" +
             exact(r.dog.mass_kg) + "</td><td>" + exact(r.dog.hindlimb_m) + "</td><td>" +
             exact(r.dog.back_m) + "</td><td>" + exact(r.dog.forelimb_m) + "</td><td>" +
-            std::to_string(r.n_trials) + "</td><td>" + g6(r.theta_hind_mean_deg) + " &plusmn; " +
-            g6(r.theta_hind_sd_deg) + "</td><td>" + g6(r.phase_mean_pct) + " &plusmn; " +
-            g6(r.phase_sd_pct) + "</td></tr>\n";
+            std::to_string(r.n_trials) + "</td><td>" +
+            mean_sd_cell(r.theta_hind_mean_deg, r.theta_hind_sd_deg, r.n_trials) + "</td><td>" +
+            mean_sd_cell(r.phase_mean_pct, r.phase_sd_pct, r.n_trials) + "</td></tr>\n";
   }
   html +=
-      "</table>\n<p>Mean &plusmn; 1 s.d. over the trials that passed. "
-      "<a href=\"table1.csv\">table1.csv</a>, <a href=\"trials.csv\">trials.csv</a></p>\n";
-  html +=
-      "<h2>Fig. 4</h2>\n<img src=\"fig4.svg\" alt=\"Fig. 4 (fig4.svg; see fig4.gp)\" "
-      "width=900>\n<pre>" +
-      html_escape(fig4_texts(s).caption) + "</pre>\n";
+      "</table>\n<p>Mean &plusmn; 1 s.d. over the trials that passed (one decimal, as in the "
+      "paper; full precision in <a href=\"table1.csv\">table1.csv</a>), "
+      "<a href=\"trials.csv\">trials.csv</a></p>\n";
+  const Fig4Texts f4 = fig4_texts(s);
+  html += "<h2>Fig. 4</h2>\n" + figure_html("fig4", "Fig. 4", drawn, !f4.gnuplot_body.empty()) +
+          "<pre>" + html_escape(f4.caption) + "</pre>\n";
   if (figures) {
     for (const auto& f : fig3_selection(s)) {
-      html += "<h2>Fig. 3: " + html_escape(f.stem.substr(5)) + "</h2>\n<img src=\"" + f.stem +
-              ".svg\" alt=\"" + f.stem + "\" width=900>\n";
+      const std::string name = s.trials[f.trial].dog + "/" + s.trials[f.trial].trial;
+      html += "<h2>Fig. 3: " + html_escape(name) + "</h2>\n" +
+              figure_html(f.stem, "Fig. 3 of " + name, drawn, true);
     }
   }
   html += "<h2>Failed trials</h2>\n<ul>\n";

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -74,7 +75,9 @@ struct Fig3Trial {
 };
 std::vector<Fig3Trial> fig3_selection(const StudySummary& s);
 
-// report.html; `figures` = false leaves out the Fig. 3 sections (no figure is drawn).
-std::string report_html(const StudySummary& s, bool figures);
+// report.html; `figures` = false leaves out the Fig. 3 sections (no figure is drawn). `drawn`:
+// the figure stems ("fig4", "fig3_<dog>_<trial>") whose .svg exists; the others get a
+// placeholder. Every text and attribute value is HTML-escaped, every link URL-encoded.
+std::string report_html(const StudySummary& s, bool figures, const std::set<std::string>& drawn);
 
 }  // namespace quadwalk

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <string_view>
 
 namespace quadwalk {
 namespace {
@@ -34,16 +35,6 @@ const std::vector<std::string>& contracted_order() {
   return order;
 }
 
-std::string csv_quote(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c == '\n' ? ' ' : c;
-  }
-  return out + "\"";
-}
-
 std::string num(const std::optional<double>& v) {
   if (!v) return "";
   char buf[64];
@@ -62,6 +53,24 @@ bool is_text_column(const Registry& r, const std::string& name) {
 }
 
 }  // namespace
+
+std::string csv_quoted(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c == '\n' || c == '\r' ? ' ' : c;
+  }
+  return out + "\"";
+}
+
+std::string csv_text(const std::string& s) {
+  // A spreadsheet takes a cell starting with one of these for a formula (OWASP's list).
+  if (!s.empty() && std::string_view("=+-@\t\r").find(s.front()) != std::string_view::npos) {
+    return csv_quoted("'" + s);
+  }
+  return csv_quoted(s);
+}
 
 std::optional<double> TrialSummary::number(const std::string& column) const {
   const auto it = numbers.find(column);
@@ -111,11 +120,11 @@ std::string summary_csv_header(const Registry& registry) {
 }
 
 std::string summary_csv_row(const TrialSummary& s, const Registry& registry) {
-  std::string out = csv_quote(s.dog) + "," + csv_quote(s.trial) + "," + csv_quote(s.status);
+  std::string out = csv_text(s.dog) + "," + csv_text(s.trial) + "," + csv_text(s.status);
   const auto cols = summary_columns(registry);
   for (std::size_t i = 3; i < cols.size(); ++i) {
     out += ",";
-    out += is_text_column(registry, cols[i]) ? csv_quote(s.text(cols[i])) : num(s.number(cols[i]));
+    out += is_text_column(registry, cols[i]) ? csv_quoted(s.text(cols[i])) : num(s.number(cols[i]));
   }
   return out;
 }

@@ -39,6 +39,14 @@ std::vector<std::string> summary_columns(const Registry& registry = builtin_regi
 // 6 significant digits (%.6g).
 std::string summary_csv_row(const TrialSummary& s, const Registry& registry = builtin_registry());
 std::string summary_csv_header(const Registry& registry = builtin_registry());
+// A CSV field: quoted when it holds a comma, a quote or a line break (a line break written as a
+// space). For quadwalk's own words (the stages' text columns: direction, flags).
+std::string csv_quoted(const std::string& s);
+// A CSV field of text from the user's files and folders (dog, trial, breed, sex, a status that
+// quotes them): as csv_quoted, after a leading ' for text starting with = + - @, a tab or a
+// carriage return, which a spreadsheet would run as a formula (docs/spec/interface.md).
+// Numbers never go through it: -0.5 stays -0.5.
+std::string csv_text(const std::string& s);
 // Keys = summary_columns(); empty fields are null.
 nlohmann::ordered_json summary_json(const TrialSummary& s,
                                     const Registry& registry = builtin_registry());

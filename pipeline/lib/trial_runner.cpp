@@ -1,17 +1,13 @@
 #include "pipeline/lib/trial_runner.hpp"
 
 #include <H5Cpp.h>
-#include <signal.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstdlib>
-
 #include <algorithm>
-#include <fstream>
 #include <map>
+#include <new>
 #include <optional>
 
+#include "pipeline/lib/interrupt.hpp"
+#include "pipeline/lib/output_file.hpp"
 #include "pipeline/lib/registry.hpp"
 #include "stages/common/errors.hpp"
 #include "stages/common/h5store.hpp"
@@ -111,44 +107,16 @@ void fill_summary(TrialSummary& s, const Registry& registry, const StageData& da
   s.flags = flags;
 }
 
+// The row of a failed trial: its names and the reason, no numbers.
+TrialSummary failed_row(const TrialSummary& s, const std::string& status) {
+  TrialSummary failed;
+  failed.dog = s.dog;
+  failed.trial = s.trial;
+  failed.status = status;
+  return failed;
+}
+
 }  // namespace
-
-std::string temp_suffix() {
-  char host[256] = {0};
-  if (::gethostname(host, sizeof host - 1) != 0) host[0] = 0;
-  return std::string(".h5.tmp-") + host + "-" + std::to_string(::getpid());
-}
-
-bool process_alive(pid_t pid) {
-  if (::kill(pid, 0) != 0 && errno == ESRCH) return false;
-  // kill(pid, 0) also succeeds for a zombie (a writer killed but not yet reaped by its
-  // parent, e.g. a batch worker whose parent was killed with it): it writes nothing more.
-  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-  std::string line;
-  if (!std::getline(stat, line)) return true;  // no /proc: trust kill()
-  const auto close = line.rfind(')');          // "pid (comm) state ...": comm may hold ')'
-  if (close == std::string::npos || close + 2 >= line.size()) return true;
-  const char state = line[close + 2];
-  return state != 'Z' && state != 'X';
-}
-
-void remove_stale_temporaries(const fs::path& dir) {
-  char host[256] = {0};
-  if (::gethostname(host, sizeof host - 1) != 0) return;
-  const std::string prefix = std::string(".h5.tmp-") + host + "-";
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    const std::string name = e.path().filename().string();
-    const auto at = name.find(prefix);
-    if (at == std::string::npos) continue;
-    const std::string pid_text = name.substr(at + prefix.size());
-    char* end = nullptr;
-    const long pid = std::strtol(pid_text.c_str(), &end, 10);
-    if (end == pid_text.c_str() || *end != 0 || pid <= 0) continue;
-    // Only files whose writer is gone: another live run may be writing.
-    if (!process_alive(static_cast<pid_t>(pid))) fs::remove(e.path(), ec);
-  }
-}
 
 std::string trial_name(const fs::path& trial_dir) {
   fs::path p = trial_dir.lexically_normal();
@@ -172,10 +140,10 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
   const Registry& registry = dog.params.registry();
   h5::quiet_errors();
 
+  throw_if_interrupted();
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   run.h5_file = out_dir / (s.trial + ".h5");
-  const fs::path tmp = out_dir / (s.trial + temp_suffix());
   FileCache files;  // each input read and hashed once, for the provenance and the loader
   const std::vector<Provenance> expected = expected_provenance(trial_dir, dog, files);
   const std::string run_hash = run_hash_of(expected);
@@ -203,11 +171,13 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
     }
   }
 
+  // Built in memory and written out whole at the end: a full disk fails one checked write
+  // (with the OS reason), never HDF5 half-way through the file.
   std::optional<H5::H5File> file;
   try {
-    file.emplace(h5::create_file(tmp.string()));
+    file.emplace(h5::create_in_memory(run.h5_file.string()));
   } catch (const H5::Exception& e) {
-    s.status = "failed: cannot create " + tmp.string() + ": " + e.getDetailMsg();
+    s.status = "failed: cannot create " + run.h5_file.string() + " in memory: " + e.getDetailMsg();
     return run;
   }
   H5::Group root = file->openGroup("/");
@@ -231,8 +201,12 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
   context.config_file = dog.file.string();
   context.files = &files;
   StageData data;
+  // A failure of the machine rather than of the trial's data (HDF5, memory, the disk): reported
+  // for this run only, never stored as the trial's result, so the next run tries again.
+  bool cacheable = true;
   try {
     for (std::size_t i = 0; i < expected.size(); ++i) {
+      throw_if_interrupted();
       const StageDecl& stage = *registry.stages()[i];
       const std::string& name = stage.name;
       if (fresh[i] && old) {
@@ -263,34 +237,35 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
     s.status = std::string("failed: ") + e.what();
   } catch (const H5::Exception& e) {
     s.status = "failed: HDF5: " + e.getDetailMsg();
+    cacheable = false;
+  } catch (const std::bad_alloc&) {
+    s.status = "failed: out of memory";
+    cacheable = false;
   } catch (const std::exception& e) {
     s.status = std::string("failed: ") + e.what();
   }
-  if (!s.ok()) {
-    // A failed trial reports no numbers: a partial row would be mistaken
-    // for a result.
-    TrialSummary failed;
-    failed.dog = s.dog;
-    failed.trial = s.trial;
-    failed.status = s.status;
-    s = failed;
-  }
+  // A failed trial reports no numbers: a partial row would be mistaken for a result.
+  if (!s.ok()) s = failed_row(s, s.status);
   old.reset();
+  if (!cacheable) return run;  // nothing written: the existing file (if any) is left as it was
+  throw_if_interrupted();
   try {
     h5::set_attr(root, "status", s.status);
     h5::set_attr(root, "summary_json", summary_json(s, registry).dump());
     h5::set_attr(root, "run_hash", run_hash);
     root.close();
+    const std::string image = h5::file_image(*file);
     file->close();
+    file.reset();
+    OutputFile out(run.h5_file);
+    out.write(image);
+    out.commit();
   } catch (const H5::Exception& e) {
-    fs::remove(tmp, ec);
-    s.status = "failed: writing " + run.h5_file.string() + ": " + e.getDetailMsg();
-    return run;
-  }
-  fs::rename(tmp, run.h5_file, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    s.status = "failed: cannot move " + tmp.string() + " to " + run.h5_file.string();
+    s = failed_row(s,
+                   "failed: HDF5: cannot make " + run.h5_file.string() + ": " + e.getDetailMsg());
+  } catch (const OutputError& e) {
+    // Reported, not stored: the next run recomputes this trial once the cause is gone.
+    s = failed_row(s, std::string("failed: ") + e.what());
   }
   return run;
 }

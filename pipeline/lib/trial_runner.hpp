@@ -15,8 +15,6 @@
 // recomputed, and with them everything that reads them. A file whose run hash matches is left
 // untouched.
 
-#include <sys/types.h>
-
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -55,22 +53,15 @@ std::vector<Provenance> expected_provenance(const std::filesystem::path& trial_d
                                             const DogConfig& dog, FileCache& files);
 
 // Runs the stages on `trial_dir` with the dog's morphology and parameters
-// and writes `out_dir/<trial>.h5` atomically (temporary file, then rename).
-// Never throws for a fault in the trial's data: the summary's status says
-// "failed: <reason>" and the file holds the groups of the stages that
-// completed, with the status as a root attribute.
+// and writes `out_dir/<trial>.h5` atomically (built in memory, written through an OutputFile,
+// pipeline/lib/output_file.hpp). Never throws for a fault in the trial's data: the summary's
+// status says "failed: <reason>" and the file holds the groups of the stages that completed,
+// with the status as a root attribute. A failure of the machine (the disk full or failing,
+// HDF5, memory) is reported in the status too but writes no file, so it is never taken for the
+// trial's result: the next run computes the trial again. Throws Interrupted
+// (pipeline/lib/interrupt.hpp) at a stage boundary after SIGINT or SIGTERM; nothing is left.
 TrialRun process_trial(const std::filesystem::path& trial_dir, const DogConfig& dog,
                        const std::filesystem::path& out_dir, const TrialOptions& options = {});
-
-// The suffix of this process's temporary trial files:
-// ".h5.tmp-<host>-<pid>" (host and pid, so shards on a shared file system
-// can tell their own leftovers from another live run's).
-std::string temp_suffix();
-// Removes temporary trial files in `dir` left by dead processes of this host
-// (a batch killed mid-write); a zombie (exited, not yet reaped) counts as dead.
-void remove_stale_temporaries(const std::filesystem::path& dir);
-// True while `pid` runs on this host (false when it is gone or a zombie).
-bool process_alive(pid_t pid);
 
 // The summary row stored in a trial file (root attribute summary_json).
 TrialSummary read_trial_summary(const std::filesystem::path& h5_file);

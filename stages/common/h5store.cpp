@@ -79,6 +79,23 @@ H5::H5File create_file(const std::string& path) {
   return H5::H5File(path, H5F_ACC_TRUNC);
 }
 
+H5::H5File create_in_memory(const std::string& name) {
+  H5::FileAccPropList fapl;
+  fapl.setCore(1 << 20, false);  // grows in 1 MiB steps; backing_store = false
+  return H5::H5File(name, H5F_ACC_TRUNC, H5::FileCreatPropList::DEFAULT, fapl);
+}
+
+std::string file_image(H5::H5File& file) {
+  file.flush(H5F_SCOPE_GLOBAL);
+  const ssize_t n = H5Fget_file_image(file.getId(), nullptr, 0);
+  if (n < 0) throw H5::FileIException("H5Fget_file_image", "cannot read the in-memory file");
+  std::string bytes(static_cast<std::size_t>(n), '\0');
+  if (H5Fget_file_image(file.getId(), bytes.data(), bytes.size()) != n) {
+    throw H5::FileIException("H5Fget_file_image", "cannot read the in-memory file");
+  }
+  return bytes;
+}
+
 H5::Group create_group(H5::Group& parent, const std::string& name) {
   return parent.createGroup(name);
 }

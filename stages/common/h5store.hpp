@@ -20,6 +20,13 @@ void quiet_errors();
 // Creates (truncates) a trial file in the layout all writers share.
 H5::H5File create_file(const std::string& path);
 
+// The same, built in memory (HDF5's core driver, no backing store): nothing reaches the disk,
+// so a full disk cannot fail the library half-way through a file (or its clean-up); the caller
+// writes file_image() out whole, with every write checked. `name` only names it in messages.
+H5::H5File create_in_memory(const std::string& name);
+// The bytes of an in-memory file as a file on disk would hold them (flushed first).
+std::string file_image(H5::H5File& file);
+
 H5::Group create_group(H5::Group& parent, const std::string& name);
 
 void write_vector(H5::Group& g, const std::string& name, const std::vector<double>& v,

@@ -232,10 +232,9 @@ TEST(StudyStages, FailedStageRecordsNoHashAndIsRetried) {
   const StudyStagesResult first = run_study_stages(s, out.path(), tables_only(), stages);
   EXPECT_EQ(first.failed, (Names{"flaky", "lazy"}));
   EXPECT_EQ(first.rebuilt, (Names{"trials", "table1", "fig4_fits", "report", "flaky", "lazy"}));
-  const std::string notes = first.notes.at(0) + "|" + first.notes.at(1);
-  EXPECT_EQ(notes,
-            "study stage 'flaky' failed: made to fail|study stage 'lazy' did not write "
-            "lazy.txt");
+  // Errors, each naming its stage: the command exits 1 (docs/spec/interface.md).
+  EXPECT_EQ(first.errors, (Names{"flaky: made to fail", "lazy: did not write lazy.txt"}));
+  EXPECT_TRUE(first.notes.empty());
   EXPECT_FALSE(records(out.path())["stages"].contains("flaky"));
   EXPECT_FALSE(records(out.path())["stages"].contains("lazy"));
 
@@ -359,8 +358,9 @@ TEST(StudyStages, RunAndSummarizeShareTheRecords) {
   // gnuplot is part of the install (scripts/setup.sh installs gnuplot-nox): never skipped.
   ASSERT_TRUE(gnuplot_available()) << "gnuplot not found: scripts/setup.sh --deps-only installs it";
   log = run(study_run);
-  EXPECT_NE(log.find("quadwalk: summaries: rebuilt fig4,fig3; up to date trials,table1,"
-                     "fig4_fits,report\n"),
+  // The report too: it now shows the figures where it had placeholders.
+  EXPECT_NE(log.find("quadwalk: summaries: rebuilt fig4,fig3,report; up to date trials,table1,"
+                     "fig4_fits\n"),
             std::string::npos)
       << log;
   const auto before = mtimes(out / "summary");
