@@ -24,14 +24,18 @@ endfunction()
 # real-data folder). Tests on it skip, saying so, when it is absent, as in a user's clone.
 set(QUADWALK_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "folder holding real_data/")
 
-# quadwalk_test(name SOURCES ... DEPS ...)
+# quadwalk_test(name SOURCES ... DEPS ... [TEST_FILTER gtest-pattern])
 function(quadwalk_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TEST_FILTER" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     QUADWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     QUADWALK_SHARED_DIR="${QUADWALK_SHARED_DIR}")
   quadwalk_warnings(${name})
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  if(NOT ARG_TEST_FILTER)
+    set(ARG_TEST_FILTER "*")
+  endif()
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60
+                       TEST_FILTER "${ARG_TEST_FILTER}")
 endfunction()

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "pipeline/lib/subprocess.hpp"
 #include "pipeline/lib/trial_runner.hpp"
 #include "tests/pipeline/trial_fixture.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -56,15 +57,14 @@ struct Result {
   std::string output;
 };
 
-Result run_cli(const std::string& args) {
-  // ctest runs tests in parallel processes: one log per call in this process's own folder.
-  static const TempDir logs("study_logs");
-  static int calls = 0;
-  const fs::path log = logs / ("log_" + std::to_string(++calls) + ".txt");
-  const std::string cmd =
-      std::string(QUADWALK_BINARY) + " " + args + " > " + log.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, fixture::read_text(log)};
+// quadwalk with `args` (split at spaces: the tests' paths have none), started without a shell
+// (pipeline/lib/subprocess.hpp), after `prefix` (e.g. {"env", "PATH=/nonexistent"}).
+Result run_cli(const std::string& args, std::vector<std::string> prefix = {}) {
+  prefix.push_back(QUADWALK_BINARY);
+  std::istringstream in(args);
+  for (std::string a; in >> a;) prefix.push_back(a);
+  const ProcessResult r = run_process(prefix);
+  return {r.exit_status, r.out + r.err};
 }
 
 std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
@@ -226,16 +226,14 @@ TEST(StudyRun, ShardsThenSummarizeEqualOneRun) {
 TEST(StudyRun, WithoutGnuplotTablesDataAndScriptsAreStillWritten) {
   const TinyStudy s = make_tiny_study("nognuplot");
   const fs::path out = s.root / "out";
-  // No gnuplot on this PATH (std::system's /bin/sh is found by its full path).
+  // No gnuplot on this PATH.
   const Result r = run_cli("run " + s.study_file.string() + " -o " + out.string() + " -j 1");
   ASSERT_TRUE(fs::exists(out / "summary/fig4.png"));  // with gnuplot, as installed here
   fs::remove_all(out);
-  const std::string cmd = "env PATH=/nonexistent " + std::string(QUADWALK_BINARY) + " run " +
-                          s.study_file.string() + " -o " + out.string() + " -j 1 > " +
-                          (s.root / "log.txt").string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  EXPECT_EQ(WEXITSTATUS(rc), 1);  // the broken trial; everything else went on
-  const std::string log = fixture::read_text(s.root / "log.txt");
+  const Result nognuplot = run_cli("run " + s.study_file.string() + " -o " + out.string() + " -j 1",
+                                   {"env", "PATH=/nonexistent"});
+  EXPECT_EQ(nognuplot.status, 1);  // the broken trial; everything else went on
+  const std::string& log = nognuplot.output;
   EXPECT_NE(log.find("gnuplot not found: figure data and scripts written"), std::string::npos)
       << log;
   for (const char* f : {"trials.csv", "table1.csv", "fig4_fits.csv", "fig4_data.csv", "fig4.gp",

@@ -10,9 +10,11 @@
 
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "pipeline/lib/config.hpp"
 #include "pipeline/lib/plots.hpp"
+#include "pipeline/lib/subprocess.hpp"
 #include "pipeline/lib/trial_runner.hpp"
 #include "stages/common/sha256.hpp"
 #include "stages/common/version.hpp"
@@ -339,18 +341,19 @@ TEST(StudyStages, RunAndSummarizeShareTheRecords) {
   fixture::write_text(root / "study.yaml",
                       "study: tiny\ndogs: [dogA.yaml]\nfig3_trials: [dogA/trial_02]\n");
   const fs::path out = root / "out";
-  auto run = [&](const std::string& args, const std::string& env = "") {
-    const fs::path log = root / "log.txt";
-    const std::string cmd =
-        env + std::string(QUADWALK_BINARY) + " " + args + " > " + log.string() + " 2>&1";
-    const int rc = std::system(cmd.c_str());
-    EXPECT_EQ(WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, 0) << fixture::read_text(log);
-    return fixture::read_text(log);
+  // quadwalk started without a shell; `args` split at spaces (the paths here have none).
+  auto run = [&](const std::string& args, std::vector<std::string> argv = {}) {
+    argv.push_back(QUADWALK_BINARY);
+    std::istringstream in(args);
+    for (std::string a; in >> a;) argv.push_back(a);
+    const ProcessResult r = run_process(argv);
+    EXPECT_EQ(r.exit_status, 0) << r.out << r.err;
+    return r.out + r.err;
   };
   const std::string study_run =
       "run " + (root / "study.yaml").string() + " -o " + out.string() + " -j 1 -v";
 
-  std::string log = run(study_run, "env PATH=/nonexistent ");
+  std::string log = run(study_run, {"env", "PATH=/nonexistent"});
   EXPECT_NE(log.find("quadwalk: summaries: rebuilt trials,table1,fig4_fits,fig4,fig3,report; "
                      "up to date -; failed fig4,fig3 (built again by the next run)"),
             std::string::npos)
