@@ -120,6 +120,23 @@ inline void write_fake_gnuplot(const fs::path& dir, const fs::path& pid_file,
   fs::permissions(dir / "gnuplot", fs::perms::owner_all);
 }
 
+// Options whose PATH finds a fake gnuplot (write_fake_gnuplot) in `dir` first.
+inline CliOptions with_fake_gnuplot(const fs::path& dir, const fs::path& pid_file,
+                                    const std::string& then) {
+  write_fake_gnuplot(dir, pid_file, then);
+  CliOptions o;
+  o.env["PATH"] = dir.string() + ":" + std::getenv("PATH");
+  return o;
+}
+
+// `quadwalk run STUDY -o OUT` and then `extra`.
+inline std::vector<std::string> run_args(const fs::path& study, const fs::path& out,
+                                         const std::vector<std::string>& extra) {
+  std::vector<std::string> a = {"run", study.string(), "-o", out.string()};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
 inline std::vector<pid_t> read_pids(const fs::path& pid_file) {
   std::vector<pid_t> out;
   std::ifstream in(pid_file);

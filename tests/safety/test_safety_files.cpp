@@ -224,11 +224,8 @@ TEST(SafetyFiles, AFullDiskFailsTheTrialsClearlyAndTheRerunRecomputesThem) {
     full.fsize_limit_bytes = 64 * 1024;
     reason = "File too large";
   }
-  const std::vector<std::string> run = {"run", study.string(), "--no-figures", "-j", "2"};
   auto with_out = [&](const fs::path& d) {
-    auto a = run;
-    a.insert(a.end(), {"-o", d.string()});
-    return a;
+    return run_args(study, d, {"--no-figures", "-j", "2"});
   };
   const CliResult r = run_quadwalk(with_out(out), tmp / "log1.txt", full);
   EXPECT_EQ(r.signal, 0) << r.output;

@@ -36,6 +36,16 @@ bool any_h5(const fs::path& dir) {
   return false;
 }
 
+// Sends `sig` once the first trial file is in `dog_dir` (a trial done, others under way): to
+// the whole process group as a Ctrl-C does, or to quadwalk alone as `kill PID` does.
+CliOptions signal_after_first_trial(const fs::path& dog_dir, int sig, bool to_group) {
+  CliOptions o;
+  o.signal = sig;
+  o.to_group = to_group;
+  o.signal_when = [dog_dir] { return any_h5(dog_dir); };
+  return o;
+}
+
 std::vector<std::string> six_trials() {
   return {"trial_01", "trial_02", "trial_03", "trial_04", "trial_05", "trial_06"};
 }
@@ -112,12 +122,9 @@ TEST(SafetyProcesses, AHangingGnuplotIsStoppedAndTheFigureIsAnError) {
   const TempDir tmp = TempDir::for_current_test();
   const fs::path study = make_study(tmp.path(), "dogA", {"trial_01", "trial_02"});
   const fs::path pids = tmp / "gnuplot_pids";
-  write_fake_gnuplot(tmp / "bin", pids, "exec sleep 60");
-  CliOptions o;
-  o.env["PATH"] = (tmp / "bin").string() + ":" + std::getenv("PATH");
+  CliOptions o = with_fake_gnuplot(tmp / "bin", pids, "exec sleep 60");
   o.env["QUADWALK_FIGURE_TIMEOUT_S"] = "0.5";
-  const CliResult r = run_quadwalk({"run", study.string(), "-o", (tmp / "out").string(), "-j", "1"},
-                                   tmp / "log.txt", o);
+  const CliResult r = run_quadwalk(run_args(study, tmp / "out", {"-j", "1"}), tmp / "log.txt", o);
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("quadwalk: error: summary fig4: figure fig4.png not drawn: gnuplot did "
                           "not finish within 0.5 s and was stopped"),
@@ -137,11 +144,9 @@ TEST(SafetyProcesses, AHangingGnuplotIsStoppedAndTheFigureIsAnError) {
 TEST(SafetyProcesses, AFailingGnuplotIsAnErrorNamingTheFigure) {
   const TempDir tmp = TempDir::for_current_test();
   const fs::path study = make_study(tmp.path(), "dogA", {"trial_01", "trial_02"});
-  write_fake_gnuplot(tmp / "bin", tmp / "pids", "echo 'line 3: undefined variable' >&2; exit 1");
-  CliOptions o;
-  o.env["PATH"] = (tmp / "bin").string() + ":" + std::getenv("PATH");
-  const CliResult r = run_quadwalk({"run", study.string(), "-o", (tmp / "out").string(), "-j", "1"},
-                                   tmp / "log.txt", o);
+  const CliOptions o =
+      with_fake_gnuplot(tmp / "bin", tmp / "pids", "echo 'line 3: undefined variable' >&2; exit 1");
+  const CliResult r = run_quadwalk(run_args(study, tmp / "out", {"-j", "1"}), tmp / "log.txt", o);
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("figure fig4.png not drawn: gnuplot exited with status 1: line 3: "
                           "undefined variable"),
@@ -159,15 +164,9 @@ TEST(SafetyProcesses, SigintDuringParallelTrialsStopsTheWorkersAndTheRerunIsClea
   const TempDir tmp = TempDir::for_current_test();
   const fs::path study = make_study(tmp.path(), "dogA", six_trials());
   const fs::path out = tmp / "out", clean = tmp / "clean";
-  CliOptions o;
-  o.signal = SIGINT;
-  o.to_group = true;
-  o.signal_when = [&] { return any_h5(out / "dogA"); };  // a trial done, others under way
-  const std::vector<std::string> run = {"run", study.string(), "--no-figures", "-j", "2"};
+  const CliOptions o = signal_after_first_trial(out / "dogA", SIGINT, true);
   auto with_out = [&](const fs::path& d) {
-    auto a = run;
-    a.insert(a.end(), {"-o", d.string()});
-    return a;
+    return run_args(study, d, {"--no-figures", "-j", "2"});
   };
   const CliResult r = run_quadwalk(with_out(out), tmp / "log1.txt", o);
   EXPECT_EQ(r.status, 130) << r.output;
@@ -188,9 +187,7 @@ TEST(SafetyProcesses, SigtermToTheParentStopsItsWorkersToo) {
   const TempDir tmp = TempDir::for_current_test();
   const fs::path study = make_study(tmp.path(), "dogA", six_trials());
   const fs::path out = tmp / "out";
-  CliOptions o;
-  o.signal = SIGTERM;
-  o.signal_when = [&] { return any_h5(out / "dogA"); };
+  const CliOptions o = signal_after_first_trial(out / "dogA", SIGTERM, false);
   const CliResult r = run_quadwalk(
       {"run", study.string(), "--no-figures", "-j", "2", "-o", out.string()}, tmp / "log.txt", o);
   EXPECT_EQ(r.status, 143) << r.output;
@@ -204,10 +201,7 @@ TEST(SafetyProcesses, SigintDuringInProcessTrialsLeavesOnlyWholeTrialFiles) {
   const TempDir tmp = TempDir::for_current_test();
   const fs::path study = make_study(tmp.path(), "dogA", six_trials());
   const fs::path out = tmp / "out", clean = tmp / "clean";
-  CliOptions o;
-  o.signal = SIGINT;
-  o.to_group = true;
-  o.signal_when = [&] { return any_h5(out / "dogA"); };
+  const CliOptions o = signal_after_first_trial(out / "dogA", SIGINT, true);
   const CliResult r = run_quadwalk(
       {"run", study.string(), "--no-figures", "-j", "1", "-o", out.string()}, tmp / "log1.txt", o);
   EXPECT_EQ(r.status, 130) << r.output;
@@ -237,9 +231,7 @@ TEST(SafetyProcesses, SigtermDuringFiguresStopsGnuplotAndTheRerunIsClean) {
       make_study(tmp.path(), "dogA", {"trial_01", "trial_02"}, {"dogA/trial_01"});
   const fs::path out = tmp / "out", clean = tmp / "clean";
   const fs::path pids = tmp / "gnuplot_pids";
-  write_fake_gnuplot(tmp / "bin", pids, "exec sleep 60");
-  CliOptions o;
-  o.env["PATH"] = (tmp / "bin").string() + ":" + std::getenv("PATH");
+  CliOptions o = with_fake_gnuplot(tmp / "bin", pids, "exec sleep 60");
   o.signal = SIGTERM;
   o.signal_when = [&] { return !read_pids(pids).empty(); };
   const CliResult r =
