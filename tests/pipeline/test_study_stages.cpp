@@ -10,9 +10,11 @@
 
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "pipeline/lib/config.hpp"
 #include "pipeline/lib/plots.hpp"
+#include "pipeline/lib/subprocess.hpp"
 #include "pipeline/lib/trial_runner.hpp"
 #include "stages/common/sha256.hpp"
 #include "stages/common/version.hpp"
@@ -232,10 +234,9 @@ TEST(StudyStages, FailedStageRecordsNoHashAndIsRetried) {
   const StudyStagesResult first = run_study_stages(s, out.path(), tables_only(), stages);
   EXPECT_EQ(first.failed, (Names{"flaky", "lazy"}));
   EXPECT_EQ(first.rebuilt, (Names{"trials", "table1", "fig4_fits", "report", "flaky", "lazy"}));
-  const std::string notes = first.notes.at(0) + "|" + first.notes.at(1);
-  EXPECT_EQ(notes,
-            "study stage 'flaky' failed: made to fail|study stage 'lazy' did not write "
-            "lazy.txt");
+  // Errors, each naming its stage: the command exits 1 (docs/spec/interface.md).
+  EXPECT_EQ(first.errors, (Names{"flaky: made to fail", "lazy: did not write lazy.txt"}));
+  EXPECT_TRUE(first.notes.empty());
   EXPECT_FALSE(records(out.path())["stages"].contains("flaky"));
   EXPECT_FALSE(records(out.path())["stages"].contains("lazy"));
 
@@ -340,18 +341,19 @@ TEST(StudyStages, RunAndSummarizeShareTheRecords) {
   fixture::write_text(root / "study.yaml",
                       "study: tiny\ndogs: [dogA.yaml]\nfig3_trials: [dogA/trial_02]\n");
   const fs::path out = root / "out";
-  auto run = [&](const std::string& args, const std::string& env = "") {
-    const fs::path log = root / "log.txt";
-    const std::string cmd =
-        env + std::string(QUADWALK_BINARY) + " " + args + " > " + log.string() + " 2>&1";
-    const int rc = std::system(cmd.c_str());
-    EXPECT_EQ(WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, 0) << fixture::read_text(log);
-    return fixture::read_text(log);
+  // quadwalk started without a shell; `args` split at spaces (the paths here have none).
+  auto run = [&](const std::string& args, std::vector<std::string> argv = {}) {
+    argv.push_back(QUADWALK_BINARY);
+    std::istringstream in(args);
+    for (std::string a; in >> a;) argv.push_back(a);
+    const ProcessResult r = run_process(argv);
+    EXPECT_EQ(r.exit_status, 0) << r.out << r.err;
+    return r.out + r.err;
   };
   const std::string study_run =
       "run " + (root / "study.yaml").string() + " -o " + out.string() + " -j 1 -v";
 
-  std::string log = run(study_run, "env PATH=/nonexistent ");
+  std::string log = run(study_run, {"env", "PATH=/nonexistent"});
   EXPECT_NE(log.find("quadwalk: summaries: rebuilt trials,table1,fig4_fits,fig4,fig3,report; "
                      "up to date -; failed fig4,fig3 (built again by the next run)"),
             std::string::npos)
@@ -359,8 +361,9 @@ TEST(StudyStages, RunAndSummarizeShareTheRecords) {
   // gnuplot is part of the install (scripts/setup.sh installs gnuplot-nox): never skipped.
   ASSERT_TRUE(gnuplot_available()) << "gnuplot not found: scripts/setup.sh --deps-only installs it";
   log = run(study_run);
-  EXPECT_NE(log.find("quadwalk: summaries: rebuilt fig4,fig3; up to date trials,table1,"
-                     "fig4_fits,report\n"),
+  // The report too: it now shows the figures where it had placeholders.
+  EXPECT_NE(log.find("quadwalk: summaries: rebuilt fig4,fig3,report; up to date trials,table1,"
+                     "fig4_fits\n"),
             std::string::npos)
       << log;
   const auto before = mtimes(out / "summary");
