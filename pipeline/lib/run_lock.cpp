@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "pipeline/lib/output_file.hpp"
 #include "pipeline/lib/trial_runner.hpp"
 #include "stages/common/errors.hpp"
 
