@@ -219,11 +219,11 @@ RunLock RunLock::acquire(const fs::path& dir, const std::string& command, const 
   // The complete file first, linked into place below; its name is this process's own.
   const fs::path mine =
       dir / (std::string(kRunLockFile) + ".tmp-" + me.host + "-" + std::to_string(me.pid));
-  write_file(mine, text);
   struct RemoveMine {
     const fs::path& f;
     ~RemoveMine() { ::unlink(f.c_str()); }
-  } remove_mine{mine};
+  } remove_mine{mine};  // also when it cannot be written (a full disk)
+  write_file(mine, text);
 
   std::optional<LockHolder> taken_over;
   bool told = false;

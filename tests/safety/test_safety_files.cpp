@@ -258,22 +258,24 @@ TEST(SafetyFiles, AFullDiskFailsTheTrialsClearlyAndTheRerunRecomputesThem) {
 }
 
 // The summaries on a full disk: the error names the file and the reason, exit 1, no 0-byte
-// report, and the next run (space freed) writes them.
+// report, and the next run (space freed) writes them. Only OUT/summary is the full disk, so that
+// the run's lock file (pipeline/lib/run_lock.hpp) is made and the summaries are what fails.
 TEST(SafetyFiles, AFullDiskFailsTheSummariesClearly) {
   const TempDir tmp = TempDir::for_current_test();
   const fs::path study = make_study(tmp.path(), "dogA", {"trial_01", "trial_02"});
-  const SmallDisk disk(tmp / "disk", "4m");
-  const fs::path out = disk.dir / "out";
+  const fs::path out = tmp / "out";
   const std::vector<std::string> run = {
       "run", study.string(), "--no-figures", "-o", out.string(), "-j", "1"};
   ASSERT_EQ(run_quadwalk(run, tmp / "log1.txt").status, 0);
   fs::remove_all(out / "summary");
+  const SmallDisk disk(out / "summary", "4m");
   CliOptions full;
   std::string reason = "No space left on device";
   if (disk.mounted) {
     disk.fill(disk.dir / "filler", 0);
   } else {
-    full.fsize_limit_bytes = 1;
+    // No tmpfs: a file size limit above the lock file's few hundred bytes, below trials.csv's.
+    full.fsize_limit_bytes = 1024;
     reason = "File too large";
   }
   const CliResult r = run_quadwalk(run, tmp / "log2.txt", full);
