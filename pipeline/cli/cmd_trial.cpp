@@ -6,6 +6,7 @@
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/lib/config.hpp"
 #include "pipeline/lib/trial_runner.hpp"
+#include "stages/common/errors.hpp"
 
 namespace quadwalk::cli {
 
@@ -28,7 +29,19 @@ void add_trial_command(CLI::App& app, int& exit_code) {
   sub->add_flag("--no-header", opt->no_header, "print the CSV row without the header line");
   sub->callback([opt, &exit_code] {
     const DogConfig dog = load_dog_file(opt->dog_file);
-    const TrialRun run = process_trial(opt->trial_dir, dog, opt->out_dir);
+    std::filesystem::path dir = opt->trial_dir;
+    // `quadwalk trial .` names the trial by the folder it is, not by ".".
+    const std::string given = trial_name(dir);
+    if (given.empty() || given == "." || given == "..") {
+      dir = std::filesystem::absolute(dir).lexically_normal();
+    }
+    const std::string why = unsafe_name_reason(trial_name(dir));
+    if (!why.empty()) {
+      throw ConfigError("", "DIR",
+                        "'" + printable_name(trial_name(dir)) +
+                            "' cannot be a trial name (it names the file OUT/<trial>.h5): " + why);
+    }
+    const TrialRun run = process_trial(dir, dog, opt->out_dir);
     for (const auto& line : run.log) std::cerr << "quadwalk: " << line << "\n";
     if (opt->json) {
       std::cout << summary_json(run.summary).dump() << "\n";

@@ -197,6 +197,20 @@ std::vector<BatchJob> study_jobs(const StudyConfig& study) {
   return jobs;
 }
 
+void check_fig3_trials(const StudyConfig& study, const std::vector<BatchJob>& jobs) {
+  std::vector<std::string> names;
+  for (const BatchJob& j : jobs) names.push_back(j.dog->id + "/" + trial_name(j.trial_dir));
+  for (std::size_t i = 0; i < study.fig3_trials.size(); ++i) {
+    const std::string& entry = study.fig3_trials[i];
+    if (std::find(names.begin(), names.end(), entry) != names.end()) continue;
+    throw ConfigError(study.file.string(), "fig3_trials",
+                      "'" + printable_name(entry) +
+                          "' matches no trial of the study; did you mean '" +
+                          closest_key(entry, names) + "'?",
+                      i < study.fig3_lines.size() ? study.fig3_lines[i] : 0);
+  }
+}
+
 std::vector<BatchJob> shard_of(const std::vector<BatchJob>& jobs, int k, int n) {
   std::vector<BatchJob> out;
   for (std::size_t i = 0; i < jobs.size(); ++i) {

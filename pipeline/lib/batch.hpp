@@ -35,6 +35,10 @@ struct BatchResult {
 // folder name. Throws ConfigError for a dog whose glob matches nothing.
 std::vector<BatchJob> study_jobs(const StudyConfig& study);
 
+// Every fig3_trials entry of the study names one of `jobs` (all the study's trials, before any
+// --shard): else a ConfigError naming the study file, the entry's line and the nearest trial.
+void check_fig3_trials(const StudyConfig& study, const std::vector<BatchJob>& jobs);
+
 // The K-th (1-based) of N deterministic slices of `jobs`: job i belongs to
 // shard (i mod N) + 1.
 std::vector<BatchJob> shard_of(const std::vector<BatchJob>& jobs, int k, int n);

@@ -5,10 +5,13 @@
 #include <glob.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <sstream>
 
+#include "pipeline/lib/trial_runner.hpp"
 #include "stages/common/errors.hpp"
 
 namespace quadwalk {
@@ -69,12 +72,68 @@ double positive_number(const YAML::Node& n, const std::string& file, const std::
   return v;
 }
 
+// Plausible morphology of a dog, wide enough for a chihuahua and a mastiff: a value outside is
+// a unit slip far more often than a real animal (hindlimb_m: 46 is centimetres).
+struct PlausibleRange {
+  double lo, hi;
+};
+constexpr PlausibleRange kLength_m{0.05, 1.5};
+constexpr PlausibleRange kMass_kg{0.5, 150.0};
+
+double plausible(double v, PlausibleRange r, const YAML::Node& n, const std::string& file,
+                 const std::string& key, const char* unit) {
+  if (v >= r.lo && v <= r.hi) return v;
+  std::string hint;
+  const bool length = std::string(unit) == "m";
+  if (length && v > r.hi && v / 100.0 >= r.lo && v / 100.0 <= r.hi) {
+    hint = "; is it in centimetres? " + canonical_number(v / 100.0) + " m";
+  } else if (length && v > r.hi && v / 1000.0 >= r.lo && v / 1000.0 <= r.hi) {
+    hint = "; is it in millimetres? " + canonical_number(v / 1000.0) + " m";
+  } else if (!length && v > r.hi && v / 1000.0 >= r.lo && v / 1000.0 <= r.hi) {
+    hint = "; is it in grams? " + canonical_number(v / 1000.0) + " kg";
+  }
+  char range[96];
+  std::snprintf(range, sizeof range, "expected %g-%g %s for a dog", r.lo, r.hi, unit);
+  throw ConfigError(file, key, n.Scalar() + " " + unit + " is not plausible: " + range + hint,
+                    line_of(n), col_of(n));
+}
+
 std::string text(const YAML::Node& n, const std::string& file, const std::string& key) {
   if (!n.IsScalar()) throw ConfigError(file, key, "expected a text value", line_of(n), col_of(n));
   return n.Scalar();
 }
 
 }  // namespace
+
+std::string unsafe_name_reason(const std::string& name) {
+  if (name.empty()) return "it is empty";
+  if (name.size() > kMaxNameBytes) {
+    return "it is longer than " + std::to_string(kMaxNameBytes) + " bytes";
+  }
+  if (name.front() == '.') return "it starts with '.' (a hidden name, or '.' or '..')";
+  if (name.front() == '-') return "it starts with '-' (other programs would read it as an option)";
+  for (const char c : name) {
+    if (c == '/' || c == '\\') return "it holds a path separator ('/' or '\\')";
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) return "it holds a control character";
+  }
+  return "";
+}
+
+std::string printable_name(const std::string& name) {
+  std::string out;
+  for (const char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", u);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
 
 std::string closest_key(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
@@ -114,18 +173,27 @@ DogConfig parse_dog(const YAML::Node& root, const std::filesystem::path& file,
     seen.insert(key);
     if (key == "id") {
       dog.id = text(v, f, key);
+      // The id names the dog's output folder OUT/<id>/ (and its files in OUT/summary/).
+      std::string why = unsafe_name_reason(dog.id);
+      if (why.empty() && dog.id == "summary") why = "OUT/summary/ holds the study's summaries";
+      if (!why.empty()) {
+        throw ConfigError(f, key,
+                          "'" + printable_name(dog.id) + "' cannot be a dog id: " + why +
+                              "; an id is one folder name (letters, digits, '_', ...)",
+                          line_of(v), col_of(v));
+      }
     } else if (key == "breed") {
       dog.breed = text(v, f, key);
     } else if (key == "sex") {
       dog.sex = text(v, f, key);
     } else if (key == "mass_kg") {
-      dog.mass_kg = positive_number(v, f, key);
+      dog.mass_kg = plausible(positive_number(v, f, key), kMass_kg, v, f, key, "kg");
     } else if (key == "hindlimb_m") {
-      dog.hindlimb_m = positive_number(v, f, key);
+      dog.hindlimb_m = plausible(positive_number(v, f, key), kLength_m, v, f, key, "m");
     } else if (key == "back_m") {
-      dog.back_m = positive_number(v, f, key);
+      dog.back_m = plausible(positive_number(v, f, key), kLength_m, v, f, key, "m");
     } else if (key == "forelimb_m") {
-      dog.forelimb_m = positive_number(v, f, key);
+      dog.forelimb_m = plausible(positive_number(v, f, key), kLength_m, v, f, key, "m");
     } else if (key == "trials") {
       dog.trials = text(v, f, key);
       dog.trials_line = line_of(kv.first);
@@ -201,6 +269,30 @@ std::vector<std::filesystem::path> trial_folders(const DogConfig& dog) {
                       dog.trials_line);
   }
   std::sort(out.begin(), out.end());
+  // Each folder's name is its trial's name and its output file's: OUT/<dog>/<trial>.h5.
+  std::map<std::string, std::filesystem::path> by_name;
+  for (const auto& dir : out) {
+    const std::string name = trial_name(dir);
+    const std::string why = unsafe_name_reason(name);
+    if (!why.empty()) {
+      throw ConfigError(f, "trials",
+                        "the glob '" + dog.trials + "' matches the folder " +
+                            printable_name(dir.string()) + " whose name '" + printable_name(name) +
+                            "' cannot be a trial name: " + why +
+                            "; rename the folder or narrow the glob",
+                        dog.trials_line);
+    }
+    const auto [it, fresh] = by_name.emplace(name, dir);
+    if (!fresh) {
+      throw ConfigError(f, "trials",
+                        "the glob '" + dog.trials + "' matches two trial folders named '" + name +
+                            "': " + it->second.string() + " and " + dir.string() +
+                            "; both would write the trial file " + dog.id + "/" + name +
+                            ".h5. Rename one (e.g. day2_" + name +
+                            ") or give each its own dog file",
+                        dog.trials_line);
+    }
+  }
   return out;
 }
 
@@ -273,7 +365,10 @@ StudyConfig load_study_file(const std::filesystem::path& file, const Registry& r
       if (!v.IsSequence()) {
         throw ConfigError(f, key, "expected a list of dog/trial names", line_of(v), col_of(v));
       }
-      for (const auto& item : v) study.fig3_trials.push_back(text(item, f, key));
+      for (const auto& item : v) {
+        study.fig3_trials.push_back(text(item, f, key));
+        study.fig3_lines.push_back(line_of(item));
+      }
     } else {
       throw ConfigError(f, key, "unknown key; did you mean '" + closest_key(key, known) + "'?",
                         line_of(kv.first), col_of(kv.first));
@@ -288,6 +383,26 @@ StudyConfig load_study_file(const std::filesystem::path& file, const Registry& r
   for (const auto& d : study.dogs) {
     if (!ids.insert(d.id).second) {
       throw ConfigError(f, "dogs", "two dogs have the id '" + d.id + "'");
+    }
+  }
+  // The dog part of each fig3_trials entry now; the trial part against the trial folders
+  // (check_fig3_trials, batch.hpp), which only a run resolves.
+  const std::vector<std::string> id_list(ids.begin(), ids.end());
+  for (std::size_t i = 0; i < study.fig3_trials.size(); ++i) {
+    const std::string& name = study.fig3_trials[i];
+    const auto slash = name.find('/');
+    const std::string dog = name.substr(0, slash);
+    if (slash == std::string::npos || name.find('/', slash + 1) != std::string::npos) {
+      throw ConfigError(f, "fig3_trials",
+                        "'" + printable_name(name) + "': expected dog/trial, e.g. '" +
+                            study.dogs.front().id + "/trial_01'",
+                        study.fig3_lines[i]);
+    }
+    if (!ids.count(dog)) {
+      throw ConfigError(f, "fig3_trials",
+                        "'" + printable_name(name) + "': no dog '" + printable_name(dog) +
+                            "' in the study; did you mean '" + closest_key(dog, id_list) + "'?",
+                        study.fig3_lines[i]);
     }
   }
   return study;

@@ -37,7 +37,9 @@ DogConfig parse_dog(const YAML::Node& root, const std::filesystem::path& file,
 
 // The trial folders the dog's `trials:` glob matches, sorted. ConfigError
 // naming the file, line and key when the glob is missing or matches no
-// folder.
+// folder, when a folder's name is no safe trial name (unsafe_name_reason), or when two
+// folders have the same name (day1/trial_01, day2/trial_01: both would write
+// OUT/<dog>/trial_01.h5).
 std::vector<std::filesystem::path> trial_folders(const DogConfig& dog);
 
 // A study: dog files (or inline dogs) with study-wide defaults.
@@ -45,8 +47,9 @@ struct StudyConfig {
   std::filesystem::path file;
   std::string study;  // the study's name
   std::vector<DogConfig> dogs;
-  // "dog/trial" names of the example trials drawn as Fig. 3.
+  // "dog/trial" names of the example trials drawn as Fig. 3, and the line of each in `file`.
   std::vector<std::string> fig3_trials;
+  std::vector<long> fig3_lines;
 };
 
 StudyConfig load_study_file(const std::filesystem::path& file,
@@ -56,6 +59,17 @@ StudyConfig load_study_file(const std::filesystem::path& file,
 // else a dog file (run as a study of one dog).
 StudyConfig load_run_config(const std::filesystem::path& file,
                             const Registry& registry = builtin_registry());
+
+// Dog ids and trial names each become one folder or file name under OUT (OUT/<dog>/<trial>.h5):
+// why `name` cannot be one, or "" when it can. Refused: an empty name, '/' or '\\', a leading
+// '.' (hidden files, "." and "..") or '-' (read as an option by other tools), control characters,
+// and more than kMaxNameBytes bytes.
+std::string unsafe_name_reason(const std::string& name);
+// The temporary trial file adds ".h5.tmp-<host>-<pid>" to a trial's name; names stay well
+// inside the file systems' 255-byte limit.
+inline constexpr std::size_t kMaxNameBytes = 128;
+// `name` with control characters written as \xNN, for messages.
+std::string printable_name(const std::string& name);
 
 // The closest of `candidates` to `word` (edit distance), for "did you mean".
 std::string closest_key(const std::string& word, const std::vector<std::string>& candidates);

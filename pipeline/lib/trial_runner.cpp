@@ -171,6 +171,15 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
   s.trial = trial_name(trial_dir);
   const Registry& registry = dog.params.registry();
   h5::quiet_errors();
+  // The configuration and the command line refuse such names; a caller that did not check
+  // still cannot write outside out_dir.
+  for (const std::string* name : {&s.dog, &s.trial}) {
+    const std::string why = unsafe_name_reason(*name);
+    if (!why.empty()) {
+      s.status = "failed: '" + printable_name(*name) + "' is no safe dog or trial name: " + why;
+      return run;
+    }
+  }
 
   std::error_code ec;
   fs::create_directories(out_dir, ec);
