@@ -1,7 +1,5 @@
 #include "pipeline/lib/summaries.hpp"
 
-#include <H5Cpp.h>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -10,7 +8,6 @@
 
 #include "pipeline/lib/plots.hpp"
 #include "pipeline/lib/trial_runner.hpp"
-#include "stages/common/h5store.hpp"
 
 namespace fs = std::filesystem;
 
@@ -123,55 +120,6 @@ std::vector<Fig4Dog> fig4(const StudySummary& s) {
     out.push_back(std::move(f));
   }
   return out;
-}
-
-StudySummary collect_trial_files(const fs::path& out_dir) {
-  StudySummary s;
-  std::error_code ec;
-  std::vector<fs::path> dog_dirs;
-  for (const auto& e : fs::directory_iterator(out_dir, ec)) {
-    if (e.is_directory() && e.path().filename() != "summary") dog_dirs.push_back(e.path());
-  }
-  std::sort(dog_dirs.begin(), dog_dirs.end());
-  h5::quiet_errors();
-  for (const auto& dir : dog_dirs) {
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(dir, ec)) {
-      if (e.is_regular_file() && e.path().extension() == ".h5") files.push_back(e.path());
-    }
-    std::sort(files.begin(), files.end());
-    for (const auto& f : files) {
-      try {
-        const H5::H5File file(f.string(), H5F_ACC_RDONLY);
-        const H5::Group root = file.openGroup("/");
-        const std::string id = h5::attr_string(root, "dog");
-        if (std::none_of(s.dogs.begin(), s.dogs.end(),
-                         [&](const DogInfo& d) { return d.id == id; })) {
-          DogInfo d;
-          d.id = id;
-          d.breed = h5::attr_string(root, "breed");
-          d.sex = h5::attr_string(root, "sex");
-          d.mass_kg = h5::attr_double(root, "mass_kg");
-          d.hindlimb_m = h5::attr_double(root, "hindlimb_m");
-          d.back_m = h5::attr_double(root, "back_m");
-          d.forelimb_m = h5::attr_double(root, "forelimb_m");
-          d.exclude_from_fig4 = h5::attr_long(root, "exclude_from_fig4") != 0;
-          s.dogs.push_back(d);
-        }
-        s.trials.push_back(
-            summary_from_json(nlohmann::json::parse(h5::attr_string(root, "summary_json"))));
-        s.trial_files.push_back(f);
-      } catch (const std::exception&) {
-        TrialSummary bad;
-        bad.dog = dir.filename().string();
-        bad.trial = f.stem().string();
-        bad.status = "failed: trial file " + f.string() + " is unreadable";
-        s.trials.push_back(bad);
-        s.trial_files.push_back(f);
-      }
-    }
-  }
-  return s;
 }
 
 std::string trials_csv(const StudySummary& s) {

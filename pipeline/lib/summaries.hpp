@@ -51,10 +51,6 @@ struct Fig4Dog {
 };
 std::vector<Fig4Dog> fig4(const StudySummary& s);
 
-// Reads every OUT/<dog>/*.h5 (sorted) into a summary, dog information from
-// the trial files' root attributes.
-StudySummary collect_trial_files(const std::filesystem::path& out_dir);
-
 // The texts of the files under OUT/summary/, each a pure function of the study: the study
 // stages (pipeline/lib/study_stages.hpp) write them, and rebuild them only when what they read
 // changed.
