@@ -4,11 +4,31 @@
 #include <CLI/CLI.hpp>
 
 #include <exception>
+#include <functional>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "pipeline/cli/commands.hpp"
+#include "pipeline/lib/config.hpp"
 #include "stages/common/errors.hpp"
 #include "stages/common/version.hpp"
+
+namespace {
+
+std::vector<const CLI::App*> commands(const CLI::App& app) {
+  return app.get_subcommands(std::function<bool(const CLI::App*)>{});
+}
+
+// "unknown command 'rn'; did you mean 'run'? (quadwalk help lists the commands)"
+std::string unknown_command(const CLI::App& app, const std::string& word) {
+  std::vector<std::string> names;
+  for (const CLI::App* c : commands(app)) names.push_back(c->get_name());
+  return "unknown command '" + quadwalk::printable_name(word) + "'; did you mean '" +
+         quadwalk::closest_key(word, names) + "'? (quadwalk help lists the commands)";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"quadwalk: forceplate mechanics of quadrupedal walking (Usherwood et al.)"};
@@ -27,6 +47,33 @@ int main(int argc, char** argv) {
   quadwalk::cli::add_limit_command(app, exit_code);
   quadwalk::cli::add_simulate_command(app, exit_code);
   quadwalk::cli::add_params_command(app, exit_code);
+  // `quadwalk help [COMMAND]`: the same text as --help.
+  std::string help_topic;
+  CLI::App* help = app.add_subcommand("help", "Print this help, or a command's: help COMMAND");
+  help->add_option("COMMAND", help_topic, "the command to explain");
+  help->callback([&] {
+    if (help_topic.empty()) {
+      std::cout << app.help();
+      return;
+    }
+    for (const CLI::App* c : commands(app)) {
+      if (c->get_name() == help_topic) {
+        std::cout << c->help();
+        return;
+      }
+    }
+    throw quadwalk::ConfigError("", "help", unknown_command(app, help_topic));
+  });
+  // An unknown command: say which one was meant (CLI11 alone reports "arguments not expected").
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    bool known = false;
+    for (const CLI::App* c : commands(app)) known = known || c->get_name() == word;
+    if (!known) {
+      std::cerr << "quadwalk: " << unknown_command(app, word) << "\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -5,14 +5,17 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 #include <thread>
 
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/lib/batch.hpp"
+#include "pipeline/lib/study_record.hpp"
 #include "pipeline/lib/study_stages.hpp"
 #include "stages/common/errors.hpp"
 
@@ -52,14 +55,23 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_option("-o,--out", opt->out_dir, "output folder (OUT/<dog>/<trial>.h5, OUT/summary/)")
       ->capture_default_str();
   sub->add_option("-j,--jobs", opt->jobs, "trials processed in parallel (default: cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Validator(
+          [](const std::string& v) {
+            char* end = nullptr;
+            const long n = std::strtol(v.c_str(), &end, 10);
+            return end != v.c_str() && *end == 0 && n >= 1
+                       ? std::string()
+                       : "expected a whole number of trials at once, at least 1, got '" + v + "'";
+          },
+          "N>=1"));
   sub->add_flag("--force", opt->force,
                 "recompute every stage, even fresh ones, and rebuild every summary");
   sub->add_option("--shard", opt->shard,
                   "K/N: process only the K-th of N deterministic slices of the trials "
                   "(then `quadwalk summarize OUT`)");
-  sub->add_flag("-q,--quiet", opt->quiet, "print only failures and errors");
-  sub->add_flag("-v,--verbose", opt->verbose, "print the stages recomputed and reused per trial");
+  CLI::Option* quiet = sub->add_flag("-q,--quiet", opt->quiet, "print only failures and errors");
+  sub->add_flag("-v,--verbose", opt->verbose, "print the stages recomputed and reused per trial")
+      ->excludes(quiet);
   sub->add_flag("--no-figures", opt->no_figures,
                 "write the summary tables and figure data but draw no figure (no gnuplot)");
   sub->callback([opt, &exit_code] {
@@ -74,8 +86,11 @@ void add_run_command(CLI::App& app, int& exit_code) {
     }
     const StudyConfig study = load_run_config(opt->config);
     std::vector<BatchJob> jobs = study_jobs(study);  // validates every glob before any work
-    if (shard_n > 1) jobs = shard_of(jobs, shard_k, shard_n);
+    check_fig3_trials(study, jobs);
     const std::filesystem::path out = opt->out_dir;
+    // Before any trial (a killed run or shard still leaves it): what `summarize OUT` needs.
+    write_study_record(out, make_study_record(study, jobs));
+    if (shard_n > 1) jobs = shard_of(jobs, shard_k, shard_n);
     for (const auto& d : study.dogs) {
       std::filesystem::create_directories(out / d.id);
       remove_stale_temporaries(out / d.id);
@@ -96,10 +111,16 @@ void add_run_command(CLI::App& app, int& exit_code) {
         std::cerr << (tty ? "\r\033[K" : "") << "quadwalk: " << count << " " << name << " ok"
                   << (r.up_to_date ? " (up to date)" : "") << "; recomputed " << join(r.recomputed)
                   << "; reused " << join(r.reused) << "\n";
-        for (const auto& l : r.log) std::cerr << "quadwalk:   " << l << "\n";
       } else if (!tty && !opt->quiet) {
         std::cerr << "quadwalk: " << count << " " << name << " ok"
                   << (r.up_to_date ? " (up to date)" : "") << "\n";
+      }
+      // The readers' and stages' warnings, by default (a trial that passed may still need a
+      // look); -q keeps only failures.
+      if (!opt->quiet) {
+        for (const auto& l : r.log) {
+          std::cerr << (tty ? "\r\033[K" : "") << "quadwalk:   " << name << ": " << l << "\n";
+        }
       }
       if (tty) {
         const double eta =
@@ -111,7 +132,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
     };
     BatchOptions bo;
     bo.out_dir = out;
-    bo.jobs = opt->jobs;
+    // More workers than trials would only idle.
+    bo.jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(opt->jobs),
+                                                     std::max<std::size_t>(1, jobs.size())));
     bo.force = opt->force;
     const BatchResult result = run_batch(jobs, bo, progress);
     if (tty) std::cerr << "\n";
