@@ -105,10 +105,21 @@ ComOutput run_com(const ComInput& in, const ComParams& params) {
     char plate_mass[32];
     std::snprintf(plate_mass, sizeof plate_mass, std::abs(out.plate_mass_kg) < 1e6 ? "%f" : "%g",
                   out.plate_mass_kg);
+    // The two usual causes, named: the sign convention and the unit of the force file.
+    std::string hint;
+    const double ratio = m / out.plate_mass_kg;
+    if (out.plate_mass_kg <= 0.0) {
+      hint =
+          "; the vertical force is negative on average: is it the force on the plate (the dog "
+          "pushing down), not on the animal? Fz must be the ground's push on the dog, upwards "
+          "positive: flip its sign";
+    } else if (ratio > 300.0 && ratio < 3000.0) {
+      hint = "; the force is about 1000 times too small for the mass: is it in kN? It must be in N";
+    }
     throw NumericsError("com", "plate-derived mass mean(Fz)/g = " + std::string(plate_mass) +
                                    " kg differs from the configured mass " + std::to_string(m) +
                                    " kg by more than " +
-                                   std::to_string(100.0 * params.mass_tolerance) + "%");
+                                   std::to_string(100.0 * params.mass_tolerance) + "%" + hint);
   }
 
   // Accelerations from the configured mass.

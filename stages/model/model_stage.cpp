@@ -1,9 +1,14 @@
 #include "stages/model/model_stage.hpp"
 
+#include <cmath>
+#include <cstdio>
+
 #include "stages/com/com.hpp"
+#include "stages/common/constants.hpp"
 #include "stages/common/stage_builder.hpp"
 #include "stages/energetics/energetics.hpp"
 #include "stages/events/events.hpp"
+#include "stages/model/limit.hpp"
 
 namespace quadwalk {
 
@@ -42,6 +47,18 @@ MatchedModel matched_model(const model::ModelOutput& o, model::StrideSeries seri
   const double dt_s = m.series.t_s.size() > 1 ? m.series.t_s[1] - m.series.t_s[0] : 0.0;
   m.P_com_W = dt_s > 0.0 ? com_power_W(Em_J, dt_s) : std::vector<double>(Em_J.size(), 0.0);
   return m;
+}
+
+std::string walking_limit_warning(const MatchedModel& m) {
+  if (!std::isfinite(m.froude_limit)) return "";
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "model: the matched model runs past the walking limit (its vertical acceleration "
+                "reaches %.3g m/s^2, below -g): at theta_hind %.1f deg and phase %.1f %% the "
+                "stiff-limbed model leaves the ground above Froude number %.3g; its CR and "
+                "collision losses describe no walking model",
+                m.az_min_mps2, m.theta_hind_rad * 180.0 / pi, m.phase_geom_pct, m.froude_limit);
+  return buf;
 }
 
 namespace {
@@ -113,6 +130,8 @@ h5::Layout<MatchedModel> model_layout() {
       .scalar("I_kgm2", "kg m^2", &M::I_kgm2)
       .scalar("compression_ratio", "1", &M::compression_ratio, "CR, Eq. 9")
       .scalar("compression_ratio_biped", "1", &M::compression_ratio_biped, "CR_biped, Eq. 10")
+      .scalar("froude_limit", "1", &M::froude_limit,
+              "the walking limit's Froude number when the model ran past it, else NaN")
       .text_as(
           "strategy", &M::strategy, [](model::Strategy s) { return model::to_string(s); },
           model::parse_strategy)
@@ -149,7 +168,7 @@ const StageDecl& model_stage() {
                       "fraction of the back length from hip to the COM (p)", Range::open(0, 1));
   mass_bias.top_level = true;
   static const StageDecl decl =
-      StageBuilder<P, M>("model", 5,
+      StageBuilder<P, M>("model", 6,
                          "the matched stiff-limbed 4-bar linkage model, collision losses "
                          "(Eqs 4-6), CR (Eq. 9) and CR_biped (Eq. 10)")
           .reads({"events", "com", "energetics"})
@@ -206,6 +225,11 @@ const StageDecl& model_stage() {
             m.compression_ratio_biped = model::compression_ratio_biped(
                 energetics.Ep_amp_J, c.dog->mass_kg, c.dog->hindlimb_m,
                 gait.theta_hind_rad);  // Eq. 10
+            // Only then, as the limit's scan costs about as much as the run itself.
+            if (run.az_min_mps2 <= -g_mps2) {
+              m.froude_limit =
+                  model::froude_limit(min.morph, run.theta_hind_rad, gait.phase_pct, p.model);
+            }
             return m;
           })
           .layout(model_layout())
@@ -219,6 +243,14 @@ const StageDecl& model_stage() {
                   [](const M& m) { return m.dE_hind_J; })
           .column("dE_fore_mod_J", "J", "the model's fore-foot collision loss per step (Eq. 6)",
                   [](const M& m) { return m.dE_fore_J; })
+          .flags([](const M& m) {
+            return std::isfinite(m.froude_limit) ? std::vector<std::string>{"walking_limit"}
+                                                 : std::vector<std::string>{};
+          })
+          .warnings([](const M& m) {
+            const std::string w = walking_limit_warning(m);
+            return w.empty() ? std::vector<std::string>{} : std::vector<std::string>{w};
+          })
           .build();
   return decl;
 }

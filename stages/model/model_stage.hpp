@@ -42,7 +42,14 @@ struct MatchedModel {
   // Eq. 9 and Eq. 10 against the observed Ep amplitude; NaN when the model was run alone.
   double compression_ratio = std::numeric_limits<double>::quiet_NaN();
   double compression_ratio_biped = std::numeric_limits<double>::quiet_NaN();
+  // The walking limit's Froude number at this trial's theta_hind and phase (`quadwalk limit`),
+  // found only when the matched model ran past it (az_min_mps2 <= -g: gravity could no longer
+  // keep the stiff-legged body on its feet); NaN otherwise.
+  double froude_limit = std::numeric_limits<double>::quiet_NaN();
 };
+
+// The warning for a model run past the walking limit, or "" when it stayed within it.
+std::string walking_limit_warning(const MatchedModel& m);
 
 // The stored form of a model run sampled on `series` (its own or another time base); the
 // compression ratios are left NaN (`quadwalk model` writes its runs through the same layout).

@@ -39,6 +39,22 @@ TEST(ComChecks, MassMismatchFailsWithBothMasses) {
   EXPECT_EQ(error_of(standing(21.0, 1.0)), "<no error>");
 }
 
+// The hints of issue 14: the plate's own force (Fz negative) and a force in kN. standing(m)
+// is a plate loaded with m * g, so these are the files that sign and unit slips produce.
+TEST(ComChecks, MassMismatchNamesTheSignOrTheUnitOfTheForce) {
+  const std::string negative = error_of(standing(-20.0, 1.0));
+  EXPECT_NE(negative.find("mean(Fz)/g = -20.000000 kg"), std::string::npos) << negative;
+  EXPECT_NE(negative.find("force on the plate"), std::string::npos) << negative;
+  EXPECT_NE(negative.find("flip its sign"), std::string::npos) << negative;
+  const std::string kilonewton = error_of(standing(0.02, 1.0));  // 20 kg * g in kN
+  EXPECT_NE(kilonewton.find("in kN?"), std::string::npos) << kilonewton;
+  EXPECT_EQ(kilonewton.find("flip"), std::string::npos) << kilonewton;
+  // A plain mismatch (twice the mass) names neither cause.
+  const std::string twice = error_of(standing(40.0, 1.0));
+  EXPECT_EQ(twice.find("kN"), std::string::npos) << twice;
+  EXPECT_EQ(twice.find("flip"), std::string::npos) << twice;
+}
+
 TEST(ComChecks, ForceRecordShorterThanStep) {
   EXPECT_EQ(error_of(standing(20.0, 0.5)),
             "com: the force record (0.000000 to 0.500000 s) does not cover the step 0.200000 to "
