@@ -7,14 +7,15 @@
 #
 # Any ASan report (out-of-bounds, use-after-free, leak, ...) or UBSan report (signed overflow,
 # bad shift, misaligned or null access, float-to-int overflow, ...) aborts the test that hit
-# it, so a clean run means no finding. Needs clang-14 and libclang-rt-14-dev (Debian).
+# it, so a clean run means no finding. Needs clang-14, libclang-rt-14-dev and libomp-14-dev
+# (Debian): SUNDIALS' CMake package asks for OpenMP, which clang finds only in libomp.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${SANITIZE_BUILD_DIR:-build-asan}
 JOBS=${SANITIZE_JOBS:-$(nproc)}
 
 need=()
-for p in clang-14 libclang-rt-14-dev; do
+for p in clang-14 libclang-rt-14-dev libomp-14-dev; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
 done
 if [ ${#need[@]} -gt 0 ]; then

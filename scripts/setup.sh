@@ -5,9 +5,14 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-PACKAGES=(cmake g++ pkg-config libeigen3-dev libsundials-dev libhdf5-dev hdf5-tools
+# A minimal Debian 12 (debootstrap --variant=minbase) has no compiler, make or pkg-config:
+# build-essential brings gcc, g++, make and libc6-dev; ca-certificates and git for a clone.
+PACKAGES=(build-essential cmake make gcc g++ pkg-config ca-certificates git libeigen3-dev libsundials-dev libhdf5-dev hdf5-tools
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libfmt-dev
-  nlohmann-json3-dev libssl-dev gnuplot-nox python3-h5py python3-scipy python3-numpy)
+  nlohmann-json3-dev libssl-dev gnuplot-nox python3-h5py python3-scipy python3-numpy
+  # scripts/test.sh's sanitizer leg (scripts/sanitize.sh): clang with its sanitizer runtimes
+  # and OpenMP, which SUNDIALS' CMake package asks for.
+  clang-14 libclang-rt-14-dev libomp-14-dev)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
