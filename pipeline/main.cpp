@@ -53,7 +53,8 @@ int main(int argc, char** argv) {
   help->add_option("COMMAND", help_topic, "the command to explain");
   help->callback([&] {
     if (help_topic.empty()) {
-      std::cout << app.help();
+      // app.help() would describe the selected subcommand, `help` itself.
+      std::cout << app.get_formatter()->make_help(&app, "", CLI::AppFormatMode::Normal);
       return;
     }
     for (const CLI::App* c : commands(app)) {

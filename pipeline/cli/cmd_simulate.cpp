@@ -106,7 +106,19 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
     const std::string provenance = fmt::format("made by quadwalk simulate from {}, seed {}",
                                                gen.filename().string(), study.seed);
 
-    // The whole plan, and every check, before anything is written.
+    std::error_code ec;
+    // The folder first (no plan needed), then the whole plan and every trial folder's
+    // check, before anything is written.
+    if (const std::string why = refuse_reason(out, false); !why.empty()) {
+      throw ConfigError("", "-o", "cannot write the trials there: " + why);
+    }
+    const bool empty = !fs::exists(out, ec) || fs::is_empty(out, ec);
+    if (!empty && !opt->overwrite) {
+      throw ConfigError("", "-o",
+                        "'" + out.string() +
+                            "' is not empty; simulate writes into a new or empty folder, or, with "
+                            "--overwrite, replaces only the trial folders it made there before");
+    }
     std::vector<PlannedTrial> todo;
     std::map<std::string, std::set<std::string>> names;  // per dog: every trial of the plan
     std::vector<std::string> dogs;
@@ -130,17 +142,6 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
     }
     if (todo.empty()) {
       throw ConfigError("", "--only", "no trial " + opt->only + " in " + gen.string());
-    }
-    std::error_code ec;
-    if (const std::string why = refuse_reason(out, false); !why.empty()) {
-      throw ConfigError("", "-o", "cannot write the trials there: " + why);
-    }
-    const bool empty = !fs::exists(out, ec) || fs::is_empty(out, ec);
-    if (!empty && !opt->overwrite) {
-      throw ConfigError("", "-o",
-                        "'" + out.string() +
-                            "' is not empty; simulate writes into a new or empty folder, or, with "
-                            "--overwrite, replaces only the trial folders it made there before");
     }
     for (const auto& t : todo) {
       const std::vector<std::string> reasons = {refuse_reason(out / t.dog, false),
