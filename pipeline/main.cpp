@@ -5,11 +5,15 @@
 
 #include <csignal>
 #include <exception>
+#include <functional>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/lib/interrupt.hpp"
 #include "pipeline/lib/run_lock.hpp"
+#include "pipeline/lib/config.hpp"
 #include "stages/common/errors.hpp"
 #include "stages/common/version.hpp"
 
@@ -19,6 +23,18 @@ int interrupted(int sig) {
   std::cerr << "quadwalk: interrupted (" << (sig == SIGINT ? "SIGINT" : "SIGTERM")
             << "): stopped; no temporary file is left and nothing half-made is kept\n";
   return quadwalk::interrupted_exit_status(sig);
+}
+
+std::vector<const CLI::App*> commands(const CLI::App& app) {
+  return app.get_subcommands(std::function<bool(const CLI::App*)>{});
+}
+
+// "unknown command 'rn'; did you mean 'run'? (quadwalk help lists the commands)"
+std::string unknown_command(const CLI::App& app, const std::string& word) {
+  std::vector<std::string> names;
+  for (const CLI::App* c : commands(app)) names.push_back(c->get_name());
+  return "unknown command '" + quadwalk::printable_name(word) + "'; did you mean '" +
+         quadwalk::closest_key(word, names) + "'? (quadwalk help lists the commands)";
 }
 
 }  // namespace
@@ -42,6 +58,34 @@ int main(int argc, char** argv) {
   quadwalk::cli::add_simulate_command(app, exit_code);
   quadwalk::cli::add_params_command(app, exit_code);
   quadwalk::cli::add_slurm_command(app, exit_code);
+  // `quadwalk help [COMMAND]`: the same text as --help.
+  std::string help_topic;
+  CLI::App* help = app.add_subcommand("help", "Print this help, or a command's: help COMMAND");
+  help->add_option("COMMAND", help_topic, "the command to explain");
+  help->callback([&] {
+    if (help_topic.empty()) {
+      // app.help() would describe the selected subcommand, `help` itself.
+      std::cout << app.get_formatter()->make_help(&app, "", CLI::AppFormatMode::Normal);
+      return;
+    }
+    for (const CLI::App* c : commands(app)) {
+      if (c->get_name() == help_topic) {
+        std::cout << c->help();
+        return;
+      }
+    }
+    throw quadwalk::ConfigError("", "help", unknown_command(app, help_topic));
+  });
+  // An unknown command: say which one was meant (CLI11 alone reports "arguments not expected").
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    bool known = false;
+    for (const CLI::App* c : commands(app)) known = known || c->get_name() == word;
+    if (!known) {
+      std::cerr << "quadwalk: " << unknown_command(app, word) << "\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -2,7 +2,7 @@
 // [--cpus-per-task C] [--account A] [--extra 'SBATCH OPTION']... [--submit]`: a study as a
 // Slurm job array. Writes OUT/slurm/array.sbatch (N array tasks, task K running
 // `quadwalk run STUDY -o OUT --shard K/N`) and OUT/slurm/summarize.sbatch (`quadwalk summarize
-// OUT --config STUDY`, once every task has ended), then prints the two sbatch commands, or with
+// OUT --study STUDY`, once every task has ended), then prints the two sbatch commands, or with
 // --submit runs them and prints the job ids (docs/batch.md, docs/spec/interface.md).
 
 #include <fcntl.h>
@@ -199,7 +199,7 @@ std::string summary_text(const SlurmJob& j) {
                     dependency("<array id>") +
                     ": a failed or cancelled task too, whose trials\n# are then listed as "
                     "having no result).") +
-         shell_word(j.binary.string()) + " summarize " + shell_word(j.out.string()) + " --config " +
+         shell_word(j.binary.string()) + " summarize " + shell_word(j.out.string()) + " --study " +
          shell_word(j.study.string()) +
          "\n"
          "status=$?\n"

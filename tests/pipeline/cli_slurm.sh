@@ -44,7 +44,7 @@ grep -qxF "exec $qbin run $study -o $o --shard \"\${SLURM_ARRAY_TASK_ID}/4\" -j 
 #SBATCH --account=lab1
 #SBATCH --qos=low
 #SBATCH --mail-type=END" ] || fail "summary #SBATCH lines: $(grep '^#SBATCH' "$s")"
-grep -qxF "$qbin summarize $o --config $study" "$s" || fail "summary command: $(cat "$s")"
+grep -qxF "$qbin summarize $o --study $study" "$s" || fail "summary command: $(cat "$s")"
 bash -n "$a" && bash -n "$s" || fail "a script is not valid bash"
 
 # Run by hand: not an array task -> refused; task 2 of 4 -> exactly shard 2's trial files.

@@ -21,3 +21,11 @@ quadwalk_test(test_safety_report SOURCES test_safety_report.cpp DEPS quadwalk_pi
   TEST_FILTER "${QUADWALK_SAFETY_TEST_FILTER}")
 target_compile_definitions(test_safety_report PRIVATE QUADWALK_BINARY="$<TARGET_FILE:quadwalk>")
 add_dependencies(test_safety_report quadwalk)
+
+# Part B (docs/robustness.md, "Safety: names, commands and set-up"): names, simulate,
+# summarize, the command line. Each test works in a fresh temporary folder of its own and runs
+# the quadwalk binary without a shell.
+quadwalk_test(test_safety SOURCES test_safety_names.cpp test_safety_simulate.cpp
+  test_safety_summarize.cpp test_safety_cli.cpp DEPS quadwalk_pipeline)
+target_compile_definitions(test_safety PRIVATE QUADWALK_BINARY="$<TARGET_FILE:quadwalk>")
+add_dependencies(test_safety quadwalk)
