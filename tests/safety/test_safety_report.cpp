@@ -156,7 +156,8 @@ TEST(SafetyReport, CsvTextThatASpreadsheetWouldRunIsNeutralisedNumbersAreNot) {
 // The whole way: a trial folder named "><script>... drawn as Fig. 3 by `quadwalk run`.
 TEST(SafetyReport, ARunWithAHostileTrialNameGivesASafeReportWithItsFigure) {
   const TempDir tmp = TempDir::for_current_test();
-  const std::string evil = "\"><script>alert(1)<\\script>";
+  // No '/' or '\': a trial name is one folder name (issue 14, part B).
+  const std::string evil = "\"><script>alert(1)<script>";
   const fs::path study = make_study(tmp.path(), "dogA", {evil, "trial_02"}, {"dogA/" + evil});
   const fs::path out = tmp / "out";
   const CliResult r =
@@ -164,7 +165,7 @@ TEST(SafetyReport, ARunWithAHostileTrialNameGivesASafeReportWithItsFigure) {
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string html = read_text(out / "summary/report.html");
   EXPECT_EQ(html.find("<script"), std::string::npos);
-  EXPECT_NE(html.find("<img src=\"fig3_dogA_%22%3E%3Cscript%3Ealert%281%29%3C%5Cscript%3E.svg\""),
+  EXPECT_NE(html.find("<img src=\"fig3_dogA_%22%3E%3Cscript%3Ealert%281%29%3Cscript%3E.svg\""),
             std::string::npos)
       << html;
   EXPECT_GT(fs::file_size(out / "summary" / ("fig3_dogA_" + evil + ".svg")), 1000u);

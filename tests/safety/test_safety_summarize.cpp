@@ -51,7 +51,7 @@ TEST(SafetySummarize, AfterShardsTheRecordedStudyGivesTheWholeRunsTables) {
   }
   const std::string report = slurp(out / "summary/report.html");
   EXPECT_NE(report.find("quadwalk study: small-study"), std::string::npos);
-  EXPECT_NE(report.find("Fig. 3: dog3_trial_01"), std::string::npos);
+  EXPECT_NE(report.find("Fig. 3: dog3/trial_01"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "summary/fig3_dog3_trial_01.gp"));
 }
 
