@@ -11,6 +11,7 @@
 #include <set>
 
 #include "pipeline/cli/commands.hpp"
+#include "pipeline/cli/lab_up_option.hpp"
 #include "stages/common/errors.hpp"
 #include "stages/load/lab_files.hpp"
 
@@ -56,15 +57,19 @@ void add_convert_command(CLI::App& app, int& exit_code) {
   struct Options {
     std::vector<std::string> files;
     std::string out_dir;
+    std::string lab_up = "auto";
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "convert", "Write a lab trial (C3D, QTM TSV set, or .trc + .mot) as grf.csv + markers.csv");
   sub->add_option("FILE", opt->files, "the trial's files")->required();
   sub->add_option("-o,--out", opt->out_dir, "the trial folder to write")->required();
+  add_lab_up_option(sub, opt->lab_up);
   sub->callback([opt, &exit_code] {
     std::vector<std::filesystem::path> files(opt->files.begin(), opt->files.end());
-    Raw raw = load_lab_files(files);
+    LoadOptions options;
+    options.plates = lab_up_params(opt->lab_up);
+    Raw raw = load_lab_files(files, options);
     std::filesystem::create_directories(opt->out_dir);
     const std::filesystem::path dir(opt->out_dir);
 

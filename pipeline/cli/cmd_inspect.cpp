@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "pipeline/cli/commands.hpp"
+#include "pipeline/cli/lab_up_option.hpp"
 #include "stages/common/errors.hpp"
 #include "stages/load/formats/c3d/c3d.hpp"
 #include "stages/load/formats/c3d/c3d_forceplate.hpp"
@@ -21,7 +22,7 @@ namespace {
 
 using nlohmann::json;
 
-json inspect_c3d(const std::string& path) {
+json inspect_c3d(const std::string& path, const ForcePlateParams& params) {
   const c3d::C3dFile f = c3d::read_c3d(path);
   json j;
   j["format"] = "c3d";
@@ -35,12 +36,23 @@ json inspect_c3d(const std::string& path) {
   j["point_units"] = f.point_units;
   j["markers"] = f.point_labels;
   j["analog_channels"] = f.analog_labels;
+  // The plates as the load stage computes them: what the policies did to each (docs/formats.md).
+  const c3d::PlateForces pf = c3d::compute_plate_forces(f, params);
   json plates = json::array();
-  for (const auto& d : c3d::describe_plates(f)) {
-    plates.push_back({{"type", d.type}, {"channels", d.channels}});
+  for (const auto& p : pf.plates) {
+    json e = {{"type", p.desc.type},
+              {"channels", p.desc.channels},
+              {"usable", p.usable()},
+              {"baseline_subtracted", p.baseline_subtracted},
+              {"negated", p.negated}};
+    if (!p.usable()) e["problem"] = p.problem;
+    plates.push_back(std::move(e));
   }
   j["plates"] = plates;
-  j["warnings"] = f.warnings;
+  j["lab_up"] = std::string(to_string(pf.lab_up));
+  std::vector<std::string> warnings = f.warnings;
+  warnings.insert(warnings.end(), pf.warnings.begin(), pf.warnings.end());
+  j["warnings"] = warnings;
   return j;
 }
 
@@ -82,10 +94,14 @@ json inspect_trc(const std::string& path, const std::string& text) {
   j["analog_rate_hz"] = nullptr;
   j["first_frame"] = t.frame.empty() ? 0 : t.frame.front();
   j["last_frame"] = t.frame.empty() ? 0 : t.frame.back();
+  j["data_rate_hz"] = t.data_rate_hz;
+  j["start_time_s"] = t.time_s.empty() ? json(nullptr) : json(t.time_s.front());
+  j["end_time_s"] = t.time_s.empty() ? json(nullptr) : json(t.time_s.back());
   j["point_units"] = t.units;
   j["markers"] = t.names;
   j["analog_channels"] = json::array();
   j["plates"] = json::array();
+  j["warnings"] = t.warnings;
   return j;
 }
 
@@ -165,18 +181,20 @@ void add_inspect_command(CLI::App& app, int& exit_code) {
   struct Options {
     std::string file;
     bool json = false;
+    std::string lab_up = "auto";
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "inspect", "Print what a reader finds in one lab file (C3D, QTM TSV, TRC, MOT, CSV)");
   sub->add_option("FILE", opt->file, "the file")->required();
   sub->add_flag("--json", opt->json, "print one JSON object");
+  add_lab_up_option(sub, opt->lab_up);
   sub->callback([opt, &exit_code] {
     const std::string text = read_file_bytes(opt->file);
     json j;
     switch (sniff_lab_format(opt->file, text)) {
       case LabFormat::c3d:
-        j = inspect_c3d(opt->file);
+        j = inspect_c3d(opt->file, lab_up_params(opt->lab_up));
         break;
       case LabFormat::qtm_3d:
         j = inspect_qtm(opt->file, text, false);
@@ -196,6 +214,7 @@ void add_inspect_command(CLI::App& app, int& exit_code) {
       case LabFormat::unknown:
         throw InputError(opt->file, "not a C3D, QTM TSV, TRC, MOT or CSV file");
     }
+    if (!j.contains("warnings")) j["warnings"] = json::array();
     if (opt->json) {
       std::cout << j.dump() << "\n";
     } else {

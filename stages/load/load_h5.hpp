@@ -17,7 +17,9 @@ namespace quadwalk {
 
 // The version of the load stage's output and /raw layout (docs/DEVELOPERS.md: a layout change
 // bumps it, so old files are recomputed, never misread). 3: markers_file, force_file, warnings.
-inline constexpr long kLoadVersion = 3;
+// 4: the readers' policies (ZERO baselines only from unloaded frames, the sign from loaded
+// varying samples, lab_up, header/parameter conflicts, the TRC Time column).
+inline constexpr long kLoadVersion = 4;
 
 void write_raw(H5::Group& g, const Raw& raw);
 Raw read_raw(const H5::Group& g);

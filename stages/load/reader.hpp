@@ -17,8 +17,10 @@
 
 namespace quadwalk {
 
+// The load stage's settings (its Params: load_stage.cpp declares the configuration keys).
 struct LoadOptions {
   ForcePlateParams plates;  // every format's plates (C3D, QTM force exports, OpenSim forces)
+  std::vector<std::string> validate() const { return {}; }
 };
 
 // A trial folder as the readers see it when claiming: its files, listed on first use, and

@@ -206,7 +206,7 @@ std::string write_c3d(const C3dWriteSpec& spec) {
   o.u8(2);
   o.u8(0x50);
   o.i16(np);
-  o.i16(nc * spf);
+  o.i16(spec.header_analog_word >= 0 ? spec.header_analog_word : nc * spf);
   o.i16(spec.first_frame);
   const long last = spec.header_last_frame >= 0
                         ? spec.header_last_frame

@@ -45,6 +45,9 @@ struct C3dWriteSpec {
   // Header frame words; by default first_frame and first_frame + frames - 1
   // (saturated at 65535 as real writers do).
   long header_last_frame = -1;
+  // Header word 3; by default channels x samples per frame (some writers store the channel
+  // count alone).
+  long header_analog_word = -1;
   std::vector<Eigen::MatrixXd> points;  // frames x 3 each, file units; NaN = invalid point
   Eigen::MatrixXd analog;               // (frames x samples_per_frame) x channels, stored numbers
   std::vector<WriteParam> params;       // POINT:DATA_START is added when absent

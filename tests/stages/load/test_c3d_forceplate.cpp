@@ -326,8 +326,8 @@ TEST(ForcePlateSynthetic, Type1CopFromChannels) {
 
 TEST(ForcePlateSynthetic, UsedStoredAsByteAndZeroBaseline) {
   Eigen::MatrixXd ch = Eigen::MatrixXd::Zero(20, 6);
-  ch.col(2).setConstant(-15.0);          // unloaded offset
-  ch.col(2).tail(10).array() += -300.0;  // loaded half
+  ch.col(2).setConstant(-15.0);                                        // unloaded offset
+  ch.col(2).tail(10) -= Eigen::VectorXd::LinSpaced(10, 291.0, 300.0);  // loaded half, varying
   C3dWriteSpec s = plate_file(2, ch, {0, 0, -40});
   WriteParam used = int_param("FORCE_PLATFORM", "USED", {1}, true);
   used.type = ParamType::byte;
@@ -346,7 +346,9 @@ TEST(ForcePlateSynthetic, UsedStoredAsByteAndZeroBaseline) {
 
 TEST(ForcePlateSynthetic, PlateStoringTheActionIsNegatedWithWarning) {
   Eigen::MatrixXd ch = Eigen::MatrixXd::Zero(20, 6);
-  ch.col(2).tail(10).setConstant(300.0);  // +z (down) when loaded: force on the plate
+  // +z (down) when loaded: force on the plate. Varying, as a measurement is (a constant run
+  // does not vote).
+  ch.col(2).tail(10) = Eigen::VectorXd::LinSpaced(10, 291.0, 300.0);
   C3dWriteSpec s = plate_file(2, ch, {0, 0, -40});
   set_param(s, int_param("FORCE_PLATFORM", "ZERO", {1, 5}));
   const PlateForces r = compute_plate_forces(parse_c3d(write_c3d(s), "action.c3d"));
@@ -359,12 +361,12 @@ TEST(ForcePlateSynthetic, BadChannelNamed) {
   C3dWriteSpec s = plate_file(2, ch, {0, 0, -40});
   set_param(
       s, WriteParam{"FORCE_PLATFORM", "CHANNEL", ParamType::int16, {6, 1}, {1, 2, 3, 4, 5, 9}, {}});
-  try {
-    describe_plates(parse_c3d(write_c3d(s), "bad.c3d"));
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(e.message().find("CHANNEL(6,1) = 9 is not an analog channel (1..6)"),
-              std::string::npos)
-        << e.what();
-  }
+  // The plate is described, with its problem (inspect shows it); compute keeps it unusable.
+  const C3dFile f = parse_c3d(write_c3d(s), "bad.c3d");
+  const auto d = describe_plates(f);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_NE(d[0].problem.find("CHANNEL(6,1) = 9 is not an analog channel (1..6)"),
+            std::string::npos)
+      << d[0].problem;
+  EXPECT_FALSE(compute_plate_forces(f).plates.at(0).usable());
 }

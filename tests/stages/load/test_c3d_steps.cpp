@@ -261,11 +261,17 @@ TEST(PlateSteps, FrameInMetresAndTheTiltWarning) {
   EXPECT_DOUBLE_EQ(fr.plate_to_lab(2, 2), -1.0);  // z down
   EXPECT_EQ(fr.centre, Eigen::Vector3d::Zero());
   EXPECT_TRUE(w.empty());
-  // A plate standing on its edge: the normal is horizontal.
+  // A plate in the x-z plane: a y-up laboratory (resolve_lab_up says so), not a tilt.
   Eigen::Matrix<double, 3, 4> wall;
   wall << 300, -300, -300, 300, 0, 0, 0, 0, 200, 200, -200, -200;
   plate_frame(f, wall, "plate 1", w);
-  EXPECT_TRUE(has_warning(w, "plate 1: its normal is not along the lab z axis"));
+  EXPECT_TRUE(w.empty());
+  // Tilted by 45 degrees about x: along no lab axis.
+  Eigen::Matrix<double, 3, 4> tilted;
+  tilted << 300, -300, -300, 300, -200, -200, 200, 200, 200, 200, -200, -200;
+  plate_frame(f, tilted, "plate 1", w);
+  EXPECT_TRUE(has_warning(w, "plate 1: its normal")) << (w.empty() ? "" : w[0]);
+  EXPECT_TRUE(has_warning(w, "is along no lab axis (a tilted plate)"));
 }
 
 TEST(PlateSteps, OriginSignFixAsTheTypeRequires) {

@@ -239,10 +239,36 @@ std::string fmt(double v) {
   return buf;
 }
 
+// Bytes of one frame of the data section with `analog_values` analog words per frame.
+std::size_t data_frame_bytes(const C3dFile& f, long analog_values) {
+  const std::size_t word = f.float_storage ? 4 : 2;
+  return static_cast<std::size_t>(4L * f.header.points + analog_values) * word;
+}
+
+// True when the data section holds exactly the frames with that layout (up to the padding of
+// its last 512-byte block).
+bool data_fills_exactly(const C3dFile& f, long analog_values) {
+  const std::size_t frame = data_frame_bytes(f, analog_values);
+  const std::size_t start =
+      static_cast<std::size_t>(std::max(f.header.data_block - 1, 0L)) * kBlock;
+  if (frame == 0 || f.file_bytes < start || f.frames() <= 0) return false;
+  const std::size_t need = frame * static_cast<std::size_t>(f.frames());
+  const std::size_t have = f.file_bytes - start;
+  return have >= need && have - need < kBlock;
+}
+
 void resolve_frames(C3dFile& f) {
   const Header& h = f.header;
   f.first_frame = h.first_frame;
   f.last_frame = h.last_frame;
+  // C3D numbers frames from 1; a writer counting from 0 means the same frames, one lower.
+  if (f.first_frame == 0) {
+    f.first_frame = 1;
+    f.last_frame = h.last_frame + 1;
+    f.warnings.push_back("the header's first frame is 0 (C3D frames count from 1); frames " +
+                         std::to_string(h.first_frame) + ".." + std::to_string(h.last_frame) +
+                         " are read as 1.." + std::to_string(f.last_frame));
+  }
   // POINT:FRAMES is int16 and the header's frame words are 16-bit: more than
   // 65,535 frames need TRIAL:ACTUAL_START_FIELD / ACTUAL_END_FIELD, each two
   // 16-bit words (low, high).
@@ -345,12 +371,39 @@ std::vector<double> C3dFile::values_with_continuations(std::string_view group,
   return out;
 }
 
+namespace {
+
+struct LengthName {
+  const char* name;  // upper case
+  const char* unit;
+  double metres;
+};
+constexpr LengthName kLengths[] = {
+    {"MM", "mm", 1e-3},          {"CM", "cm", 1e-2},          {"M", "m", 1.0},
+    {"MILLIMETERS", "mm", 1e-3}, {"MILLIMETRES", "mm", 1e-3}, {"CENTIMETERS", "cm", 1e-2},
+    {"CENTIMETRES", "cm", 1e-2}, {"METERS", "m", 1.0},        {"METRES", "m", 1.0}};
+
+}  // namespace
+
 double metres_per_unit(std::string_view units) {
   const std::string u = upper(trim(units));
-  if (u == "MM") return 1e-3;
-  if (u == "M") return 1.0;
-  if (u == "CM") return 1e-2;
+  for (const auto& l : kLengths) {
+    if (u == l.name) return l.metres;
+  }
   return 0.0;
+}
+
+std::string length_unit_from_prefix(std::string_view units) {
+  const std::string u = upper(trim(units));
+  if (u.empty()) return "";
+  std::string found;
+  for (const auto& l : kLengths) {
+    if (std::string_view(l.name).starts_with(u)) {
+      if (!found.empty() && found != l.unit) return "";  // "C": only cm; "M": mm or m
+      found = l.unit;
+    }
+  }
+  return found;
 }
 
 bool looks_like_c3d(std::span<const std::uint8_t> bytes) {
@@ -361,6 +414,7 @@ bool looks_like_c3d(std::span<const std::uint8_t> bytes) {
 
 void parse_header(std::span<const std::uint8_t> bytes, C3dFile& f) {
   Bytes in(bytes, f.file);
+  f.file_bytes = bytes.size();
   in.need("header", 0, kBlock);
 
   // Header word 1: parameter block and the 0x50 key.
@@ -453,6 +507,14 @@ void resolve_points(C3dFile& f) {
     const auto s = u->strings();
     if (!s.empty() && !s[0].empty()) f.point_units = s[0];
   }
+  // Some writers cut the unit's name to 4 characters ("mete"): a prefix of exactly one unit.
+  if (metres_per_unit(f.point_units) == 0.0) {
+    if (const std::string unit = length_unit_from_prefix(f.point_units); !unit.empty()) {
+      f.warnings.push_back("POINT:UNITS '" + f.point_units + "' is read as '" + unit +
+                           "' (the start of that unit's name, cut short by the writer)");
+      f.point_units = unit;
+    }
+  }
   f.point_labels = f.strings_with_continuations("POINT", "LABELS");
   f.point_descriptions = f.strings_with_continuations("POINT", "DESCRIPTIONS");
   if (static_cast<long>(f.point_labels.size()) < npoints) {
@@ -471,27 +533,44 @@ void resolve_points(C3dFile& f) {
 
 void resolve_analog(C3dFile& f) {
   const Header& h = f.header;
-  // Analog layout: header word 3 holds channels x samples per frame.
+  // Analog layout: header word 3 holds channels x samples per frame. Some writers store the
+  // channel count there instead; the file's size then proves which layout the data have.
   int spf = h.analog_samples_per_frame;
   long nch = 0;
+  long values = h.analog_per_frame;
+  const auto used = count_param(f, "ANALOG", "USED");
   if (h.analog_per_frame > 0) {
     if (spf <= 0) {
       fail(f.file, "header", 18,
            "analog samples per frame is " + std::to_string(spf) + " but there are " +
                std::to_string(h.analog_per_frame) + " analog values per frame");
     }
-    if (h.analog_per_frame % spf != 0) {
+    const bool divisible = h.analog_per_frame % spf == 0;
+    const bool used_says_count = used && *used == h.analog_per_frame && spf > 1;
+    const long alt_values = static_cast<long>(h.analog_per_frame) * spf;
+    if ((!divisible || used_says_count) && data_fills_exactly(f, alt_values)) {
+      f.warnings.push_back("the header's word 3 is " + std::to_string(h.analog_per_frame) +
+                           ", read as the analog channel count (" +
+                           std::to_string(h.analog_per_frame) + " channels x " +
+                           std::to_string(spf) +
+                           " samples per frame = " + std::to_string(alt_values) +
+                           " values per frame), the layout the file's size proves");
+      nch = h.analog_per_frame;
+      values = alt_values;
+    } else if (!divisible) {
       fail(f.file, "header", 4,
            std::to_string(h.analog_per_frame) +
                " analog values per frame is not a multiple "
                "of " +
                std::to_string(spf) + " samples per frame");
+    } else {
+      nch = h.analog_per_frame / spf;
     }
-    nch = h.analog_per_frame / spf;
   } else {
     spf = std::max(spf, 0);
   }
-  if (const auto used = count_param(f, "ANALOG", "USED"); used && *used != nch) {
+  f.analog_values_per_frame = values;
+  if (used && *used != nch) {
     f.warnings.push_back("ANALOG:USED is " + std::to_string(*used) + " but the header gives " +
                          std::to_string(nch) + " channels; the header is used");
   }
@@ -516,9 +595,11 @@ void resolve_analog(C3dFile& f) {
   } else {
     f.analog_rate_hz = f.point_rate_hz * spf;
     if (nch > 0) {
-      f.warnings.push_back("ANALOG:RATE missing; derived from the header as " +
-                           std::to_string(spf) + " samples per frame x " + fmt(f.point_rate_hz) +
-                           " Hz = " + fmt(f.analog_rate_hz) + " Hz");
+      f.warnings.push_back(
+          std::string(f.find("ANALOG", "RATE") ? "ANALOG:RATE is " + fmt(r ? *r : 0.0)
+                                               : "ANALOG:RATE missing") +
+          "; derived from the header as " + std::to_string(spf) + " samples per frame x " +
+          fmt(f.point_rate_hz) + " Hz = " + fmt(f.analog_rate_hz) + " Hz");
     }
   }
   const auto nchs = static_cast<std::size_t>(nch);
@@ -586,9 +667,34 @@ void read_data_section(std::span<const std::uint8_t> bytes, C3dFile& f) {
                          std::to_string(h.data_block) + "; the header is used");
   }
   const std::size_t word = f.float_storage ? 4 : 2;
-  const std::size_t frame_words = static_cast<std::size_t>(4 * npoints + h.analog_per_frame);
-  const std::size_t frame_bytes = frame_words * word;
+  const std::size_t frame_bytes = data_frame_bytes(f, f.analog_values_per_frame);
   const std::size_t dstart = static_cast<std::size_t>(h.data_block - 1) * kBlock;
+  if (frame_bytes > 0) {
+    const std::size_t avail = dstart <= in.size() ? (in.size() - dstart) / frame_bytes : 0;
+    const auto want = static_cast<std::size_t>(f.frames());
+    // The header's frame range against the file's size: when the data section ends exactly
+    // after a whole frame, short of the header's last (Optotrak writes a last frame and
+    // POINT:FRAMES of 1149 for 29 stored frames), or holds exactly POINT:FRAMES frames, the
+    // size proves the count. A section ending inside a frame is a truncated file.
+    const std::size_t data_bytes = dstart <= in.size() ? in.size() - dstart : 0;
+    const std::size_t rest = data_bytes % frame_bytes;
+    const auto pf = count_param(f, "POINT", "FRAMES");
+    // POINT:FRAMES frames, then at most the padding of the last 512-byte block.
+    const bool pf_agrees = pf && *pf > 0 && static_cast<std::size_t>(*pf) <= avail &&
+                           data_bytes - static_cast<std::size_t>(*pf) * frame_bytes < kBlock;
+    if (avail > 0 && avail < want && (rest == 0 || pf_agrees)) {
+      const std::size_t k = pf_agrees ? static_cast<std::size_t>(*pf) : avail;
+      std::erase_if(f.warnings,
+                    [](const std::string& w) { return w.starts_with("POINT:FRAMES is "); });
+      f.warnings.push_back("the header gives frames " + std::to_string(f.first_frame) + ".." +
+                           std::to_string(f.last_frame) + " (" + std::to_string(want) +
+                           ") but the data section " +
+                           (pf_agrees ? "holds POINT:FRAMES = " + std::to_string(k) + " frames"
+                                      : "ends exactly after frame " + std::to_string(k)) +
+                           " (the file's size); " + std::to_string(k) + " frames are read");
+      f.last_frame = f.first_frame + static_cast<long>(k) - 1;
+    }
+  }
   const auto nframes = static_cast<std::size_t>(f.frames());
   if (frame_bytes > 0) {
     const std::size_t avail = dstart <= in.size() ? (in.size() - dstart) / frame_bytes : 0;

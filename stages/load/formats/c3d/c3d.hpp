@@ -73,6 +73,7 @@ struct Header {
 
 struct C3dFile {
   std::string file;
+  std::size_t file_bytes = 0;  // the file's size: it settles header/parameter conflicts
   Processor processor = Processor::intel;
   Header header;
   int parameter_blocks = 0;  // byte 3 of the parameter section
@@ -84,10 +85,13 @@ struct C3dFile {
   double point_scale = 0.0;    // |POINT:SCALE|: integer coordinates x scale; residual unit
   double point_rate_hz = 0.0;
   double analog_rate_hz = 0.0;
-  int samples_per_frame = 0;  // analog samples per point frame
-  long first_frame = 0;       // 1-based frame numbers as the lab software numbered them
+  int samples_per_frame = 0;         // analog samples per point frame
+  long analog_values_per_frame = 0;  // channels x samples per frame (header word 3, resolved)
+  long first_frame = 0;              // 1-based frame numbers as the lab software numbered them
   long last_frame = 0;
-  std::string point_units;  // POINT:UNITS trimmed ("mm" when missing)
+  // POINT:UNITS trimmed ("mm" when missing); an unambiguous prefix of a unit's name ("mete")
+  // is replaced by the unit ("m"), with a warning.
+  std::string point_units;
 
   std::vector<std::string> point_labels;
   std::vector<std::string> point_descriptions;
@@ -160,7 +164,11 @@ C3dFile read_c3d(const std::filesystem::path& path, FileCache* files = nullptr);
 // parameter section it points to starts with the 0x50 key).
 bool looks_like_c3d(std::span<const std::uint8_t> bytes);
 
-// Converts a length in `units` ("mm", "m", "cm") to metres; 0 if unknown.
+// Converts a length in `units` ("mm", "m", "cm", or their names "millimeters", "metres", ...,
+// in any case) to metres; 0 if unknown.
 double metres_per_unit(std::string_view units);
+// The unit ("mm", "cm", "m") whose name `units` is an unambiguous prefix of ("mete": "m",
+// "milli": "mm"); empty when none or several.
+std::string length_unit_from_prefix(std::string_view units);
 
 }  // namespace quadwalk::c3d

@@ -76,29 +76,32 @@ std::vector<PlateDescription> describe_plates(const C3dFile& f) {
   const std::size_t nch = f.analog_labels.size();
   for (long i = 0; i < used; ++i) {
     PlateDescription d;
+    const std::string who = "plate " + std::to_string(i + 1);
     d.type = static_cast<int>(type_p->integer(static_cast<std::size_t>(i)));
     const int need = channels_for_type(d.type);
     if (need == 0) {
-      throw InputError(f.file, "plate " + std::to_string(i + 1) + ": FORCE_PLATFORM:TYPE " +
-                                   std::to_string(d.type) +
-                                   " is not supported (types 1, 2, 3, 4 are)");
+      d.problem = who + ": FORCE_PLATFORM:TYPE " + std::to_string(d.type) +
+                  " is not supported (types 1, 2, 3, 4 are)";
+      out.push_back(std::move(d));
+      continue;
     }
     if (rows < static_cast<std::size_t>(need) ||
         chan_p->values.size() < rows * static_cast<std::size_t>(i + 1)) {
-      throw InputError(f.file, "plate " + std::to_string(i + 1) + " (TYPE " +
-                                   std::to_string(d.type) + ") needs " + std::to_string(need) +
-                                   " channels but FORCE_PLATFORM:CHANNEL has " +
-                                   std::to_string(rows) + " rows and " +
-                                   std::to_string(chan_p->values.size()) + " values");
+      d.problem = who + " (TYPE " + std::to_string(d.type) + ") needs " + std::to_string(need) +
+                  " channels but FORCE_PLATFORM:CHANNEL has " + std::to_string(rows) +
+                  " rows and " + std::to_string(chan_p->values.size()) + " values";
+      out.push_back(std::move(d));
+      continue;
     }
     for (int k = 0; k < need; ++k) {
       const long c =
           chan_p->integer(rows * static_cast<std::size_t>(i) + static_cast<std::size_t>(k));
       if (c < 1 || static_cast<std::size_t>(c) > nch) {
-        throw InputError(f.file, "plate " + std::to_string(i + 1) + ": FORCE_PLATFORM:CHANNEL(" +
-                                     std::to_string(k + 1) + "," + std::to_string(i + 1) +
-                                     ") = " + std::to_string(c) + " is not an analog channel (1.." +
-                                     std::to_string(nch) + ")");
+        d.problem = who + ": FORCE_PLATFORM:CHANNEL(" + std::to_string(k + 1) + "," +
+                    std::to_string(i + 1) + ") = " + std::to_string(c) +
+                    " is not an analog channel (1.." + std::to_string(nch) + ")";
+        d.channels.clear();
+        break;
       }
       d.channels.push_back(static_cast<int>(c));
     }
@@ -115,7 +118,8 @@ std::optional<BaselineRows> zero_baseline(const C3dFile& f, const ForcePlatePara
     z0 = zp->integer(0, true);
     z1 = zp->integer(1, true);
   }
-  if (!params.zero_baseline || (z0 == 0 && z1 == 0)) return std::nullopt;
+  // [0, 0] and [n, 0] are the writers' "no baseline" (Vicon writes [1, 0]).
+  if (!params.zero_baseline || z1 == 0) return std::nullopt;
   z0 = std::max(z0, 1L);
   z1 = std::min(z1, f.frames());
   if (z1 < z0) {
@@ -125,6 +129,37 @@ std::optional<BaselineRows> zero_baseline(const C3dFile& f, const ForcePlatePara
   }
   const long spf = f.samples_per_frame;
   return BaselineRows{(z0 - 1) * spf, (z1 - z0 + 1) * spf};
+}
+
+bool baseline_usable(const Eigen::MatrixXd& local_force_N, const BaselineRows& window,
+                     const ForcePlateParams& params, const std::string& who,
+                     std::vector<std::string>& warnings) {
+  const Eigen::VectorXd fz = local_force_N.col(2);
+  const Eigen::VectorXd w = fz.segment(window.first, window.count);
+  const double mean = w.mean();
+  const double sd = std::sqrt((w.array() - mean).square().mean());
+  const std::vector<bool> filler = constant_runs(local_force_N);
+  double level = 0.0;  // the trial's loaded level, against the window
+  for (Eigen::Index i = 0; i < fz.size(); ++i) {
+    if (!filler[static_cast<std::size_t>(i)] && std::isfinite(fz(i))) {
+      level = std::max(level, std::fabs(fz(i) - mean));
+    }
+  }
+  const double unloaded_N = std::max(0.5 * level, params.cop_min_fz_N);
+  const double quiet_N = std::max(0.05 * level, 0.5 * params.cop_min_fz_N);
+  std::string why;
+  if (!std::isfinite(mean) || std::fabs(mean) > unloaded_N) {
+    why = "the plate is loaded there (mean force along its normal " + fmt(mean) + " N, more than " +
+          fmt(unloaded_N) + " N from zero, while the trial departs from that level by at most " +
+          fmt(level) + " N)";
+  } else if (sd > quiet_N) {
+    why = "the plate is not quiet there (standard deviation " + fmt(sd) + " N, more than " +
+          fmt(quiet_N) + " N)";
+  }
+  if (why.empty()) return true;
+  warnings.push_back(who + ": FORCE_PLATFORM:ZERO frames are no baseline: " + why +
+                     "; no baseline subtracted and the stored sign kept");
+  return false;
 }
 
 Eigen::MatrixXd plate_channels(const C3dFile& f, const PlateDescription& d,
@@ -170,11 +205,14 @@ PlateFrame plate_frame(const C3dFile& f, const Eigen::Matrix<double, 3, 4>& corn
   std::optional<PlateFrame> frame = plate_frame_from_corners(corners_mm);
   if (!frame) throw InputError(f.file, who + ": FORCE_PLATFORM:CORNERS are degenerate");
   frame->centre *= 1e-3;
+  // A normal off every lab axis is a tilted plate; a normal along x or y is the y-up (or x-up)
+  // laboratory that resolve_lab_up detects and says.
   const Eigen::Vector3d ez = frame->plate_to_lab.col(2);
-  if (std::fabs(ez.z()) < 0.9) {
-    warnings.push_back(who + ": its normal is not along the lab z axis (" + fmt(ez.x()) + ", " +
-                       fmt(ez.y()) + ", " + fmt(ez.z()) + "); quadwalk expects z vertical");
+  if (ez.cwiseAbs().maxCoeff() < 0.9) {
+    warnings.push_back(who + ": its normal (" + fmt(ez.x()) + ", " + fmt(ez.y()) + ", " +
+                       fmt(ez.z()) + ") is along no lab axis (a tilted plate)");
   }
+  (void)f;
   return *frame;
 }
 
@@ -303,7 +341,7 @@ PlateWrench plate_wrench(const C3dFile& f, const PlateDescription& d, const Eige
 }
 
 void plate_cop(PlateResult& pr, const PlateWrench& w, const Eigen::Vector3d& surface_offset_mm,
-               double sign, const ForcePlateParams& params) {
+               double sign, const ForcePlateParams& params, const Eigen::Vector3d& up) {
   const Eigen::Index n = w.force_N.rows();
   pr.cop_m.resize(n, 3);
   pr.free_moment_Nm = Eigen::VectorXd::Zero(n);
@@ -331,9 +369,125 @@ void plate_cop(PlateResult& pr, const PlateWrench& w, const Eigen::Vector3d& sur
     const Eigen::Vector3d rel(px - surface_offset_mm.x(), py - surface_offset_mm.y(), 0.0);
     pr.cop_m.row(i) = (pr.centre_m + pr.plate_to_lab * rel * 1e-3).transpose();
     // The free moment on the animal about the vertical, in N.m.
-    pr.free_moment_Nm(i) = sign * tz * 1e-3 * pr.plate_to_lab(2, 2);
+    pr.free_moment_Nm(i) = sign * tz * 1e-3 * pr.plate_to_lab.col(2).dot(up);
   }
 }
+
+LabUp file_lab_up(const C3dFile& f, const std::vector<PlateDescription>& descs,
+                  const ForcePlateParams& params, std::vector<std::string>& warnings) {
+  if (params.lab_up != LabUp::automatic) return params.lab_up;
+  std::vector<Eigen::Vector3d> normals, centres_mm;
+  std::vector<std::string> ignored;
+  for (std::size_t ip = 0; ip < descs.size(); ++ip) {
+    try {
+      const PlateFrame fr = plate_frame(f, plate_corners_mm(f, ip, "plate"), "plate", ignored);
+      normals.push_back(fr.plate_to_lab.col(2));
+      centres_mm.push_back(fr.centre * 1e3);
+    } catch (const InputError&) {
+      // Its corners are reported with the plate itself.
+    }
+  }
+  std::vector<Eigen::MatrixXd> markers_mm;
+  const double mm = metres_per_unit(f.point_units) * 1e3;
+  for (const auto& p : f.points) markers_mm.push_back(p * mm);
+  return resolve_lab_up(params, normals, centres_mm, markers_mm, warnings);
+}
+
+namespace {
+
+// A writer's zero-filled tail (sample21.c3d: every channel stored as raw 0, which decodes to a
+// large constant through OFFSET) is no measurement: runs of at least kConstantRun samples in
+// which every channel of the plate holds its decoded raw 0, where that is not 0 N, become
+// missing (NaN), with a warning.
+void mask_filler(Eigen::MatrixXd& force_N, PlateWrench& w, const C3dFile& f,
+                 const PlateDescription& d, const Eigen::Vector3d& up, const std::string& who,
+                 std::vector<std::string>& warnings) {
+  const Eigen::Index n = force_N.rows();
+  bool nonzero = false;
+  std::vector<double> raw0;
+  for (int c : d.channels) {
+    const auto k = static_cast<std::size_t>(c - 1);
+    raw0.push_back(-f.analog_offset[k] * f.analog_scale[k] * f.analog_gen_scale);
+    nonzero = nonzero || raw0.back() != 0.0;
+  }
+  if (!nonzero) return;
+  auto at_raw0 = [&](Eigen::Index i) {
+    for (std::size_t k = 0; k < d.channels.size(); ++k) {
+      if (f.analog(i, d.channels[k] - 1) != raw0[k]) return false;
+    }
+    return true;
+  };
+  Eigen::Index count = 0, first = -1;
+  double value = 0.0;
+  for (Eigen::Index i = 0; i < n;) {
+    Eigen::Index j = i;
+    while (j < n && at_raw0(j)) ++j;
+    if (j - i >= kConstantRun) {
+      if (first < 0) first = i, value = force_N.row(i).dot(up.transpose());
+      count += j - i;
+      force_N.middleRows(i, j - i).setConstant(kNaN);
+      w.force_N.middleRows(i, j - i).setConstant(kNaN);
+    }
+    i = std::max(j, i + 1);
+  }
+  if (count == 0) return;
+  const long spf = std::max(f.samples_per_frame, 1);
+  warnings.push_back(who + ": " + std::to_string(count) + " analog samples from frame " +
+                     std::to_string(f.first_frame + first / spf) +
+                     " on hold every channel's raw 0 (" + fmt(value) +
+                     " N along the vertical): a writer's filler, not a measurement; set missing");
+}
+
+// One plate through the steps; InputError for parameters it cannot use.
+PlateResult one_plate(const C3dFile& f, std::size_t ip, const PlateDescription& desc,
+                      const std::optional<BaselineRows>& window, const Eigen::Vector3d& up,
+                      const ForcePlateParams& params, std::vector<std::string>& warnings) {
+  const std::string who =
+      "plate " + std::to_string(ip + 1) + " (TYPE " + std::to_string(desc.type) + ")";
+  PlateResult pr;
+  pr.desc = desc;
+  const int type = pr.desc.type;
+  const double mm = mm_per_point_unit(f);
+  const PlateFrame frame = plate_frame(f, plate_corners_mm(f, ip, who), who, warnings);
+  pr.plate_to_lab = frame.plate_to_lab;
+  pr.centre_m = frame.centre;
+  pr.origin = plate_origin(f, ip, type, who, warnings);
+  const Eigen::Vector3d o_mm = pr.origin * mm;
+  const auto cal = plate_calibration(f, ip, type, who, warnings);
+  // The outputs as stored decide whether the ZERO window is a baseline for this plate.
+  PlateWrench w =
+      plate_wrench(f, pr.desc, plate_channels(f, pr.desc, std::nullopt), o_mm, cal, who, warnings);
+  if (window && baseline_usable(w.force_N, *window, params, who, warnings)) {
+    w = plate_wrench(f, pr.desc, plate_channels(f, pr.desc, window), o_mm, cal, who, warnings);
+    pr.baseline_subtracted = true;
+  }
+  // Plate origin -> surface centre (TYPE 3: x, y of ORIGIN are the sensor spacings).
+  const Eigen::Vector3d surface_offset = type == 3 ? Eigen::Vector3d(0.0, 0.0, o_mm.z()) : o_mm;
+
+  // The stored outputs in plate axes are the force on the subject (the ground reaction): every
+  // system we read stores a loaded plate with its z output opposite to the plate's downward z
+  // axis. Where the plate's zero is known (a baseline subtracted, or ZERO saying the data need
+  // none), a plate storing the opposite sign is caught by the physics: the ground pushes up,
+  // along the lab's vertical, judged on loaded, varying samples.
+  pr.force_N = w.force_N * pr.plate_to_lab.transpose();
+  double sign = 1.0;
+  const bool zero_known = pr.baseline_subtracted || !window;
+  if (zero_known && params.zero_baseline && points_down_when_loaded(pr.force_N, params, up)) {
+    warnings.push_back(who +
+                       ": its force along the lab's vertical points down when loaded; its "
+                       "outputs are taken as the force on the plate and negated");
+    pr.force_N = -pr.force_N;
+    sign = -1.0;
+    pr.negated = true;
+  }
+  mask_filler(pr.force_N, w, f, pr.desc, up, who, warnings);
+  plate_cop(pr, w, surface_offset, sign, params, up);
+  pr.local_force_N = std::move(w.force_N);
+  pr.local_moment_Nmm = std::move(w.moment_Nmm);
+  return pr;
+}
+
+}  // namespace
 
 PlateForces compute_plate_forces(const C3dFile& f, const ForcePlateParams& params) {
   PlateForces out;
@@ -342,45 +496,28 @@ PlateForces compute_plate_forces(const C3dFile& f, const ForcePlateParams& param
   out.total_N = Eigen::MatrixXd::Zero(f.analog.rows(), 3);
   const std::vector<PlateDescription> descs = describe_plates(f);
   if (descs.empty()) return out;
-  const double mm = mm_per_point_unit(f);
-  const std::optional<BaselineRows> baseline = zero_baseline(f, params, out.warnings);
+  mm_per_point_unit(f);  // a unit that is no length is the file's fault, before any plate's
+  const std::optional<BaselineRows> window = zero_baseline(f, params, out.warnings);
+  out.lab_up = file_lab_up(f, descs, params, out.warnings);
+  const Eigen::Vector3d up = up_vector(out.lab_up);
 
   for (std::size_t ip = 0; ip < descs.size(); ++ip) {
-    const std::string who =
-        "plate " + std::to_string(ip + 1) + " (TYPE " + std::to_string(descs[ip].type) + ")";
     PlateResult pr;
-    pr.desc = descs[ip];
-    const int type = pr.desc.type;
-    // The plate's channels, in the channels' units, baseline removed.
-    const Eigen::MatrixXd ch = plate_channels(f, pr.desc, baseline);
-    const PlateFrame frame = plate_frame(f, plate_corners_mm(f, ip, who), who, out.warnings);
-    pr.plate_to_lab = frame.plate_to_lab;
-    pr.centre_m = frame.centre;
-    pr.origin = plate_origin(f, ip, type, who, out.warnings);
-    const Eigen::Vector3d o_mm = pr.origin * mm;
-    const auto cal = plate_calibration(f, ip, type, who, out.warnings);
-    PlateWrench w = plate_wrench(f, pr.desc, ch, o_mm, cal, who, out.warnings);
-    // Plate origin -> surface centre (TYPE 3: x, y of ORIGIN are the sensor spacings).
-    const Eigen::Vector3d surface_offset = type == 3 ? Eigen::Vector3d(0.0, 0.0, o_mm.z()) : o_mm;
-
-    // The stored outputs in plate axes are the force on the subject (the
-    // ground reaction): every system we read stores a loaded plate with its
-    // z output opposite to the plate's downward z axis. When the baseline has
-    // been removed (unloaded = 0), a plate storing the opposite sign is caught
-    // by the physics: the ground pushes up.
-    pr.force_N = w.force_N * pr.plate_to_lab.transpose();
-    double sign = 1.0;
-    if (baseline && points_down_when_loaded(pr.force_N, params)) {
-      out.warnings.push_back(who +
-                             ": its vertical force points down in lab axes when "
-                             "loaded; its outputs are taken as the force on the plate "
-                             "and negated");
-      pr.force_N = -pr.force_N;
-      sign = -1.0;
+    if (descs[ip].problem.empty()) {
+      try {
+        pr = one_plate(f, ip, descs[ip], window, up, params, out.warnings);
+      } catch (const InputError& e) {
+        pr = PlateResult{};
+        pr.problem = e.message();
+      }
+    } else {
+      pr.problem = descs[ip].problem;
     }
-    plate_cop(pr, w, surface_offset, sign, params);
-    pr.local_force_N = std::move(w.force_N);
-    pr.local_moment_Nmm = std::move(w.moment_Nmm);
+    if (!pr.usable()) {
+      pr.desc = descs[ip];
+      out.plates.push_back(std::move(pr));
+      continue;
+    }
     out.total_N += pr.force_N;
     out.plates.push_back(std::move(pr));
   }

@@ -22,13 +22,15 @@ Raw raw_from_c3d(const c3d::C3dFile& f, const c3d::PlateForces& plates) {
   raw.marker_rate_hz = f.point_rate_hz;
   raw.marker_t0_s = static_cast<double>(f.first_frame - 1) / f.point_rate_hz;
   raw.marker_names = f.point_labels;
-  for (const auto& p : f.points) raw.markers_m.push_back(p * k);
+  // The file's lab axes into quadwalk's z-up frame (rows are samples: v' = v R^T).
+  const Eigen::Matrix3d Rt = to_z_up(plates.lab_up).transpose();
+  for (const auto& p : f.points) raw.markers_m.push_back(p * k * Rt);
   raw.force_rate_hz = plates.rate_hz;
   raw.force_t0_s = plates.t0_s;
-  raw.force_N = plates.total_N;
+  raw.force_N = plates.total_N * Rt;
   for (const auto& p : plates.plates) {
-    raw.plate_force_N.push_back(p.force_N);
-    raw.plate_cop_m.push_back(p.cop_m);
+    raw.plate_force_N.push_back(p.force_N * Rt);
+    raw.plate_cop_m.push_back(p.cop_m * Rt);
   }
   for (const auto& w : f.warnings) raw.warnings.push_back(f.file + ": " + w);
   for (const auto& w : plates.warnings) raw.warnings.push_back(f.file + ": " + w);
@@ -61,6 +63,13 @@ Raw load(const std::vector<fs::path>& files, FileCache& cache, const LoadOptions
     throw InputError(path.string(),
                      "no force plates (FORCE_PLATFORM:USED is 0 or missing): a "
                      "trial needs the ground reaction force");
+  }
+  for (const auto& p : pf.plates) {
+    if (!p.usable()) {
+      throw InputError(path.string(), p.problem +
+                                          " (the plate is unusable; `quadwalk inspect` shows "
+                                          "the file's other plates)");
+    }
   }
   Raw raw = raw_from_c3d(f, pf);
   read_source(raw, path, cache);

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "stages/common/errors.hpp"
@@ -56,6 +57,21 @@ std::vector<std::string_view> fields_of(std::string_view l) {
   return out;
 }
 
+// Line 2 and 3 of a .trc: keys and values separated by tabs, where writers put runs of tabs
+// and spaces (OpenSim's own Moco example has "100.0\t\t 100.0\t\t 238"): one separator each.
+std::vector<std::string_view> header_fields(std::string_view l) {
+  std::vector<std::string_view> out;
+  std::size_t p = 0;
+  auto sep = [](char c) { return c == '\t' || c == ' '; };
+  while (p < l.size()) {
+    while (p < l.size() && sep(l[p])) ++p;
+    const std::size_t b = p;
+    while (p < l.size() && !sep(l[p])) ++p;
+    if (p > b) out.push_back(l.substr(b, p - b));
+  }
+  return out;
+}
+
 double number(std::string_view s, const std::string& file, long line, long col) {
   if (s.empty() || s == "NaN" || s == "nan") return kNaN;
   double v = 0.0;
@@ -68,7 +84,33 @@ double number(std::string_view s, const std::string& file, long line, long col) 
   return v;
 }
 
+// A count written in the header (NumMarkers, NumFrames, nRows): a whole number that fits, or
+// an InputError quoting the text as written (never an overflowed conversion).
+long header_count(std::string_view text, const std::string& file, long line, const char* key) {
+  const double v = number(text, file, line, 0);
+  if (!std::isfinite(v) || v < 0.0 || v > 1e9 || v != std::floor(v)) {
+    throw InputError(file, std::string(key) + " '" + std::string(text) + "' is not a count", line,
+                     0, key);
+  }
+  return static_cast<long>(v);
+}
+
 }  // namespace
+
+double uniform_rate(const std::vector<double>& t, const std::string& file, const char* what) {
+  if (t.size() < 2) throw InputError(file, std::string(what) + ": fewer than 2 samples");
+  const double span = t.back() - t.front();
+  if (!(span > 0.0)) throw InputError(file, std::string(what) + ": time does not increase");
+  const double dt = span / static_cast<double>(t.size() - 1);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!(std::fabs(t[i] - (t.front() + static_cast<double>(i) * dt)) <= 0.25 * dt)) {
+      throw InputError(file, std::string(what) + ": sample " + std::to_string(i + 1) +
+                                 " at t = " + std::to_string(t[i]) +
+                                 " s is off the uniform grid (non-uniform sampling)");
+    }
+  }
+  return 1.0 / dt;
+}
 
 const std::string* Trc::find(std::string_view key) const {
   for (const auto& [k, v] : header) {
@@ -101,16 +143,19 @@ Trc parse_trc(std::string_view text, const std::string& file) {
   Trc t;
   const auto l1 = fields_of(lines[0]);
   if (l1.size() > 1) t.path_file_type = std::string(l1[1]);
-  const auto keys = fields_of(lines[1]);
-  const auto vals = fields_of(lines[2]);
+  const auto keys = header_fields(lines[1]);
+  const auto vals = header_fields(lines[2]);
   for (std::size_t k = 0; k < keys.size(); ++k) {
     if (keys[k].empty()) continue;
     t.header.emplace_back(std::string(keys[k]), k < vals.size() ? std::string(vals[k]) : "");
   }
   const std::string* rate = t.find("DataRate");
   if (!rate) throw InputError(file, "DataRate missing from the header", 2);
-  t.rate_hz = number(*rate, file, 3, 1);
-  if (!(t.rate_hz > 0.0)) throw InputError(file, "DataRate must be positive", 3, 0, "DataRate");
+  t.data_rate_hz = number(*rate, file, 3, 1);
+  if (!(t.data_rate_hz > 0.0)) {
+    throw InputError(file, "DataRate must be positive", 3, 0, "DataRate");
+  }
+  t.rate_hz = t.data_rate_hz;
   if (const std::string* u = t.find("Units")) t.units = *u;
   // Line 4: Frame#, Time, then each marker name followed by two empty cells.
   const auto l4 = fields_of(lines[3]);
@@ -118,7 +163,7 @@ Trc parse_trc(std::string_view text, const std::string& file) {
     if (!l4[k].empty()) t.names.emplace_back(l4[k]);
   }
   if (const std::string* nm = t.find("NumMarkers")) {
-    const auto n = static_cast<std::size_t>(std::lround(number(*nm, file, 3, 0)));
+    const auto n = static_cast<std::size_t>(header_count(*nm, file, 3, "NumMarkers"));
     if (n != t.names.size()) {
       throw InputError(file,
                        "NumMarkers is " + std::to_string(n) + " but line 4 names " +
@@ -152,10 +197,27 @@ Trc parse_trc(std::string_view text, const std::string& file) {
     t.positions.push_back(std::move(p));
   }
   if (const std::string* nf = t.find("NumFrames")) {
-    const long want = std::lround(number(*nf, file, 3, 0));
+    const long want = header_count(*nf, file, 3, "NumFrames");
     if (want != static_cast<long>(n)) {
       throw InputError(file, "NumFrames is " + std::to_string(want) + " but " + std::to_string(n) +
                                  " data rows follow (truncated?)");
+    }
+  }
+  // The Time column is what the rows are; DataRate is a claim about them. A trial decimated
+  // after capture keeps the original DataRate (std_walking5_markers.trc: 250 Hz, rows 0.04 s
+  // apart).
+  bool has_time = t.time_s.size() >= 2;
+  for (double x : t.time_s) has_time = has_time && std::isfinite(x);
+  if (has_time) {
+    const double from_time = uniform_rate(t.time_s, file, "Time column");
+    if (std::fabs(from_time - t.data_rate_hz) > 1e-3 * t.data_rate_hz) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "DataRate is %g Hz but the Time column steps by %g s (%g Hz); the Time "
+                    "column is used",
+                    t.data_rate_hz, 1.0 / from_time, from_time);
+      t.warnings.emplace_back(buf);
+      t.rate_hz = from_time;
     }
   }
   return t;
@@ -218,11 +280,11 @@ Mot parse_mot(std::string_view text, const std::string& file) {
     }
   }
   for (const auto& [k, v] : m.header) {
-    if (k == "nRows" && std::lround(number(v, file, 0, 0)) != m.data.rows()) {
+    if (k == "nRows" && header_count(v, file, 0, "nRows") != m.data.rows()) {
       throw InputError(file, "nRows is " + v + " but " + std::to_string(m.data.rows()) +
                                  " data rows follow (truncated?)");
     }
-    if (k == "nColumns" && std::lround(number(v, file, 0, 0)) != m.data.cols()) {
+    if (k == "nColumns" && header_count(v, file, 0, "nColumns") != m.data.cols()) {
       throw InputError(file, "nColumns is " + v + " but the labels name " +
                                  std::to_string(m.data.cols()) + " columns");
     }

@@ -29,34 +29,14 @@ bool claims_file(const fs::path&, std::string_view bytes) {
   return opensim::looks_like_trc(bytes) || opensim::looks_like_mot(bytes);
 }
 
-// Sampling of a time column: rate from its span, each sample within a
-// quarter period of the uniform grid (tolerates times rounded in the file).
-double uniform_rate(const std::vector<double>& t, const std::string& file, const char* what) {
-  if (t.size() < 2) throw InputError(file, std::string(what) + ": fewer than 2 samples");
-  const double span = t.back() - t.front();
-  if (!(span > 0.0)) throw InputError(file, std::string(what) + ": time does not increase");
-  const double dt = span / static_cast<double>(t.size() - 1);
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    if (std::fabs(t[i] - (t.front() + static_cast<double>(i) * dt)) > 0.25 * dt) {
-      throw InputError(file, std::string(what) + ": sample " + std::to_string(i + 1) +
-                                 " at t = " + std::to_string(t[i]) +
-                                 " s is off the uniform grid (non-uniform sampling)");
-    }
-  }
-  return 1.0 / dt;
+// OpenSim's ground frame has y up (x forward, z lateral): the lab_up setting's automatic choice
+// for these files is +y, whose rotation into quadwalk's z-up lab keeps x: (x, -z, y).
+Eigen::Matrix3d opensim_to_z_up(const ForcePlateParams& params) {
+  return to_z_up(params.lab_up == LabUp::automatic ? LabUp::pos_y : params.lab_up);
 }
 
-// OpenSim's ground frame (x forward, y up, z lateral) to quadwalk's lab
-// (x forward, y lateral, z up), keeping a right-handed frame: (x, -z, y).
-Eigen::MatrixXd from_opensim_axes(const Eigen::MatrixXd& v) {
-  Eigen::MatrixXd out(v.rows(), 3);
-  out.col(0) = v.col(0);
-  out.col(1) = -v.col(2);
-  out.col(2) = v.col(1);
-  return out;
-}
-
-void read_trc(Raw& raw, const std::string& text, const std::string& file) {
+void read_trc(Raw& raw, const std::string& text, const std::string& file,
+              const ForcePlateParams& params) {
   const opensim::Trc t = opensim::parse_trc(text, file);
   const double k = c3d::metres_per_unit(t.units.empty() ? "mm" : t.units);
   if (k == 0.0) throw InputError(file, "Units '" + t.units + "' not known (mm, cm, m)", 3);
@@ -64,7 +44,9 @@ void read_trc(Raw& raw, const std::string& text, const std::string& file) {
   check_sampling_rate(t.rate_hz, RecordKind::markers, file, 3, 0, "DataRate");
   raw.marker_t0_s = t.time_s.empty() ? 0.0 : t.time_s.front();
   raw.marker_names = t.names;
-  for (const auto& pos : t.positions) raw.markers_m.push_back(from_opensim_axes(pos) * k);
+  const Eigen::Matrix3d Rt = opensim_to_z_up(params).transpose();
+  for (const auto& pos : t.positions) raw.markers_m.push_back(pos * Rt * k);
+  for (const auto& w : t.warnings) raw.warnings.push_back(file + ": " + w);
 }
 
 Eigen::MatrixXd columns3(const opensim::Mot& m, long cx, long cy, long cz) {
@@ -82,7 +64,7 @@ void read_mot(Raw& raw, const std::string& text, const std::string& file,
   if (ct < 0) throw InputError(file, "no 'time' column");
   std::vector<double> t(static_cast<std::size_t>(m.data.rows()));
   for (Eigen::Index i = 0; i < m.data.rows(); ++i) t[static_cast<std::size_t>(i)] = m.data(i, ct);
-  raw.force_rate_hz = uniform_rate(t, file, "time column");
+  raw.force_rate_hz = opensim::uniform_rate(t, file, "time column");
   check_sampling_rate(raw.force_rate_hz, RecordKind::force, file, 0, 0, "time");
   raw.force_t0_s = t.empty() ? 0.0 : t.front();
   raw.force_N = Eigen::MatrixXd::Zero(m.data.rows(), 3);
@@ -93,7 +75,8 @@ void read_mot(Raw& raw, const std::string& text, const std::string& file,
     const long cy = m.column(base + "y"), cz = m.column(base + "z");
     if (cy < 0 || cz < 0) continue;
     // The force applied to the body.
-    Eigen::MatrixXd f = from_opensim_axes(columns3(m, static_cast<long>(c), cy, cz));
+    const Eigen::Matrix3d Rt = opensim_to_z_up(params).transpose();
+    Eigen::MatrixXd f = columns3(m, static_cast<long>(c), cy, cz) * Rt;
     if (points_down_when_loaded(f, params)) {
       raw.warnings.push_back(file + " (" + base + "xyz" +
                              "): the vertical force points down when loaded; negated");
@@ -105,7 +88,7 @@ void read_mot(Raw& raw, const std::string& text, const std::string& file,
     Eigen::MatrixXd cop =
         Eigen::MatrixXd::Constant(m.data.rows(), 3, std::numeric_limits<double>::quiet_NaN());
     if (px >= 0 && py >= 0 && pz >= 0) {
-      cop = from_opensim_axes(columns3(m, px, py, pz));  // metres already
+      cop = columns3(m, px, py, pz) * Rt;  // metres already
       mask_cop(cop, f, params);
     }
     raw.force_N += f;
@@ -126,7 +109,7 @@ Raw load(const std::vector<fs::path>& files, FileCache& cache, const LoadOptions
     if (opensim::looks_like_trc(text)) {
       if (!raw.markers_file.empty()) throw InputError(file, "a second .trc file in the same trial");
       raw.markers_file = file;
-      read_trc(raw, text, file);
+      read_trc(raw, text, file, options.plates);
       continue;
     }
     if (!raw.force_file.empty()) throw InputError(file, "a second .mot file in the same trial");

@@ -22,8 +22,10 @@ bool claims_file(const fs::path&, std::string_view bytes) {
 
 // One plate's force on the animal (lab axes, N) and COP (lab axes, m), with the shared plate
 // geometry and physics of force_plate.hpp.
+// `up`: the lab's vertical in the file's axes; `to_quadwalk`: the rotation into the z-up frame.
 void add_plate(Raw& raw, const qtm::PlateForce& pf, const std::string& file,
-               const ForcePlateParams& params) {
+               const ForcePlateParams& params, const Eigen::Vector3d& up,
+               const Eigen::Matrix3d& to_quadwalk) {
   const std::optional<PlateFrame> frame = plate_frame_from_corners(pf.corners_mm);
   if (!frame) throw InputError(file, "degenerate corners");
   // Values in plate axes (from the corners) when the export says "local" coordinates.
@@ -33,7 +35,7 @@ void add_plate(Raw& raw, const qtm::PlateForce& pf, const std::string& file,
   // QTM exports the force the subject exerts on the plate: the force on the
   // animal is its opposite.
   Eigen::MatrixXd f = -(pf.force_N * R.transpose());
-  if (points_down_when_loaded(f, params)) {
+  if (points_down_when_loaded(f, params, up)) {
     raw.warnings.push_back(file + " (" + pf.plate_name +
                            "): the vertical force points down when loaded; negated");
     f = -f;
@@ -44,6 +46,8 @@ void add_plate(Raw& raw, const qtm::PlateForce& pf, const std::string& file,
     const Eigen::Vector3d local = pf.cop_mm.row(i).transpose() * 1e-3;
     cop.row(i) = (pf.local_coordinates ? Eigen::Vector3d(centre_m + R * local) : local).transpose();
   }
+  f = f * to_quadwalk.transpose();
+  cop = cop * to_quadwalk.transpose();
   mask_cop(cop, f, params);
   raw.force_N += f;
   raw.plate_force_N.push_back(std::move(f));
@@ -78,6 +82,21 @@ Raw load(const std::vector<fs::path>& files, FileCache& cache, const LoadOptions
   if (plates.empty()) {
     throw InputError(files.front().string(), "QTM set without a force export (<name>_f_1.tsv)");
   }
+  // The lab's vertical from the plates' corners (lab axes) and the markers.
+  std::vector<Eigen::Vector3d> normals, centres_mm;
+  for (const auto& pf : plates) {
+    if (const auto fr = plate_frame_from_corners(pf.corners_mm)) {
+      normals.push_back(fr->plate_to_lab.col(2));
+      centres_mm.push_back(fr->centre);
+    }
+  }
+  std::vector<Eigen::MatrixXd> markers_mm;
+  for (const auto& m : raw.markers_m) markers_mm.push_back(m * 1e3);
+  std::vector<std::string> found;
+  const LabUp lab_up = resolve_lab_up(options.plates, normals, centres_mm, markers_mm, found);
+  for (const auto& w : found) raw.warnings.push_back(raw.markers_file + ": " + w);
+  const Eigen::Matrix3d to_quadwalk = to_z_up(lab_up);
+  for (auto& m : raw.markers_m) m = m * to_quadwalk.transpose();
   raw.force_file = plate_files.front();
   const auto n = static_cast<Eigen::Index>(plates.front().sample.size());
   raw.force_rate_hz = plates.front().rate_hz;
@@ -91,7 +110,7 @@ Raw load(const std::vector<fs::path>& files, FileCache& cache, const LoadOptions
                        "force export does not share the first plate's samples "
                        "(count, FREQUENCY, FIRST_SAMPLE)");
     }
-    add_plate(raw, pf, plate_files[k], options.plates);
+    add_plate(raw, pf, plate_files[k], options.plates, up_vector(lab_up), to_quadwalk);
   }
   return raw;
 }
