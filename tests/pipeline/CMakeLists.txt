@@ -24,3 +24,8 @@ quadwalk_test(test_study_stages SOURCES test_study_stages.cpp trial_fixture.cpp
   DEPS quadwalk_pipeline)
 target_compile_definitions(test_study_stages PRIVATE QUADWALK_BINARY="$<TARGET_FILE:quadwalk>")
 add_dependencies(test_study_stages quadwalk)
+
+# The real-data corpus through `inspect` and `convert` (not run without the real-data folder).
+quadwalk_test(test_real_corpus SOURCES test_real_corpus.cpp DEPS quadwalk_pipeline)
+target_compile_definitions(test_real_corpus PRIVATE QUADWALK_BINARY="$<TARGET_FILE:quadwalk>")
+add_dependencies(test_real_corpus quadwalk)

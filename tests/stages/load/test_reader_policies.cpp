@@ -468,3 +468,16 @@ TEST(TrcPolicy, TimeColumnAgainstDataRate) {
   EXPECT_TRUE(has_warning(t.warnings, "DataRate is 250 Hz but the Time column steps by 0.04 s"));
   EXPECT_TRUE(has_warning(t.warnings, "the Time column is used"));
 }
+
+// A row off the Time column's grid: the last is dropped (said), any other is refused.
+TEST(TrcPolicy, RowOffTheTimeGrid) {
+  std::string text = trc("25\t25\t6\t2\tmm", 0.04, 5);
+  text += "6\t0.168\t1\t2\t3\t4\t5\t6\n";  // 0.008 s after the row before
+  const opensim::Trc t = opensim::parse_trc(text, "end.trc");
+  EXPECT_EQ(t.time_s.size(), 5u);
+  EXPECT_EQ(t.positions[0].rows(), 5);
+  EXPECT_TRUE(has_warning(t.warnings, "row 6 at t = 0.168 s is off the 0.04 s grid"));
+  std::string mid = trc("25\t25\t5\t2\tmm", 0.04, 5);
+  mid.replace(mid.find("0.0800"), 6, "0.1000");
+  EXPECT_THROW(opensim::parse_trc(mid, "mid.trc"), InputError);
+}

@@ -1,5 +1,6 @@
 #include "stages/load/formats/opensim/opensim.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -206,16 +207,36 @@ Trc parse_trc(std::string_view text, const std::string& file) {
   // The Time column is what the rows are; DataRate is a claim about them. A trial decimated
   // after capture keeps the original DataRate (std_walking5_markers.trc: 250 Hz, rows 0.04 s
   // apart).
-  bool has_time = t.time_s.size() >= 2;
+  bool has_time = t.time_s.size() >= 3;
   for (double x : t.time_s) has_time = has_time && std::isfinite(x);
   if (has_time) {
-    const double from_time = uniform_rate(t.time_s, file, "Time column");
+    // The rows' step from their span (times rounded in the file average out), each row on that
+    // grid (uniform_rate). A last row off it (std_walking5_markers.trc ends 0.008 s after the
+    // row before) is dropped with a warning; a row off it anywhere else is non-uniform
+    // sampling, which Raw cannot hold (uniform_rate's error).
+    double step = 0.0;
+    try {
+      step = 1.0 / uniform_rate(t.time_s, file, "Time column");
+    } catch (const InputError&) {
+      const std::vector<double> head(t.time_s.begin(), t.time_s.end() - 1);
+      step = 1.0 / uniform_rate(head, file, "Time column");
+      char buf[240];
+      std::snprintf(buf, sizeof buf,
+                    "Time column: row %zu at t = %g s is off the %g s grid; that last row is "
+                    "dropped",
+                    t.time_s.size(), t.time_s.back(), step);
+      t.warnings.emplace_back(buf);
+      t.frame.pop_back();
+      t.time_s.pop_back();
+      for (auto& p : t.positions) p.conservativeResize(p.rows() - 1, 3);
+    }
+    const double from_time = 1.0 / step;
     if (std::fabs(from_time - t.data_rate_hz) > 1e-3 * t.data_rate_hz) {
       char buf[200];
       std::snprintf(buf, sizeof buf,
                     "DataRate is %g Hz but the Time column steps by %g s (%g Hz); the Time "
                     "column is used",
-                    t.data_rate_hz, 1.0 / from_time, from_time);
+                    t.data_rate_hz, step, from_time);
       t.warnings.emplace_back(buf);
       t.rate_hz = from_time;
     }
