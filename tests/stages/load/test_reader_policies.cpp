@@ -7,16 +7,21 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
+#include <any>
 #include <cmath>
 #include <fstream>
 #include <numbers>
 
 #include "stages/common/errors.hpp"
+#include "stages/common/param_field.hpp"
+#include "stages/common/stage.hpp"
 #include "stages/load/force_plate.hpp"
 #include "stages/load/formats/c3d/c3d.hpp"
 #include "stages/load/formats/c3d/c3d_forceplate.hpp"
 #include "stages/load/formats/opensim/opensim.hpp"
 #include "stages/load/lab_files.hpp"
+#include "stages/load/load_stage.hpp"
 #include "tests/support/c3d_writer.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -268,6 +273,29 @@ TEST(LabUp, RotationsIntoZUp) {
       to_z_up(LabUp::pos_x)
           .isApprox((Eigen::Matrix3d() << 0, 0, -1, 0, 1, 0, 1, 0, 0).finished()));  // (-z, y, x)
   EXPECT_FALSE(parse_lab_up("y").has_value());
+}
+
+// The setting is the load stage's (section raw, key lab_up): declared once, bound from YAML
+// text with the file, line and key in an error, its default "auto".
+TEST(LabUp, SettingOfTheLoadStage) {
+  const StageDecl& d = load_stage();
+  const auto it = std::find_if(d.params.begin(), d.params.end(),
+                               [](const ParamField& p) { return p.key == "lab_up"; });
+  ASSERT_NE(it, d.params.end());
+  std::any p = d.default_params();
+  EXPECT_EQ(it->get(p), "auto");
+  it->set(p, ParamValue{"+y", "dog.yaml", "raw.lab_up", 7, 11});
+  EXPECT_EQ(std::any_cast<const LoadOptions&>(p).plates.lab_up, LabUp::pos_y);
+  EXPECT_EQ(it->get(p), "+y");
+  try {
+    it->set(p, ParamValue{"up", "dog.yaml", "raw.lab_up", 7, 11});
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("dog.yaml"), std::string::npos) << m;
+    EXPECT_NE(m.find("expected one of auto, +x, -x, +y, -y, +z, -z, got 'up'"), std::string::npos)
+        << m;
+  }
 }
 
 // Two plates in a y-up lab (BTS): their normals lie along y. The lab is detected, said, and
