@@ -71,8 +71,9 @@ DogConfig dog3_with(const TempDir& tmp, const std::string& extra, const Registry
 TEST(Registry, BuiltinStagesInPipelineOrder) {
   EXPECT_EQ(builtin_registry().names(),
             (std::vector<std::string>{"raw", "filter", "events", "com", "energetics", "model"}));
+  // The stages with settings: raw has lab_up (issue 15), energetics none.
   EXPECT_EQ(builtin_registry().sections(),
-            (std::vector<std::string>{"filter", "events", "com", "model"}));
+            (std::vector<std::string>{"raw", "filter", "events", "com", "model"}));
 }
 
 TEST(Registry, ExtraStageFlowsIntoProvenanceFileHashAndRow) {
