@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/lib/subprocess.hpp"
 #include "tests/stages/load/real_files.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -29,29 +30,25 @@ namespace {
 
 struct CommandRun {
   int status = -1;
-  std::string out;  // stdout and stderr
+  std::string out;  // standard output
+  std::string err;  // standard error
 };
 
-CommandRun run(const std::string& args) {
+// The binary run from an argument vector (pipeline/lib/subprocess.hpp), never through a shell:
+// the file names are the real folder's, whatever they hold.
+CommandRun run(std::vector<std::string> args) {
+  args.insert(args.begin(), QUADWALK_BINARY);
+  const quadwalk::ProcessResult p = quadwalk::run_process(args);
   CommandRun r;
-  const std::string cmd = std::string(QUADWALK_BINARY) + " " + args + " 2>&1";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  r.status = p.started && p.signal == 0 ? p.exit_status : -1;
+  r.out = p.out;
+  r.err = p.err;
   return r;
 }
 
-std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
-}
-
 json inspect(const std::string& rel) {
-  const CommandRun r = run("inspect --json " + q(shared_data() / rel));
-  EXPECT_EQ(r.status, 0) << rel << ": " << r.out;
+  const CommandRun r = run({"inspect", "--json", (shared_data() / rel).string()});
+  EXPECT_EQ(r.status, 0) << rel << ": " << r.out << r.err;
   // The JSON is the last line (warnings never go to stdout, but be strict about the line).
   const auto nl = r.out.find_last_of('\n', r.out.size() - 2);
   return json::parse(nl == std::string::npos ? r.out : r.out.substr(nl + 1));
@@ -88,13 +85,13 @@ double max_of(const std::vector<double>& v) {
 }
 
 std::map<std::string, std::vector<double>> convert(const std::vector<std::string>& rels,
-                                                   const TempDir& dir, CommandRun* out = nullptr) {
-  std::string args = "convert";
-  for (const auto& r : rels) args += " " + q(shared_data() / r);
+                                                   const TempDir& dir) {
+  std::vector<std::string> args = {"convert"};
+  for (const auto& r : rels) args.push_back((shared_data() / r).string());
   const fs::path o = dir.path() / fs::path(rels.front()).filename();
-  const CommandRun r = run(args + " -o " + q(o));
-  if (out) *out = r;
-  EXPECT_EQ(r.status, 0) << r.out;
+  args.insert(args.end(), {"-o", o.string()});
+  const CommandRun r = run(args);
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
   return read_csv(o / "grf.csv");
 }
 
@@ -276,10 +273,10 @@ TEST(RealCorpus, OptotrakFramesFromTheFileSize) {
   EXPECT_EQ(j["markers"].size(), 54u);
   EXPECT_EQ(j["point_rate_hz"], 30.0);
   EXPECT_TRUE(mentions(j, "29 frames are read"));
-  const CommandRun r = run("convert " + q(shared_data() / "ezc3d-testFiles/Optotrak.c3d") + " -o " +
-                           q(dir.path() / "opto"));
-  EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find("no force plates"), std::string::npos) << r.out;
+  const CommandRun r = run({"convert", (shared_data() / "ezc3d-testFiles/Optotrak.c3d").string(),
+                            "-o", (dir.path() / "opto").string()});
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("no force plates"), std::string::npos) << r.err;
 }
 
 // The TRC files: markers_walk.trc's double tabs, std_walking5's Time column against DataRate.
@@ -301,10 +298,10 @@ TEST(RealCorpus, OpenSimMarkerFiles) {
   EXPECT_NEAR(j["point_rate_hz"].get<double>(), 25.0, 1e-9);
   EXPECT_EQ(j["data_rate_hz"], 250.0);
   EXPECT_TRUE(mentions(j, "the Time column is used"));
-  const CommandRun r = run("convert " + q(shared_data() / "opensim-core/markers_walk.trc") +
-                           " -o " + q(dir.path() / "mw"));
-  EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find("without a .mot"), std::string::npos) << r.out;
+  const CommandRun r = run({"convert", (shared_data() / "opensim-core/markers_walk.trc").string(),
+                            "-o", (dir.path() / "mw").string()});
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("without a .mot"), std::string::npos) << r.err;
 
   j = inspect("opensim-models/subject01_walk1.trc");
   EXPECT_EQ(j["point_rate_hz"], 60.0);

@@ -78,7 +78,12 @@ C3dWriteSpec plates_file(const std::vector<Plate>& plates, std::vector<double> z
   for (std::size_t p = 0; p < plates.size(); ++p) {
     s.analog.middleCols(static_cast<Eigen::Index>(6 * p), 6) = plates[p].ch;
     for (int k = 0; k < 6; ++k) {
-      labels.push_back("p" + std::to_string(p + 1) + "_" + std::to_string(k + 1));
+      // Appended, not "p" + to_string(...): GCC 12's -Wrestrict misfires on that at -O3.
+      std::string label = "p";
+      label += std::to_string(p + 1);
+      label += '_';
+      label += std::to_string(k + 1);
+      labels.push_back(label);
       units.push_back(k < 3 ? "N" : "Nmm");
       channel.push_back(static_cast<double>(6 * p + static_cast<std::size_t>(k) + 1));
     }
@@ -366,8 +371,8 @@ TEST(HeaderPolicy, ChannelCountInWordThree) {
     for (Eigen::Index c = 0; c < 16; ++c) s.analog(r, c) = static_cast<double>(100 * c + r);
   }
   std::vector<std::string> pl, al;
-  for (int p = 0; p < 8; ++p) pl.push_back("P" + std::to_string(p));
-  for (int c = 0; c < 16; ++c) al.push_back("A" + std::to_string(c));
+  for (int p = 0; p < 8; ++p) pl.push_back(std::string("P").append(std::to_string(p)));
+  for (int c = 0; c < 16; ++c) al.push_back(std::string("A").append(std::to_string(c)));
   s.params = standard_parameters(s, pl, al);
   s.header_analog_word = 16;
   const C3dFile f = parse_c3d(write_c3d(s), "w3.c3d");
