@@ -27,17 +27,6 @@ namespace {
 
 constexpr int kRecordFormat = 1;
 
-nlohmann::ordered_json dog_json(const DogInfo& d) {
-  return {{"id", d.id},
-          {"breed", d.breed},
-          {"sex", d.sex},
-          {"mass_kg", d.mass_kg},
-          {"hindlimb_m", d.hindlimb_m},
-          {"back_m", d.back_m},
-          {"forelimb_m", d.forelimb_m},
-          {"exclude_from_fig4", d.exclude_from_fig4}};
-}
-
 DogInfo dog_from_json(const nlohmann::json& j) {
   DogInfo d;
   d.id = j.at("id").get<std::string>();
@@ -115,7 +104,7 @@ void write_study_record(const fs::path& out_dir, const StudyRecord& record) {
   j["config_sha256"] = record.config_sha256;
   j["study"] = record.study;
   j["dogs"] = nlohmann::ordered_json::array();
-  for (const auto& d : record.dogs) j["dogs"].push_back(dog_json(d));
+  for (const auto& d : record.dogs) j["dogs"].push_back(dog_info_json(d));
   j["trials"] = record.trials;
   j["fig3_trials"] = record.fig3_trials;
   const std::string text = j.dump(2) + "\n";

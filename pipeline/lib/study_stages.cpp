@@ -220,16 +220,7 @@ std::string study_stage_input_text(const StudyStage& stage, const StudySummary& 
         break;
       case StudyInput::dogs: {
         nlohmann::ordered_json dogs = nlohmann::ordered_json::array();
-        for (const DogInfo& d : s.dogs) {
-          dogs.push_back({{"id", d.id},
-                          {"breed", d.breed},
-                          {"sex", d.sex},
-                          {"mass_kg", d.mass_kg},
-                          {"hindlimb_m", d.hindlimb_m},
-                          {"back_m", d.back_m},
-                          {"forelimb_m", d.forelimb_m},
-                          {"exclude_from_fig4", d.exclude_from_fig4}});
-        }
+        for (const DogInfo& d : s.dogs) dogs.push_back(dog_info_json(d));
         v = dogs.dump();
         break;
       }

@@ -113,6 +113,17 @@ const char* dog_colour(std::size_t i) {
 
 }  // namespace
 
+nlohmann::ordered_json dog_info_json(const DogInfo& d) {
+  return {{"id", d.id},
+          {"breed", d.breed},
+          {"sex", d.sex},
+          {"mass_kg", d.mass_kg},
+          {"hindlimb_m", d.hindlimb_m},
+          {"back_m", d.back_m},
+          {"forelimb_m", d.forelimb_m},
+          {"exclude_from_fig4", d.exclude_from_fig4}};
+}
+
 DogInfo dog_info(const DogConfig& d) {
   return {d.id,         d.breed,  d.sex,        d.mass_kg,
           d.hindlimb_m, d.back_m, d.forelimb_m, d.exclude_from_fig4};

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "pipeline/lib/config.hpp"
 #include "pipeline/lib/fits.hpp"
 #include "pipeline/lib/summary.hpp"
@@ -24,6 +26,8 @@ struct DogInfo {
 };
 
 DogInfo dog_info(const DogConfig& dog);
+// The dog's facts as one JSON object (the study record, the summaries' input hash).
+nlohmann::ordered_json dog_info_json(const DogInfo& d);
 
 struct StudySummary {
   std::string study;
