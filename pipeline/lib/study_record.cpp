@@ -256,8 +256,10 @@ CollectedStudy collect_study(const fs::path& out_dir, const StudyRecord* record)
 
   for (const auto& name : found_order) {
     const auto& [file, id] = found.at(name);
+    // A named copy for the lambda: clang 14 cannot capture a structured binding.
+    const std::string& dog_id = id.dog.id;
     if (std::none_of(s.dogs.begin(), s.dogs.end(),
-                     [&](const DogInfo& d) { return d.id == id.dog.id; })) {
+                     [&](const DogInfo& d) { return d.id == dog_id; })) {
       s.dogs.push_back(id.dog);
     }
     s.trials.push_back(id.summary);
