@@ -10,7 +10,8 @@
 #     without result and exits 1; a resubmission computes only those (the other trial files keep
 #     their inode and modification time), and the summaries are then byte-identical too.
 #
-# Not run (exit 77, ctest's SKIP_RETURN_CODE) when not root or when the packages are absent.
+# Not run (exit 77, ctest's SKIP_RETURN_CODE) when not root, when the packages are absent, or
+# without sysfs (a chroot with no /sys: slurmd's hardware discovery, hwloc, needs it).
 # Usage: slurm_array.sh QUADWALK_BINARY SOURCE_DIR HOLD_RENAME_SO
 set -u
 bin=$1; src=$2; hold=$3
@@ -22,6 +23,8 @@ for c in munged mungekey slurmctld slurmd sbatch squeue scontrol scancel sinfo; 
   command -v "$c" > /dev/null ||
     not_run "$c not found: install Debian's slurm-wlm and munge (scripts/setup.sh --deps-only)"
 done
+[ -d /sys/devices/system/cpu ] ||
+  not_run "no /sys/devices/system/cpu (sysfs not mounted): slurmd cannot discover this host's CPUs"
 
 # Everything of this run in one fresh folder (QUADWALK_KEEP_TEST_DIRS=1 keeps it).
 work=$(mktemp -d "${TMPDIR:-/tmp}/quadwalk_cluster_XXXXXX") || exit 1
