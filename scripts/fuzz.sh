@@ -42,7 +42,11 @@ seed() {  # seed TARGET NAME-PATTERN...
   mkdir -p "$dir"
   local expr=()
   for p in "$@"; do expr+=(-o -iname "$p"); done
-  find tests sample_trials config "$SHARED" -type f \( -false "${expr[@]}" \) 2>/dev/null |
+  # The real-data folder only where it exists (a user's clone has none): find would fail on it,
+  # and with pipefail that ended the script.
+  local roots=(tests sample_trials config)
+  [ -d "$SHARED" ] && roots+=("$SHARED")
+  find "${roots[@]}" -type f \( -false "${expr[@]}" \) 2>/dev/null |
     while read -r f; do cp -f "$f" "$dir/seed-$(echo "$f" | tr '/' '_')"; done
 }
 seed fuzz_plain_csv '*.csv'

@@ -24,13 +24,18 @@ Raw raw_from_c3d(const c3d::C3dFile& f, const c3d::PlateForces& plates) {
   raw.marker_names = f.point_labels;
   // The file's lab axes into quadwalk's z-up frame (rows are samples: v' = v R^T).
   const Eigen::Matrix3d Rt = to_z_up(plates.lab_up).transpose();
-  for (const auto& p : f.points) raw.markers_m.push_back(p * k * Rt);
+  // Only samples x 3 matrices are rotated: an unusable plate or a file without points leaves
+  // empty ones, and an empty matrix times a 3 x 3 one is a size mismatch (a fuzz finding).
+  auto rotated = [&Rt](const Eigen::MatrixXd& m) -> Eigen::MatrixXd {
+    return m.cols() == 3 ? Eigen::MatrixXd(m * Rt) : m;
+  };
+  for (const auto& p : f.points) raw.markers_m.push_back(rotated(p * k));
   raw.force_rate_hz = plates.rate_hz;
   raw.force_t0_s = plates.t0_s;
-  raw.force_N = plates.total_N * Rt;
+  raw.force_N = rotated(plates.total_N);
   for (const auto& p : plates.plates) {
-    raw.plate_force_N.push_back(p.force_N * Rt);
-    raw.plate_cop_m.push_back(p.cop_m * Rt);
+    raw.plate_force_N.push_back(rotated(p.force_N));
+    raw.plate_cop_m.push_back(rotated(p.cop_m));
   }
   for (const auto& w : f.warnings) raw.warnings.push_back(f.file + ": " + w);
   for (const auto& w : plates.warnings) raw.warnings.push_back(f.file + ": " + w);
