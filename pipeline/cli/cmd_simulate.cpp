@@ -109,7 +109,7 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
                             "' is not empty; simulate writes into a new or empty folder, or, with "
                             "--overwrite, replaces only the trial folders it made there before");
     }
-    std::vector<PlannedTrial> todo;
+    std::vector<PlannedTrial> planned;
     std::map<std::string, std::set<std::string>> names;  // per dog: every trial of the plan
     std::vector<std::string> dogs;
     for (const DogSimParams& d : study.dogs) {
@@ -127,13 +127,13 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
               "trial name '" + printable_name(s.name) + "' of " + dog.id + ": " + why);
         }
         fs::path dir = out / dog.id / s.name;
-        todo.push_back({dog.id, std::move(s), std::move(dir)});
+        planned.push_back({dog.id, std::move(s), std::move(dir)});
       }
     }
-    if (todo.empty()) {
+    if (planned.empty()) {
       throw ConfigError("", "--only", "no trial " + opt->only + " in " + gen.string());
     }
-    for (const auto& t : todo) {
+    for (const auto& t : planned) {
       const std::vector<std::string> reasons = {refuse_reason(out / t.dog, false),
                                                 refuse_reason(t.dir, true)};
       for (const std::string& why : reasons) {
@@ -148,7 +148,7 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
     std::cout << "dog,trial,direction,V_mps,T_s,phase_pct,theta_hind_deg,froude,duty_hind,shape_q,"
                  "kx,ER,CR\n";
     const std::string marker = marker_text(provenance);
-    for (const auto& t : todo) {
+    for (const auto& t : planned) {
       const SimulatedTrial sim = synthesize_trial(t.spec);
       fs::create_directories(t.dir);
       // The marker first: a folder left half-written by a crash is still known as ours.

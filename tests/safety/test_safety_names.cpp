@@ -43,7 +43,7 @@ TEST(SafetyNames, HostileDogIdsAreConfigurationErrorsNamingFileLineAndKey) {
   const auto tmp = quadwalk::testing::TempDir::for_current_test();
   // In YAML double quotes: \x01 and \t are control characters, \\ a backslash.
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"../../x", "starts with '.'"},      {"/tmp/abs", "path separator"},
+      {"../../x", "starts with '.'"},      {(tmp / "abs").string(), "path separator"},
       {"a/b", "path separator"},           {"a\\\\b", "path separator"},
       {"-x", "starts with '-'"},           {".hidden", "starts with '.'"},
       {"..", "starts with '.'"},           {"a\\x01b", "control character"},
@@ -111,8 +111,10 @@ TEST(SafetyNames, RunRefusesBeforeWritingAndTheFixedRunMatchesAnUndisturbedOne) 
   copy_trial(tmp / "day1/trial_01");
   copy_trial(tmp / "day2/trial_01");
   const fs::path file = tmp / "dog.yaml";
+  // An absolute id inside this test's own folder: the run must not write there either.
+  const fs::path absolute = tmp / "abs";
   for (const auto& [id, glob] : std::vector<std::pair<std::string, std::string>>{
-           {"../../escaped", "day1/*"}, {"/tmp/abs", "day1/*"}, {"dog3", "day*/trial_*"}}) {
+           {"../../escaped", "day1/*"}, {absolute.string(), "day1/*"}, {"dog3", "day*/trial_*"}}) {
     put(file, dog3_yaml(id, glob));
     const auto before = snapshot(tmp.path(), {"logs"});
     const Result r = run_quadwalk(
@@ -123,7 +125,7 @@ TEST(SafetyNames, RunRefusesBeforeWritingAndTheFixedRunMatchesAnUndisturbedOne) 
         << r.err;
     EXPECT_EQ(snapshot(tmp.path(), {"logs"}), before) << id << ": something was written";
     EXPECT_FALSE(fs::exists(tmp / "escaped"));
-    EXPECT_FALSE(fs::exists("/tmp/abs"));
+    EXPECT_FALSE(fs::exists(absolute));
   }
   // Fixed: the second folder renamed. The same trial under its new name gives the same row.
   fs::rename(tmp / "day2/trial_01", tmp / "day2/trial_01b");
