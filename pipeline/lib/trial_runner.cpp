@@ -6,6 +6,7 @@
 #include <new>
 #include <optional>
 
+#include "pipeline/lib/chain.hpp"
 #include "pipeline/lib/interrupt.hpp"
 #include "pipeline/lib/output_file.hpp"
 #include "pipeline/lib/registry.hpp"
@@ -85,26 +86,6 @@ std::string run_hash_of(const std::vector<Provenance>& expected) {
   std::string all;
   for (const auto& p : expected) all += p.stage + " " + p.input_hash + "\n";
   return sha256_hex(all);
-}
-
-// The summary row from the stages' outputs (each stage's declared columns and flags).
-void fill_summary(TrialSummary& s, const Registry& registry, const StageData& data) {
-  std::string flags;
-  for (const StageDecl* st : registry.stages()) {
-    if (!data.has(st->name)) continue;
-    const std::any& out = data.at(st->name);
-    for (const auto& c : st->columns) {
-      if (c.text) {
-        s.texts[c.name] = c.text_value(out);
-      } else {
-        s.set_number(c.name, c.number(out));
-      }
-    }
-    if (st->flags) {
-      for (const auto& f : st->flags(out)) flags += (flags.empty() ? "" : ";") + f;
-    }
-  }
-  s.flags = flags;
 }
 
 // The row of a failed trial: its names and the reason, no numbers.
@@ -214,29 +195,28 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
   // for this run only, never stored as the trial's result, so the next run tries again.
   bool cacheable = true;
   try {
+    // Fresh groups: copied as they are, their outputs read back for the stages after them.
     for (std::size_t i = 0; i < expected.size(); ++i) {
+      if (!fresh[i] || !old) continue;
       throw_if_interrupted();
       const StageDecl& stage = *registry.stages()[i];
-      const std::string& name = stage.name;
-      if (fresh[i] && old) {
-        // Fresh: copy the group as it is and read its outputs back for the stages after it.
-        if (H5Ocopy(old->getId(), name.c_str(), file->getId(), name.c_str(), H5P_DEFAULT,
-                    H5P_DEFAULT) < 0) {
-          throw H5::GroupIException("H5Ocopy", "cannot copy group " + name);
-        }
-        data.put(name, stage.read(old->openGroup(name)));
-        run.reused.push_back(name);
-      } else {
-        data.put(name, stage.compute(context, data, dog.params.at(name)));
-        H5::Group g = root.createGroup(name);
-        stage.write(g, data.at(name));
-        write_provenance(g, expected[i]);
-        run.recomputed.push_back(name);
+      if (H5Ocopy(old->getId(), stage.name.c_str(), file->getId(), stage.name.c_str(), H5P_DEFAULT,
+                  H5P_DEFAULT) < 0) {
+        throw H5::GroupIException("H5Ocopy", "cannot copy group " + stage.name);
       }
-      if (stage.warnings) {
-        for (const auto& w : stage.warnings(data.at(name))) run.log.push_back(w);
-      }
+      data.put(stage.name, stage.read(old->openGroup(stage.name)));
+      run.reused.push_back(stage.name);
     }
+    // The others computed, each written to its group with the provenance expected for it.
+    std::map<std::string, const Provenance*> provenance_of;
+    for (const auto& p : expected) provenance_of[p.stage] = &p;
+    run_chain(registry, dog.params, context, data,
+              [&](const StageDecl& stage, const StageData& outputs) {
+                H5::Group g = root.createGroup(stage.name);
+                stage.write(g, outputs.at(stage.name));
+                write_provenance(g, *provenance_of.at(stage.name));
+                run.recomputed.push_back(stage.name);
+              });
     fill_summary(s, registry, data);
   } catch (const InputError& e) {
     s.status = std::string("failed: ") + e.what();
@@ -253,6 +233,8 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
   } catch (const std::exception& e) {
     s.status = std::string("failed: ") + e.what();
   }
+  // What the completed stages found, also when a later one failed.
+  for (auto& w : chain_warnings(registry, data)) run.log.push_back(std::move(w));
   // A failed trial reports no numbers: a partial row would be mistaken for a result.
   if (!s.ok()) s = failed_row(s, s.status);
   old.reset();
