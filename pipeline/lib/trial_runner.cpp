@@ -245,7 +245,7 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
     h5::set_attr(root, "summary_json", summary_json(s, registry).dump());
     h5::set_attr(root, "run_hash", run_hash);
     root.close();
-    const std::string image = h5::file_image(*file);
+    const std::string_view image = h5::file_image(*file);
     file->close();
     file.reset();
     OutputFile out(run.h5_file);

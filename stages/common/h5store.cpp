@@ -1,5 +1,8 @@
 #include "stages/common/h5store.hpp"
 
+#include <algorithm>
+#include <cstring>
+#include <memory>
 #include <stdexcept>
 #include <utility>
 
@@ -85,17 +88,82 @@ H5::H5File create_file(const std::string& path) {
   return H5::H5File(path, H5F_ACC_TRUNC, H5::FileCreatPropList::DEFAULT, access);
 }
 
+namespace {
+
+// The memory in-memory files are built in: one buffer per thread, handed to HDF5's core driver
+// through its file-image callbacks and kept from one file to the next. Without it every trial
+// file took fresh pages from the system (the driver's buffer, then the image's copy), which was
+// more than half of a study's page faults (docs/performance.md). One file per thread at a time
+// uses it; a second one open at the same time gets the driver's own allocation.
+struct ImageBuffer {
+  std::unique_ptr<unsigned char[]> bytes;
+  std::size_t capacity = 0;
+  bool in_use = false;
+  std::string image;  // file_image()'s copy, kept likewise
+};
+thread_local ImageBuffer t_buffer;
+
+void* image_realloc(void* ptr, size_t size, H5FD_file_image_op_t, void* udata) noexcept {
+  auto* b = static_cast<ImageBuffer*>(udata);
+  if (size <= b->capacity) return b->bytes.get();
+  try {
+    const std::size_t capacity = std::max(size, 2 * b->capacity);
+    auto grown = std::make_unique_for_overwrite<unsigned char[]>(capacity);
+    // realloc's contract: the bytes so far stay (the driver tracks how many are in use).
+    if (ptr != nullptr) std::memcpy(grown.get(), b->bytes.get(), b->capacity);
+    b->bytes = std::move(grown);
+    b->capacity = capacity;
+    return b->bytes.get();
+  } catch (const std::bad_alloc&) {
+    return nullptr;  // HDF5 reports the failed allocation
+  }
+}
+void* image_malloc(size_t size, H5FD_file_image_op_t op, void* udata) noexcept {
+  return image_realloc(nullptr, size, op, udata);
+}
+void* image_memcpy(void* dest, const void* src, size_t size, H5FD_file_image_op_t, void*) noexcept {
+  return std::memcpy(dest, src, size);
+}
+// HDF5 copies its property lists, and with them the callbacks' data: here a pointer to the
+// thread's buffer, shared by every copy.
+void* udata_copy(void* udata) noexcept {
+  return udata;
+}
+herr_t udata_free(void*) noexcept {
+  return 0;
+}
+herr_t image_free(void*, H5FD_file_image_op_t, void* udata) noexcept {
+  static_cast<ImageBuffer*>(udata)->in_use = false;  // the memory stays for the next file
+  return 0;
+}
+
+}  // namespace
+
 H5::H5File create_in_memory(const std::string& name) {
   H5::FileAccPropList fapl;
   fapl.setCore(1 << 20, false);  // grows in 1 MiB steps; backing_store = false
-  return H5::H5File(name, H5F_ACC_TRUNC, H5::FileCreatPropList::DEFAULT, fapl);
+  if (!t_buffer.in_use) {
+    H5FD_file_image_callbacks_t callbacks = {image_malloc, image_memcpy, image_realloc, image_free,
+                                             udata_copy,   udata_free,   &t_buffer};
+    if (H5Pset_file_image_callbacks(fapl.getId(), &callbacks) < 0) {
+      throw H5::PropListIException("H5Pset_file_image_callbacks", "cannot set the image buffer");
+    }
+    t_buffer.in_use = true;
+  }
+  try {
+    return H5::H5File(name, H5F_ACC_TRUNC, H5::FileCreatPropList::DEFAULT, fapl);
+  } catch (const H5::Exception&) {
+    t_buffer.in_use = false;
+    throw;
+  }
 }
 
-std::string file_image(H5::H5File& file) {
+std::string_view file_image(H5::H5File& file) {
   file.flush(H5F_SCOPE_GLOBAL);
   const ssize_t n = H5Fget_file_image(file.getId(), nullptr, 0);
   if (n < 0) throw H5::FileIException("H5Fget_file_image", "cannot read the in-memory file");
-  std::string bytes(static_cast<std::size_t>(n), '\0');
+  std::string& bytes = t_buffer.image;
+  bytes.resize(static_cast<std::size_t>(n));
   if (H5Fget_file_image(file.getId(), bytes.data(), bytes.size()) != n) {
     throw H5::FileIException("H5Fget_file_image", "cannot read the in-memory file");
   }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <vector>
 
@@ -197,4 +198,49 @@ TEST(H5Store, EmptyTableReadsBackEmpty) {
   const h5::Table table = h5::read_table(f.openGroup("com"), "series");
   EXPECT_EQ(table.names.size(), 2u);
   EXPECT_TRUE(table.column("vx_mps").empty());
+}
+
+// In-memory files (HDF5's core driver, built in a buffer kept per thread): two open at once in
+// one thread (the second gets the driver's own memory) and a third after them (the kept buffer
+// again, now larger than it needs) each give an image that, written to disk, reads back exactly
+// as written. The first file is larger than the driver's 1 MiB step, so the buffer grows.
+TEST(H5Store, InMemoryFilesOpenTogetherOrInTurnGiveExactImages) {
+  h5::quiet_errors();
+  const TempDir tmp = TempDir::for_current_test();
+  auto values = [](std::size_t n, double scale) {
+    std::vector<double> v(n);
+    for (std::size_t i = 0; i < n; ++i) v[i] = scale * static_cast<double>(i) + 0.25;
+    return v;
+  };
+  auto fill = [](H5::H5File& f, const std::vector<double>& v) {
+    H5::Group root = f.openGroup("/");
+    H5::Group g = h5::create_group(root, "g");
+    h5::write_vector(g, "x_m", v, "m");
+  };
+  auto save = [&](H5::H5File& f, const std::string& name) {
+    const std::string_view image = h5::file_image(f);
+    std::ofstream(tmp / name, std::ios::binary).write(image.data(), image.size());
+  };
+  auto read_back = [&](const std::string& name) {
+    const H5::H5File f((tmp / name).string(), H5F_ACC_RDONLY);
+    return h5::read_vector(f.openGroup("g"), "x_m");
+  };
+  const std::vector<double> a = values(200000, 1.0), b = values(3000, -2.0), c = values(10, 3.0);
+  {
+    H5::H5File fa = h5::create_in_memory("a.h5");
+    H5::H5File fb = h5::create_in_memory("b.h5");
+    fill(fa, a);
+    fill(fb, b);
+    save(fb, "b.h5");
+    save(fa, "a.h5");
+  }
+  {
+    H5::H5File fc = h5::create_in_memory("c.h5");
+    fill(fc, c);
+    save(fc, "c.h5");
+  }
+  EXPECT_EQ(read_back("a.h5"), a);
+  EXPECT_EQ(read_back("b.h5"), b);
+  EXPECT_EQ(read_back("c.h5"), c);
+  EXPECT_GT(fs::file_size(tmp / "a.h5"), std::uintmax_t{1} << 20);
 }
