@@ -82,7 +82,7 @@ nlohmann::json to_json(const model::ModelOutput& o) {
 
 // The series and scalars under /model (units on every dataset).
 void write_h5(const std::string& path, const model::ModelOutput& o) {
-  h5::quiet_errors();
+  h5::configure_library();
   try {
     H5::H5File file = h5::create_in_memory(path);
     std::string image;

@@ -54,15 +54,8 @@ TrialRun decode(const std::string& text) {
 }
 
 TrialRun run_one(const BatchJob& job, const BatchOptions& options) {
-  TrialRun run = process_trial(job.trial_dir, *job.dog, options.out_dir / job.dog->id,
-                               TrialOptions{.force = options.force});
-  // HDF5 keeps the blocks it frees on free lists of its own, one list per block size (up to
-  // 16 MB in all), and reuses a block only for one of the same size. Trials differ in length, so
-  // most of one trial's blocks fit no later trial: handing them back to malloc after each trial
-  // lets the next one reuse that memory instead of touching new pages (a fifth fewer page faults
-  // in the bundled study, docs/performance.md).
-  H5garbage_collect();
-  return run;
+  return process_trial(job.trial_dir, *job.dog, options.out_dir / job.dog->id,
+                       TrialOptions{.force = options.force});
 }
 
 TrialRun crashed(const BatchJob& job, const std::string& why) {

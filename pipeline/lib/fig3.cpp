@@ -26,7 +26,7 @@ std::vector<double> minus_mean(std::vector<double> v) {
 }  // namespace
 
 std::vector<fs::path> plot_trial(const fs::path& h5_file, const fs::path& stem, std::string& note) {
-  h5::quiet_errors();
+  h5::configure_library();
   const H5::H5File f(h5_file.string(), H5F_ACC_RDONLY);
   const H5::Group com = f.openGroup("com");
   const H5::Group en = f.openGroup("energetics");

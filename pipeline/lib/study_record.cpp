@@ -53,7 +53,7 @@ struct FileIdentity {
   TrialSummary summary;
 };
 std::optional<FileIdentity> read_identity(const fs::path& f, std::string& why) {
-  h5::quiet_errors();
+  h5::configure_library();
   try {
     const H5::H5File file(f.string(), H5F_ACC_RDONLY);
     const H5::Group root = file.openGroup("/");

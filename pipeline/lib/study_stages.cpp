@@ -47,7 +47,7 @@ void draw(StudyBuild& b, const std::string& stem, const std::string& body, int w
 // cannot be opened): it changes whenever anything the trial file was computed from changes.
 std::string trial_run_hash(const fs::path& file) {
   try {
-    h5::quiet_errors();
+    h5::configure_library();
     const H5::H5File f(file.string(), H5F_ACC_RDONLY);
     const H5::Group root = f.openGroup("/");
     return h5::has_attr(root, "run_hash") ? h5::attr_string(root, "run_hash") : "";

@@ -106,7 +106,7 @@ std::string trial_name(const fs::path& trial_dir) {
 }
 
 TrialSummary read_trial_summary(const fs::path& h5_file) {
-  h5::quiet_errors();
+  h5::configure_library();
   const H5::H5File f(h5_file.string(), H5F_ACC_RDONLY);
   return summary_from_json(
       nlohmann::json::parse(h5::attr_string(f.openGroup("/"), "summary_json")));
@@ -119,7 +119,7 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
   s.dog = dog.id;
   s.trial = trial_name(trial_dir);
   const Registry& registry = dog.params.registry();
-  h5::quiet_errors();
+  h5::configure_library();
   // The configuration and the command line refuse such names; a caller that did not check
   // still cannot write outside out_dir.
   for (const std::string* name : {&s.dog, &s.trial}) {

@@ -74,8 +74,20 @@ void require_units_in_name(const char* writer, const std::string& name, const st
 
 }  // namespace
 
-void quiet_errors() {
+void configure_library() {
   H5::Exception::dontPrint();
+  // HDF5 keeps the blocks it frees on free lists of its own and reuses a block only for one of
+  // the same size. Its default limits keep up to 16 MiB of odd-sized blocks that trials of other
+  // lengths never reuse, yet drop the one big block every file open needs (the metadata cache,
+  // over the 64 KiB a regular list may keep), so each open took it from fresh pages. These limits
+  // keep that block and little else (a study's page faults, docs/performance.md).
+  static const bool limited = [] {
+    constexpr int kMiB = 1 << 20, kKiB = 1 << 10;
+    return H5set_free_list_limits(8 * kMiB, 2 * kMiB,          // regular lists: all, each
+                                  4 * kMiB, 256 * kKiB,        // array lists
+                                  1 * kMiB, 256 * kKiB) >= 0;  // block lists
+  }();
+  (void)limited;  // a refusal only costs speed
 }
 
 H5::H5File create_file(const std::string& path) {

@@ -14,8 +14,10 @@
 
 namespace quadwalk::h5 {
 
-// Silences HDF5's automatic error-stack printing; call once at start-up.
-void quiet_errors();
+// Sets HDF5 up the way quadwalk uses it: no automatic error-stack printing (errors become
+// exceptions with context), free lists bounded to what a stream of trial files reuses. Cheap and
+// idempotent: call before any HDF5 use.
+void configure_library();
 
 // Creates (truncates) a trial file in the layout all writers share.
 H5::H5File create_file(const std::string& path);

@@ -62,7 +62,7 @@ const Actual& actual() {
     Actual out;
     const StudyConfig study = load_run_config(fixture::source_dir() / "config/study.yaml");
     out.trials_csv = summary_csv_header() + "\n";
-    h5::quiet_errors();
+    h5::configure_library();
     for (const BatchJob& job : study_jobs(study)) {
       const TrialRun run = process_trial(job.trial_dir, *job.dog, tmp / job.dog->id);
       out.trials_csv += summary_csv_row(run.summary) + "\n";

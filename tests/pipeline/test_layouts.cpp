@@ -106,7 +106,7 @@ TEST(StageLayouts, EveryStageReadsBackWhatItWrote) {
   const TrialRun run =
       process_trial(fixture::source_dir() / "sample_trials/dog3/trial_01", dog, tmp / "out");
   ASSERT_TRUE(run.summary.ok()) << run.summary.status;
-  h5::quiet_errors();
+  h5::configure_library();
   const H5::H5File original(run.h5_file.string(), H5F_ACC_RDONLY);
   H5::H5File copy = h5::create_file((tmp / "copy.h5").string());
   H5::Group root = copy.openGroup("/");

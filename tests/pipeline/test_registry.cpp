@@ -87,7 +87,7 @@ TEST(Registry, ExtraStageFlowsIntoProvenanceFileHashAndRow) {
   ASSERT_TRUE(run.summary.ok()) << run.summary.status;
   EXPECT_EQ(run.recomputed.back(), "stride_work");
 
-  h5::quiet_errors();
+  h5::configure_library();
   const H5::H5File f(run.h5_file.string(), H5F_ACC_RDONLY);
   const H5::Group g = f.openGroup("stride_work");
   const double sum_pos_Em_J = h5::read_scalar(f.openGroup("energetics"), "sum_pos_Em_J");

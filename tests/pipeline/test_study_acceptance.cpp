@@ -114,7 +114,7 @@ TEST(StudyAcceptance, EveryTrialMatchesItsTruth) {
   ASSERT_EQ(st.summary.trials.size(), 35u);
   std::map<std::string, double> worst;
   auto track = [&](const std::string& k, double v) { worst[k] = std::max(worst[k], std::abs(v)); };
-  h5::quiet_errors();
+  h5::configure_library();
   for (std::size_t i = 0; i < st.summary.trials.size(); ++i) {
     const TrialSummary& s = st.summary.trials[i];
     const fs::path dir = st.trial_dirs[i];

@@ -63,7 +63,7 @@ TEST(TrialRunner, HdfFileHasEveryStageWithUnitsAndProvenance) {
   const fs::path out = tmp / "out";
   const TrialRun run = process_trial(dir, dog3(), out);
   ASSERT_EQ(run.summary.status, "ok");
-  h5::quiet_errors();
+  h5::configure_library();
   H5::H5File f(run.h5_file.string(), H5F_ACC_RDONLY);
   for (const char* g : {"raw", "filter", "events", "com", "energetics", "model"}) {
     SCOPED_TRACE(g);
@@ -115,7 +115,7 @@ TEST(TrialRunner, ConfigChangeChangesOnlyDownstreamHashes) {
   const TempDir tmp = TempDir::for_current_test();
   const TrialRun ra = process_trial(dir, a, tmp / "a");
   const TrialRun rb = process_trial(dir, b, tmp / "b");
-  h5::quiet_errors();
+  h5::configure_library();
   H5::H5File fa(ra.h5_file.string(), H5F_ACC_RDONLY), fb(rb.h5_file.string(), H5F_ACC_RDONLY);
   auto hash = [](H5::H5File& f, const char* g) {
     return h5::attr_string(f.openGroup(g), "input_hash");

@@ -37,7 +37,7 @@ TEST(H5Store, NameCarriesUnits) {
 }
 
 TEST(H5Store, ScalarIsAnAttributeOfTheGroup) {
-  h5::quiet_errors();
+  h5::configure_library();
   const TempDir tmp = TempDir::for_current_test();
   const fs::path p = tmp / "scalar.h5";
   {
@@ -57,7 +57,7 @@ TEST(H5Store, ScalarIsAnAttributeOfTheGroup) {
 }
 
 TEST(H5Store, SmallDatasetsCompactLargeContiguousBothExact) {
-  h5::quiet_errors();
+  h5::configure_library();
   const TempDir tmp = TempDir::for_current_test();
   const fs::path p = tmp / "layout.h5";
   std::vector<double> small(100), large(10000);
@@ -83,7 +83,7 @@ TEST(H5Store, SmallDatasetsCompactLargeContiguousBothExact) {
 }
 
 TEST(H5Store, ListsAreAttributesEmptyIncluded) {
-  h5::quiet_errors();
+  h5::configure_library();
   const TempDir tmp = TempDir::for_current_test();
   const fs::path p = tmp / "list.h5";
   {
@@ -105,7 +105,7 @@ TEST(H5Store, ListsAreAttributesEmptyIncluded) {
 // column's units listed in a `units` attribute; checked through the C API as well as through
 // read_table.
 TEST(H5Store, TableIsOneCompoundDatasetWithNamedColumnsAndUnits) {
-  h5::quiet_errors();
+  h5::configure_library();
   const TempDir tmp = TempDir::for_current_test();
   const fs::path p = tmp / "table.h5";
   const std::vector<double> t = {0.0, 0.001, 0.002}, v = {1.5, -2.25, 3.0}, z = {0.1, 0.2, -0.3};
@@ -144,7 +144,7 @@ TEST(H5Store, TableIsOneCompoundDatasetWithNamedColumnsAndUnits) {
 }
 
 TEST(H5Store, LargeTableIsContiguousAndReadsBackExactly) {
-  h5::quiet_errors();
+  h5::configure_library();
   const TempDir tmp = TempDir::for_current_test();
   const fs::path p = tmp / "table_large.h5";
   std::vector<double> a(3000), b(3000);
@@ -166,7 +166,7 @@ TEST(H5Store, LargeTableIsContiguousAndReadsBackExactly) {
 }
 
 TEST(H5Store, TableRefusesUnequalLengthsRepeatedNamesAndNamesWithoutUnits) {
-  h5::quiet_errors();
+  h5::configure_library();
   const TempDir tmp = TempDir::for_current_test();
   const fs::path p = tmp / "table_bad.h5";
   H5::H5File f = h5::create_file(p.string());
@@ -185,7 +185,7 @@ TEST(H5Store, TableRefusesUnequalLengthsRepeatedNamesAndNamesWithoutUnits) {
 }
 
 TEST(H5Store, EmptyTableReadsBackEmpty) {
-  h5::quiet_errors();
+  h5::configure_library();
   const TempDir tmp = TempDir::for_current_test();
   const fs::path p = tmp / "table_empty.h5";
   const std::vector<double> none;
@@ -205,7 +205,7 @@ TEST(H5Store, EmptyTableReadsBackEmpty) {
 // again, now larger than it needs) each give an image that, written to disk, reads back exactly
 // as written. The first file is larger than the driver's 1 MiB step, so the buffer grows.
 TEST(H5Store, InMemoryFilesOpenTogetherOrInTurnGiveExactImages) {
-  h5::quiet_errors();
+  h5::configure_library();
   const TempDir tmp = TempDir::for_current_test();
   auto values = [](std::size_t n, double scale) {
     std::vector<double> v(n);
