@@ -1,6 +1,7 @@
 #include "stages/common/h5store.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <stdexcept>
@@ -108,27 +109,28 @@ namespace {
 // more than half of a study's page faults (docs/performance.md). One file per thread at a time
 // uses it; a second one open at the same time gets the driver's own allocation.
 struct ImageBuffer {
-  std::unique_ptr<unsigned char[]> bytes;
-  std::size_t capacity = 0;
+  struct Free {
+    void operator()(void* p) const noexcept { std::free(p); }
+  };
+  std::unique_ptr<unsigned char, Free> bytes;
+  std::size_t capacity = 0;  // bytes allocated
+  std::size_t size = 0;      // the driver's end of file: [0, size) is the file's content
   bool in_use = false;
-  std::string image;  // file_image()'s copy, kept likewise
 };
 thread_local ImageBuffer t_buffer;
 
-void* image_realloc(void* ptr, size_t size, H5FD_file_image_op_t, void* udata) noexcept {
+void* image_realloc(void*, size_t size, H5FD_file_image_op_t, void* udata) noexcept {
   auto* b = static_cast<ImageBuffer*>(udata);
-  if (size <= b->capacity) return b->bytes.get();
-  try {
-    const std::size_t capacity = std::max(size, 2 * b->capacity);
-    auto grown = std::make_unique_for_overwrite<unsigned char[]>(capacity);
-    // realloc's contract: the bytes so far stay (the driver tracks how many are in use).
-    if (ptr != nullptr) std::memcpy(grown.get(), b->bytes.get(), b->capacity);
-    b->bytes = std::move(grown);
-    b->capacity = capacity;
-    return b->bytes.get();
-  } catch (const std::bad_alloc&) {
-    return nullptr;  // HDF5 reports the failed allocation
+  if (size > b->capacity) {
+    // realloc grows in place or remaps where it can, so a file touches about its own size.
+    void* grown = std::realloc(b->bytes.get(), size);
+    if (grown == nullptr) return nullptr;  // HDF5 reports the failed allocation
+    (void)b->bytes.release();
+    b->bytes.reset(static_cast<unsigned char*>(grown));
+    b->capacity = size;
   }
+  b->size = size;
+  return b->bytes.get();
 }
 void* image_malloc(size_t size, H5FD_file_image_op_t op, void* udata) noexcept {
   return image_realloc(nullptr, size, op, udata);
@@ -145,15 +147,29 @@ herr_t udata_free(void*) noexcept {
   return 0;
 }
 herr_t image_free(void*, H5FD_file_image_op_t, void* udata) noexcept {
-  static_cast<ImageBuffer*>(udata)->in_use = false;  // the memory stays for the next file
+  auto* b = static_cast<ImageBuffer*>(udata);
+  b->in_use = false;  // the memory stays for the next file
+  b->size = 0;
   return 0;
+}
+
+// The thread's buffer when `file` is built in it, else nullptr.
+ImageBuffer* buffer_of(const H5::H5File& file) {
+  const hid_t fapl = H5Fget_access_plist(file.getId());
+  if (fapl < 0) return nullptr;
+  H5FD_file_image_callbacks_t callbacks{};
+  const herr_t got = H5Pget_file_image_callbacks(fapl, &callbacks);
+  H5Pclose(fapl);
+  return got >= 0 && callbacks.udata == &t_buffer ? &t_buffer : nullptr;
 }
 
 }  // namespace
 
 H5::H5File create_in_memory(const std::string& name) {
   H5::FileAccPropList fapl;
-  fapl.setCore(1 << 20, false);  // grows in 1 MiB steps; backing_store = false
+  // Small steps: with the kept buffer a step costs no copy, and the driver zeroes each new step,
+  // so a large one would touch memory the file never uses.
+  fapl.setCore(64 * 1024, false);  // backing_store = false
   if (!t_buffer.in_use) {
     H5FD_file_image_callbacks_t callbacks = {image_malloc, image_memcpy, image_realloc, image_free,
                                              udata_copy,   udata_free,   &t_buffer};
@@ -174,12 +190,17 @@ std::string_view file_image(H5::H5File& file) {
   file.flush(H5F_SCOPE_GLOBAL);
   const ssize_t n = H5Fget_file_image(file.getId(), nullptr, 0);
   if (n < 0) throw H5::FileIException("H5Fget_file_image", "cannot read the in-memory file");
-  std::string& bytes = t_buffer.image;
-  bytes.resize(static_cast<std::size_t>(n));
-  if (H5Fget_file_image(file.getId(), bytes.data(), bytes.size()) != n) {
+  const auto bytes = static_cast<std::size_t>(n);
+  if (ImageBuffer* b = buffer_of(file); b != nullptr && bytes <= b->size) {
+    // The core driver holds the file as one block from address 0, up to its end of file.
+    return {reinterpret_cast<const char*>(b->bytes.get()), bytes};
+  }
+  thread_local std::string copy;  // another file's image (the driver's own memory)
+  copy.resize(bytes);
+  if (H5Fget_file_image(file.getId(), copy.data(), copy.size()) != n) {
     throw H5::FileIException("H5Fget_file_image", "cannot read the in-memory file");
   }
-  return bytes;
+  return copy;
 }
 
 H5::Group create_group(H5::Group& parent, const std::string& name) {

@@ -203,7 +203,8 @@ TEST(H5Store, EmptyTableReadsBackEmpty) {
 // In-memory files (HDF5's core driver, built in a buffer kept per thread): two open at once in
 // one thread (the second gets the driver's own memory) and a third after them (the kept buffer
 // again, now larger than it needs) each give an image that, written to disk, reads back exactly
-// as written. The first file is larger than the driver's 1 MiB step, so the buffer grows.
+// as written, byte for byte HDF5's own copy of the image. The first file is larger than 1 MiB,
+// so the buffer grows step by step.
 TEST(H5Store, InMemoryFilesOpenTogetherOrInTurnGiveExactImages) {
   h5::configure_library();
   const TempDir tmp = TempDir::for_current_test();
@@ -219,6 +220,11 @@ TEST(H5Store, InMemoryFilesOpenTogetherOrInTurnGiveExactImages) {
   };
   auto save = [&](H5::H5File& f, const std::string& name) {
     const std::string_view image = h5::file_image(f);
+    // The same bytes as HDF5's own copy of the image.
+    std::string reference(image.size(), '\0');
+    EXPECT_EQ(H5Fget_file_image(f.getId(), reference.data(), reference.size()),
+              static_cast<ssize_t>(image.size()));
+    EXPECT_TRUE(reference == image) << name;
     std::ofstream(tmp / name, std::ios::binary).write(image.data(), image.size());
   };
   auto read_back = [&](const std::string& name) {
