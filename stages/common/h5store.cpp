@@ -170,6 +170,7 @@ H5::H5File create_in_memory(const std::string& name) {
   // Small steps: with the kept buffer a step costs no copy, and the driver zeroes each new step,
   // so a large one would touch memory the file never uses.
   fapl.setCore(64 * 1024, false);  // backing_store = false
+  H5Pset_sieve_buf_size(fapl.getId(), 0);  // as create_file: no zeroed copy per dataset write
   if (!t_buffer.in_use) {
     H5FD_file_image_callbacks_t callbacks = {image_malloc, image_memcpy, image_realloc, image_free,
                                              udata_copy,   udata_free,   &t_buffer};
