@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/safety/safety_cli.hpp"  // read_text, write_text
 #include "tests/support/temp_dir.hpp"
 
 extern char** environ;
@@ -28,21 +29,10 @@ struct Result {
   std::string out, err;
 };
 
-inline std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream b;
-  b << in.rdbuf();
-  return b.str();
-}
-
-inline void put(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p, std::ios::binary) << text;
-}
-
-// Runs QUADWALK_BINARY with `args` in `cwd`; its output goes to files in `logs`.
-inline Result run_quadwalk(const std::vector<std::string>& args, const fs::path& logs,
-                           const fs::path& cwd = fs::current_path()) {
+// Runs QUADWALK_BINARY with `args` in `cwd`, its standard output and error apart (kept in files
+// in `logs`); safety_cli.hpp's run_quadwalk gives them together, with signals and limits.
+inline Result run_quadwalk_split(const std::vector<std::string>& args, const fs::path& logs,
+                                 const fs::path& cwd = fs::current_path()) {
   std::vector<std::string> argv_s = {QUADWALK_BINARY};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -66,8 +56,8 @@ inline Result run_quadwalk(const std::vector<std::string>& args, const fs::path&
   while (waitpid(pid, &st, 0) < 0) {
   }
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-  r.out = slurp(out);
-  r.err = slurp(err);
+  r.out = read_text(out);
+  r.err = read_text(err);
   return r;
 }
 
@@ -87,7 +77,7 @@ inline std::map<std::string, std::string> snapshot(const fs::path& root,
     } else if (it->is_directory()) {
       s[rel] = "<dir>";
     } else {
-      s[rel] = slurp(it->path());
+      s[rel] = read_text(it->path());
     }
   }
   return s;
@@ -120,12 +110,12 @@ inline fs::path write_small_study(const fs::path& dir,
                "breed: Australian shepherd\nsex: female\nmass_kg: 21.7\n"
                "hindlimb_m: 0.46\nback_m: 0.52\nforelimb_m: 0.47\n"}};
   for (const auto& d : dogs) {
-    put(dir / (std::string(d.id) + ".yaml"),
-        std::string("id: ") + d.id + "\n" + d.morph +
-            "trials: " + (source_dir() / "sample_trials" / d.id).string() + "/trial_0[1-3]\n");
+    write_text(dir / (std::string(d.id) + ".yaml"),
+               std::string("id: ") + d.id + "\n" + d.morph + "trials: " +
+                   (source_dir() / "sample_trials" / d.id).string() + "/trial_0[1-3]\n");
   }
-  put(dir / "study.yaml",
-      "study: small-study\ndogs: [dog1.yaml, dog3.yaml]\nfig3_trials: " + fig3 + "\n");
+  write_text(dir / "study.yaml",
+             "study: small-study\ndogs: [dog1.yaml, dog3.yaml]\nfig3_trials: " + fig3 + "\n");
   return dir / "study.yaml";
 }
 

@@ -16,12 +16,12 @@ using namespace quadwalk::safety;
 
 TEST(SafetyCli, HelpListsEveryCommand) {
   const auto tmp = quadwalk::testing::TempDir::for_current_test();
-  const Result r = run_quadwalk({"help"}, tmp / "logs");
+  const Result r = run_quadwalk_split({"help"}, tmp / "logs");
   EXPECT_EQ(r.status, 0);
   for (const char* c : {"run", "trial", "summarize", "simulate", "limit", "params", "help"}) {
     EXPECT_NE(r.out.find(std::string("\n  ") + c), std::string::npos) << c << "\n" << r.out;
   }
-  const Result run = run_quadwalk({"help", "run"}, tmp / "logs");
+  const Result run = run_quadwalk_split({"help", "run"}, tmp / "logs");
   EXPECT_EQ(run.status, 0);
   EXPECT_NE(run.out.find("--shard"), std::string::npos) << run.out;
 }
@@ -30,13 +30,13 @@ TEST(SafetyCli, UnknownCommandSaysWhichWasMeant) {
   const auto tmp = quadwalk::testing::TempDir::for_current_test();
   for (const auto& [word, meant] : std::vector<std::pair<std::string, std::string>>{
            {"rn", "run"}, {"summarise", "summarize"}, {"simualte", "simulate"}}) {
-    const Result r = run_quadwalk({word, "x"}, tmp / "logs");
+    const Result r = run_quadwalk_split({word, "x"}, tmp / "logs");
     EXPECT_EQ(r.status, 2) << word;
     EXPECT_NE(r.err.find("unknown command '" + word + "'; did you mean '" + meant + "'?"),
               std::string::npos)
         << r.err;
   }
-  EXPECT_EQ(run_quadwalk({"help", "rnu"}, tmp / "logs").status, 2);
+  EXPECT_EQ(run_quadwalk_split({"help", "rnu"}, tmp / "logs").status, 2);
 }
 
 TEST(SafetyCli, JobsBelowOneAndQuietWithVerboseAreRefused) {
@@ -47,15 +47,16 @@ TEST(SafetyCli, JobsBelowOneAndQuietWithVerboseAreRefused) {
            {"-j", "0"}, {"-j", "-3"}, {"-j", "two"}, {"-q", "-v"}}) {
     std::vector<std::string> args = {"run", study.string(), "-o", out.string()};
     args.insert(args.end(), bad.begin(), bad.end());
-    const Result r = run_quadwalk(args, tmp / "logs");
+    const Result r = run_quadwalk_split(args, tmp / "logs");
     EXPECT_EQ(r.status, 2) << bad[0] << " " << bad[1];
     EXPECT_FALSE(fs::exists(out)) << "refused, but something was written";
   }
-  EXPECT_NE(run_quadwalk({"run", study.string(), "-j", "0"}, tmp / "logs")
+  EXPECT_NE(run_quadwalk_split({"run", study.string(), "-j", "0"}, tmp / "logs")
                 .err.find("at least 1, got '0'"),
             std::string::npos);
-  EXPECT_NE(run_quadwalk({"run", study.string(), "-q", "-v"}, tmp / "logs").err.find("excludes"),
-            std::string::npos);
+  EXPECT_NE(
+      run_quadwalk_split({"run", study.string(), "-q", "-v"}, tmp / "logs").err.find("excludes"),
+      std::string::npos);
 }
 
 // A trial.yaml key the reader does not know is a warning of the reader: shown without -v.
@@ -64,12 +65,12 @@ TEST(SafetyCli, ReaderWarningsAreShownByDefault) {
   fs::create_directories(tmp / "trials");
   fs::copy(source_dir() / "sample_trials/dog3/trial_01", tmp / "trials/trial_01",
            fs::copy_options::recursive);
-  put(tmp / "trials/trial_01/trial.yaml",
-      slurp(tmp / "trials/trial_01/trial.yaml") + "colour: brown\n");
-  put(tmp / "dog.yaml", dog3_yaml("dog3", "trials/*"));
+  write_text(tmp / "trials/trial_01/trial.yaml",
+             read_text(tmp / "trials/trial_01/trial.yaml") + "colour: brown\n");
+  write_text(tmp / "dog.yaml", dog3_yaml("dog3", "trials/*"));
   const std::vector<std::string> args = {
       "run", (tmp / "dog.yaml").string(), "-o", (tmp / "out").string(), "-j", "1", "--no-figures"};
-  const Result r = run_quadwalk(args, tmp / "logs");
+  const Result r = run_quadwalk_split(args, tmp / "logs");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("dog3/trial_01: " + (tmp / "trials/trial_01/trial.yaml").string()),
             std::string::npos)
@@ -78,7 +79,7 @@ TEST(SafetyCli, ReaderWarningsAreShownByDefault) {
   std::vector<std::string> quiet = args;
   quiet.push_back("-q");
   quiet.push_back("--force");
-  const Result q = run_quadwalk(quiet, tmp / "logs");
+  const Result q = run_quadwalk_split(quiet, tmp / "logs");
   EXPECT_EQ(q.status, 0);
   EXPECT_EQ(q.err, "");
 }
@@ -89,18 +90,19 @@ TEST(SafetyCli, ExitStatusesOneForATrialTwoForTheConfiguration) {
   fs::create_directories(tmp / "trials");
   fs::copy(source_dir() / "sample_trials/dog3/trial_01", tmp / "trials/trial_01",
            fs::copy_options::recursive);
-  put(tmp / "trials/trial_01/grf.csv", "time,Fx,Fy,Fz\n0,1,2,x\n");
-  put(tmp / "dog.yaml", dog3_yaml("dog3", "trials/*"));
-  const Result failed = run_quadwalk(
+  write_text(tmp / "trials/trial_01/grf.csv", "time,Fx,Fy,Fz\n0,1,2,x\n");
+  write_text(tmp / "dog.yaml", dog3_yaml("dog3", "trials/*"));
+  const Result failed = run_quadwalk_split(
       {"run", (tmp / "dog.yaml").string(), "-o", (tmp / "out").string(), "-j", "1", "--no-figures"},
       tmp / "logs");
   EXPECT_EQ(failed.status, 1) << failed.err;
   EXPECT_NE(failed.err.find("grf.csv:2:4: field 'Fz'"), std::string::npos) << failed.err;
-  const Result trial = run_quadwalk({"trial", (tmp / "trials/trial_01").string(), "--dog",
-                                     (tmp / "dog.yaml").string(), "-o", (tmp / "out1").string()},
-                                    tmp / "logs");
+  const Result trial =
+      run_quadwalk_split({"trial", (tmp / "trials/trial_01").string(), "--dog",
+                          (tmp / "dog.yaml").string(), "-o", (tmp / "out1").string()},
+                         tmp / "logs");
   EXPECT_EQ(trial.status, 1);
-  const Result no_file = run_quadwalk({"run", (tmp / "missing.yaml").string()}, tmp / "logs");
+  const Result no_file = run_quadwalk_split({"run", (tmp / "missing.yaml").string()}, tmp / "logs");
   EXPECT_EQ(no_file.status, 2);
   EXPECT_NE(no_file.err.find("missing.yaml: cannot open the file"), std::string::npos)
       << no_file.err;
@@ -128,9 +130,9 @@ TEST(SafetyCli, ImplausibleMorphologyNamesTheUnitSlip) {
   for (const auto& [from, to, message] : cases) {
     std::string text = good;
     text.replace(text.find(from), from.size(), to);
-    put(dog, text);
+    write_text(dog, text);
     const Result r =
-        run_quadwalk({"run", dog.string(), "-o", (tmp / "out").string()}, tmp / "logs");
+        run_quadwalk_split({"run", dog.string(), "-o", (tmp / "out").string()}, tmp / "logs");
     EXPECT_EQ(r.status, 2) << to;
     EXPECT_NE(r.err.find(dog.string() + message), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(tmp / "out"));

@@ -51,7 +51,7 @@ TEST(SafetyNames, HostileDogIdsAreConfigurationErrorsNamingFileLineAndKey) {
       {"summary", "OUT/summary/"},         {std::string(129, 'a'), "longer than 128 bytes"}};
   for (const auto& [id, why] : cases) {
     const fs::path file = tmp / "dog.yaml";
-    put(file, dog3_yaml(id, "trials/*"));
+    write_text(file, dog3_yaml(id, "trials/*"));
     const std::string e = config_error(file);
     // The id stands on line 1, its value at column 5.
     EXPECT_EQ(e.rfind(file.string() + ":1:5: key 'id': ", 0), 0u) << id << ": " << e;
@@ -64,7 +64,7 @@ TEST(SafetyNames, NamesThatRealLabsUseAreAccepted) {
   const auto tmp = quadwalk::testing::TempDir::for_current_test();
   for (const std::string id : {"dog 3's", "Rex-2", "a..b", "d\xc3\xa9j\xc3\xa0", "x;y"}) {
     const fs::path file = tmp / "dog.yaml";
-    put(file, dog3_yaml(id, "trials/*"));
+    write_text(file, dog3_yaml(id, "trials/*"));
     EXPECT_EQ(config_error(file), "<no error>") << id;
   }
 }
@@ -74,7 +74,7 @@ TEST(SafetyNames, UnsafeTrialFolderNameIsAnErrorNamingTheFolderAndTheGlobsLine) 
   copy_trial(tmp / "trials/trial_01");
   copy_trial(tmp / "trials/-rf");
   const fs::path file = tmp / "dog.yaml";
-  put(file, dog3_yaml("dog3", "trials/*"));
+  write_text(file, dog3_yaml("dog3", "trials/*"));
   const std::string e = trial_folders_error(load_dog_file(file));
   EXPECT_EQ(e.rfind(file.string() + ":8: key 'trials': ", 0), 0u) << e;
   EXPECT_NE(e.find("'-rf' cannot be a trial name: it starts with '-'"), std::string::npos) << e;
@@ -82,12 +82,12 @@ TEST(SafetyNames, UnsafeTrialFolderNameIsAnErrorNamingTheFolderAndTheGlobsLine) 
   // A glob that reaches hidden folders, and a name with a control character.
   fs::remove_all(tmp / "trials/-rf");
   copy_trial(tmp / "trials/.old");
-  put(file, dog3_yaml("dog3", "trials/.o*"));
+  write_text(file, dog3_yaml("dog3", "trials/.o*"));
   EXPECT_NE(trial_folders_error(load_dog_file(file)).find("'.old' cannot be a trial name"),
             std::string::npos);
   fs::remove_all(tmp / "trials/.old");
   copy_trial(tmp / "trials/bad\x07name");
-  put(file, dog3_yaml("dog3", "trials/*"));
+  write_text(file, dog3_yaml("dog3", "trials/*"));
   EXPECT_NE(trial_folders_error(load_dog_file(file)).find("'bad\\x07name'"), std::string::npos);
 }
 
@@ -96,7 +96,7 @@ TEST(SafetyNames, TwoTrialFoldersOfOneNameAreAnErrorNamingBoth) {
   copy_trial(tmp / "day1/trial_01");
   copy_trial(tmp / "day2/trial_01");
   const fs::path file = tmp / "dog.yaml";
-  put(file, dog3_yaml("dog3", "day*/trial_*"));
+  write_text(file, dog3_yaml("dog3", "day*/trial_*"));
   const std::string e = trial_folders_error(load_dog_file(file));
   EXPECT_EQ(e.rfind(file.string() + ":8: key 'trials': ", 0), 0u) << e;
   EXPECT_NE(e.find((tmp / "day1/trial_01").string()), std::string::npos) << e;
@@ -115,9 +115,9 @@ TEST(SafetyNames, RunRefusesBeforeWritingAndTheFixedRunMatchesAnUndisturbedOne) 
   const fs::path absolute = tmp / "abs";
   for (const auto& [id, glob] : std::vector<std::pair<std::string, std::string>>{
            {"../../escaped", "day1/*"}, {absolute.string(), "day1/*"}, {"dog3", "day*/trial_*"}}) {
-    put(file, dog3_yaml(id, glob));
+    write_text(file, dog3_yaml(id, glob));
     const auto before = snapshot(tmp.path(), {"logs"});
-    const Result r = run_quadwalk(
+    const Result r = run_quadwalk_split(
         {"run", file.string(), "-o", (tmp / "out").string(), "-j", "1", "--no-figures"},
         tmp / "logs", tmp.path());
     EXPECT_EQ(r.status, 2) << id << "\n" << r.err;
@@ -129,19 +129,19 @@ TEST(SafetyNames, RunRefusesBeforeWritingAndTheFixedRunMatchesAnUndisturbedOne) 
   }
   // Fixed: the second folder renamed. The same trial under its new name gives the same row.
   fs::rename(tmp / "day2/trial_01", tmp / "day2/trial_01b");
-  put(file, dog3_yaml("dog3", "day*/trial_*"));
-  const Result fixed = run_quadwalk(
+  write_text(file, dog3_yaml("dog3", "day*/trial_*"));
+  const Result fixed = run_quadwalk_split(
       {"run", file.string(), "-o", (tmp / "out").string(), "-j", "1", "--no-figures", "-q"},
       tmp / "logs", tmp.path());
   ASSERT_EQ(fixed.status, 0) << fixed.err;
-  put(tmp / "alone.yaml", dog3_yaml("dog3", "day1/trial_*"));
-  ASSERT_EQ(run_quadwalk({"run", (tmp / "alone.yaml").string(), "-o", (tmp / "alone").string(),
-                          "-j", "1", "--no-figures", "-q"},
-                         tmp / "logs", tmp.path())
+  write_text(tmp / "alone.yaml", dog3_yaml("dog3", "day1/trial_*"));
+  ASSERT_EQ(run_quadwalk_split({"run", (tmp / "alone.yaml").string(), "-o",
+                                (tmp / "alone").string(), "-j", "1", "--no-figures", "-q"},
+                               tmp / "logs", tmp.path())
                 .status,
             0);
-  const std::string rows = slurp(tmp / "out/summary/trials.csv");
-  const std::string alone = slurp(tmp / "alone/summary/trials.csv");
+  const std::string rows = read_text(tmp / "out/summary/trials.csv");
+  const std::string alone = read_text(tmp / "alone/summary/trials.csv");
   const std::string row01 = alone.substr(alone.find("\ndog3,trial_01,") + 1);
   EXPECT_NE(rows.find(row01), std::string::npos) << rows;
   const std::string row01b = "dog3,trial_01b," + row01.substr(std::string("dog3,trial_01,").size());

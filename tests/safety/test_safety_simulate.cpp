@@ -13,7 +13,7 @@ namespace {
 // config/simulate.yaml cut to dog3 with two trials: the same generator, a fraction of the
 // planning time (the committed bytes themselves are checked by simulate_regenerates_sample).
 std::string small_generator(const quadwalk::testing::TempDir& tmp) {
-  const std::string full = slurp(source_dir() / "config/simulate.yaml");
+  const std::string full = read_text(source_dir() / "config/simulate.yaml");
   const std::string head = full.substr(0, full.find("\ndogs:\n") + 7);
   const auto at = full.find("  - dog_file: dogs/dog3.yaml");
   const auto next = full.find("  - dog_file:", at + 1);
@@ -21,7 +21,7 @@ std::string small_generator(const quadwalk::testing::TempDir& tmp) {
   dog.replace(dog.find("dogs/dog3.yaml"), 14, (source_dir() / "config/dogs/dog3.yaml").string());
   const auto n = dog.find("n_trials: ");
   dog.replace(n, dog.find('\n', n) - n, "n_trials: 2");
-  put(tmp / "generator.yaml", head + dog);
+  write_text(tmp / "generator.yaml", head + dog);
   return (tmp / "generator.yaml").string();
 }
 
@@ -35,14 +35,14 @@ Result simulate(const quadwalk::testing::TempDir& tmp, const fs::path& out,
                 std::vector<std::string> more) {
   std::vector<std::string> args = {"simulate", small_generator(tmp), "-o", out.string()};
   args.insert(args.end(), more.begin(), more.end());
-  return run_quadwalk(args, tmp / "logs");
+  return run_quadwalk_split(args, tmp / "logs");
 }
 
 }  // namespace
 
 TEST(SafetySimulate, NoDefaultOutputFolder) {
   const auto tmp = quadwalk::testing::TempDir::for_current_test();
-  const Result r = run_quadwalk({"simulate", small_generator(tmp)}, tmp / "logs", tmp.path());
+  const Result r = run_quadwalk_split({"simulate", small_generator(tmp)}, tmp / "logs", tmp.path());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--out is required"), std::string::npos) << r.err;
   EXPECT_EQ(snapshot(tmp.path(), {"logs", "generator.yaml"}).size(), 0u);
@@ -54,9 +54,9 @@ TEST(SafetySimulate, NewFolderGetsEveryTrialEachWithItsMarker) {
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* trial : {"trial_01", "trial_02"}) {
     for (const auto& f : kOwnFiles) {
-      EXPECT_FALSE(slurp(tmp / "new/dog3" / trial / f).empty()) << trial << "/" << f;
+      EXPECT_FALSE(read_text(tmp / "new/dog3" / trial / f).empty()) << trial << "/" << f;
     }
-    EXPECT_EQ(slurp(tmp / "new/dog3" / trial / ".quadwalk-simulated")
+    EXPECT_EQ(read_text(tmp / "new/dog3" / trial / ".quadwalk-simulated")
                   .rfind("# made by quadwalk simulate from generator.yaml, seed 20070101\n", 0),
               0u);
   }
@@ -66,10 +66,10 @@ TEST(SafetySimulate, NewFolderGetsEveryTrialEachWithItsMarker) {
 TEST(SafetySimulate, NonEmptyFolderIsRefusedAndLeftAsItWas) {
   const auto tmp = quadwalk::testing::TempDir::for_current_test();
   const fs::path out = tmp / "data";
-  put(out / "README.txt", "my lab's notes\n");
+  write_text(out / "README.txt", "my lab's notes\n");
   fs::create_directories(out / "dog3");
   fs::copy(kSample, out / "dog3/trial_01", fs::copy_options::recursive);
-  put(out / "dog3/trial_01/grf.csv", "a recording, not the generator's\n");
+  write_text(out / "dog3/trial_01/grf.csv", "a recording, not the generator's\n");
   const auto before = snapshot(tmp.path(), {"logs", "generator.yaml"});
   const Result r = simulate(tmp, out, {});
   EXPECT_EQ(r.status, 2);
@@ -84,7 +84,7 @@ TEST(SafetySimulate, OverwriteRefusesAFolderItDidNotMake) {
   fs::create_directories(out / "dog3");
   fs::copy(kSample, out / "dog3/trial_01", fs::copy_options::recursive);
   fs::remove(out / "dog3/trial_01/.quadwalk-simulated");  // a recording laid out like a trial
-  put(out / "dog3/trial_01/grf.csv", "a recording\n");
+  write_text(out / "dog3/trial_01/grf.csv", "a recording\n");
   const auto before = snapshot(tmp.path(), {"logs", "generator.yaml"});
   const Result r = simulate(tmp, out, {"--overwrite"});
   EXPECT_EQ(r.status, 2);
@@ -115,18 +115,19 @@ TEST(SafetySimulate, OverwriteReplacesOnlyItsOwnFilesAndTheResultIsAsFromScratch
   const fs::path out = tmp / "data";
   ASSERT_EQ(simulate(tmp, out, {}).status, 0);
   const fs::path trial = out / "dog3/trial_01";
-  put(trial / "grf.csv", "edited by hand\n");
-  put(trial / "notes.txt", "the dog limped\n");  // the user's file in the generator's folder
-  put(out / "dog3/recorded/grf.csv", "a real recording\n");
-  put(out / "README.txt", "my notes\n");
+  write_text(trial / "grf.csv", "edited by hand\n");
+  write_text(trial / "notes.txt", "the dog limped\n");  // the user's file in the generator's folder
+  write_text(out / "dog3/recorded/grf.csv", "a real recording\n");
+  write_text(out / "README.txt", "my notes\n");
   const auto user = snapshot(out, {"dog3/trial_01"});
   const Result r = simulate(tmp, out, {"--overwrite"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(snapshot(out, {"dog3/trial_01"}), user) << "something not simulate's changed";
-  EXPECT_EQ(slurp(trial / "notes.txt"), "the dog limped\n");
+  EXPECT_EQ(read_text(trial / "notes.txt"), "the dog limped\n");
   ASSERT_EQ(simulate(tmp, tmp / "fresh", {}).status, 0);
   for (const auto& f : kOwnFiles) {
-    EXPECT_EQ(slurp(trial / f), slurp(tmp / "fresh/dog3/trial_01" / f)) << f;  // as from scratch
+    EXPECT_EQ(read_text(trial / f), read_text(tmp / "fresh/dog3/trial_01" / f))
+        << f;  // as from scratch
   }
 }
 
@@ -138,7 +139,7 @@ TEST(SafetySimulate, OverwriteRemovesOnlyItsOwnFilesOfTrialsNoLongerPlanned) {
   ASSERT_EQ(simulate(tmp, out, {}).status, 0);
   fs::copy(out / "dog3/trial_02", out / "dog3/trial_07", fs::copy_options::recursive);
   fs::copy(out / "dog3/trial_02", out / "dog3/trial_08", fs::copy_options::recursive);
-  put(out / "dog3/trial_08/notes.txt", "keep me\n");
+  write_text(out / "dog3/trial_08/notes.txt", "keep me\n");
   fs::copy(kSample, out / "dog3/trial_09", fs::copy_options::recursive);
   fs::remove(out / "dog3/trial_09/.quadwalk-simulated");
   const auto unmarked = snapshot(out / "dog3/trial_09");
