@@ -2,9 +2,10 @@
 // A stage group's HDF5 layout as one table of entries, each naming a dataset or attribute, its
 // units and the field of the stage's Output it holds. write() and read() walk the same table,
 // so what is written is what is read back (read(write(x)) == x for every stored field) and the
-// layout can be listed (items()) for the docs. Entries use the h5store helpers, so every
-// numeric dataset has a `units` attribute and every scalar attribute carries its units in its
-// name.
+// layout can be listed (items()) for the docs. A third walk, expose(), hands the same fields,
+// under the same names, to a FieldSink (field_sink.hpp: the Python module). Entries use the h5store
+// helpers, so every numeric dataset has a `units` attribute and every scalar attribute carries its
+// units in its name.
 
 #include <H5Cpp.h>
 
@@ -15,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "stages/common/field_sink.hpp"
 #include "stages/common/h5store.hpp"
 #include "stages/common/stage.hpp"
 
@@ -42,7 +44,8 @@ class Layout {
     add(
         {name, "attribute", unit, doc},
         [=](H5::Group& g, const Out& o) { write_scalar(g, name, get(at, o), unit); },
-        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = read_scalar(g, name); });
+        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = read_scalar(g, name); },
+        [=](FieldSink& s, const Out& o) { s.number(name, unit, get(at, o)); });
     return *this;
   }
   // An integer (int, long or bool field) as a long attribute.
@@ -54,7 +57,8 @@ class Layout {
         [=](const H5::Group& g, Out& o) {
           auto& f = std::invoke(at, o);
           f = static_cast<std::remove_reference_t<decltype(f)>>(attr_long(g, name));
-        });
+        },
+        [=](FieldSink& s, const Out& o) { s.integer(name, static_cast<long>(get(at, o))); });
     return *this;
   }
   // A text field as a string attribute.
@@ -63,7 +67,8 @@ class Layout {
     add(
         {name, "attribute", "", doc},
         [=](H5::Group& g, const Out& o) { set_attr(g, name, std::string(get(at, o))); },
-        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = attr_string(g, name); });
+        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = attr_string(g, name); },
+        [=](FieldSink& s, const Out& o) { s.text(name, std::string(get(at, o))); });
     return *this;
   }
   // Any field stored as text through a pair of conversions (enums).
@@ -72,7 +77,8 @@ class Layout {
     add(
         {name, "attribute", "", doc},
         [=](H5::Group& g, const Out& o) { set_attr(g, name, std::string(to(get(at, o)))); },
-        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = from(attr_string(g, name)); });
+        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = from(attr_string(g, name)); },
+        [=](FieldSink& s, const Out& o) { s.text(name, std::string(to(get(at, o)))); });
     return *this;
   }
   // A std::vector<double> as a list attribute.
@@ -81,7 +87,8 @@ class Layout {
     add(
         {name, "list attribute", unit, doc},
         [=](H5::Group& g, const Out& o) { write_list(g, name, get(at, o), unit); },
-        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = read_list(g, name); });
+        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = read_list(g, name); },
+        [=](FieldSink& s, const Out& o) { s.list(name, unit, get(at, o), true); });
     return *this;
   }
   // An Eigen matrix (rows = samples) as a dataset.
@@ -90,7 +97,8 @@ class Layout {
     add(
         {name, "dataset", unit, doc},
         [=](H5::Group& g, const Out& o) { write_matrix(g, name, get(at, o), unit); },
-        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = read_matrix(g, name); });
+        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = read_matrix(g, name); },
+        [=](FieldSink& s, const Out& o) { s.matrix(name, unit, get(at, o), true); });
     return *this;
   }
   // Any field stored as a matrix dataset through a pair of conversions.
@@ -100,7 +108,8 @@ class Layout {
     add(
         {name, "dataset", unit, doc},
         [=](H5::Group& g, const Out& o) { write_matrix(g, name, to(get(at, o)), unit); },
-        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = from(read_matrix(g, name)); });
+        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = from(read_matrix(g, name)); },
+        [=](FieldSink& s, const Out& o) { s.matrix(name, unit, to(get(at, o)), false); });
     return *this;
   }
   // One samples x 3 matrix per item, as a samples x items x 3 dataset.
@@ -109,7 +118,8 @@ class Layout {
     add(
         {name, "dataset", unit, doc},
         [=](H5::Group& g, const Out& o) { write_array3(g, name, get(at, o), unit); },
-        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = read_array3(g, name); });
+        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = read_array3(g, name); },
+        [=](FieldSink& s, const Out& o) { s.array3(name, unit, get(at, o)); });
     return *this;
   }
   // Equal-length series as one compound dataset (h5::write_table).
@@ -127,6 +137,13 @@ class Layout {
                         [=](const H5::Group& g, Out& o) {
                           const Table t = read_table(g, name);
                           for (const auto& c : columns) c.at(o) = t.column(c.name);
+                        },
+                        [=](FieldSink& s, const Out& o) {
+                          std::vector<FieldSink::TableColumn> cols;
+                          for (const auto& c : columns) {
+                            cols.push_back({c.name, c.unit, &c.at(const_cast<Out&>(o))});
+                          }
+                          s.table(name, cols);
                         }});
     return *this;
   }
@@ -158,6 +175,15 @@ class Layout {
                             }
                             for (std::size_t i = 0; i < v.size(); ++i) fields[k].set(rs[i], v[i]);
                           }
+                        },
+                        [=](FieldSink& s, const Out& o) {
+                          const std::vector<R>& rs = get(at, o);
+                          for (const auto& f : fields) {
+                            std::vector<double> v;
+                            v.reserve(rs.size());
+                            for (const R& r : rs) v.push_back(f.get(r));
+                            s.list(prefix + f.suffix, f.unit, v, false);
+                          }
                         }});
     return *this;
   }
@@ -168,21 +194,24 @@ class Layout {
     add(
         {name, "attribute", unit, doc + (doc.empty() ? "" : "; ") + "derived, not read back"},
         [=](H5::Group& g, const Out& o) { write_scalar(g, name, fn(o), unit); },
-        [](const H5::Group&, Out&) {});
+        [](const H5::Group&, Out&) {},
+        [=](FieldSink& s, const Out& o) { s.number(name, unit, fn(o)); });
     return *this;
   }
   // A fixed text attribute for readers (axes conventions).
   Layout& note(std::string name, std::string value) {
     add(
         {name, "attribute", "", value}, [=](H5::Group& g, const Out&) { set_attr(g, name, value); },
-        [](const H5::Group&, Out&) {});
+        [](const H5::Group&, Out&) {}, [=](FieldSink& s, const Out&) { s.text(name, value); });
     return *this;
   }
-  // A whole adapter written by hand (the load stage's /raw group), with its own round-trip test.
+  // A whole adapter written by hand (the load stage's /raw group), with its own round-trip test;
+  // `e` hands the group's fields to a FieldSink under the names `w` writes.
   Layout& adapter(std::function<void(H5::Group&, const Out&)> w,
-                  std::function<Out(const H5::Group&)> r, std::string doc) {
+                  std::function<Out(const H5::Group&)> r,
+                  std::function<void(FieldSink&, const Out&)> e, std::string doc) {
     items_.push_back({"(group)", "adapter", "", doc});
-    entries_.push_back({std::move(w), [r](const H5::Group& g, Out& o) { o = r(g); }});
+    entries_.push_back({std::move(w), [r](const H5::Group& g, Out& o) { o = r(g); }, std::move(e)});
     return *this;
   }
 
@@ -194,12 +223,16 @@ class Layout {
     for (const auto& e : entries_) e.read(g, o);
     return o;
   }
+  void expose(FieldSink& s, const Out& o) const {
+    for (const auto& e : entries_) e.expose(s, o);
+  }
   const std::vector<LayoutItem>& items() const { return items_; }
 
  private:
   struct Entry {
     std::function<void(H5::Group&, const Out&)> write;
     std::function<void(const H5::Group&, Out&)> read;
+    std::function<void(FieldSink&, const Out&)> expose;
   };
   // The accessor used for writing: the same one as for reading, on the (unmodified) output.
   template <class At>
@@ -207,9 +240,10 @@ class Layout {
     return std::invoke(at, const_cast<Out&>(o));
   }
   void add(LayoutItem item, std::function<void(H5::Group&, const Out&)> w,
-           std::function<void(const H5::Group&, Out&)> r) {
+           std::function<void(const H5::Group&, Out&)> r,
+           std::function<void(FieldSink&, const Out&)> e) {
     items_.push_back(std::move(item));
-    entries_.push_back({std::move(w), std::move(r)});
+    entries_.push_back({std::move(w), std::move(r), std::move(e)});
   }
   std::vector<Entry> entries_;
   std::vector<LayoutItem> items_;

@@ -25,6 +25,7 @@ class Group;
 
 namespace quadwalk {
 
+class FieldSink;
 class FileCache;
 
 // What a stage's compute may use besides the outputs of earlier stages.
@@ -94,6 +95,8 @@ struct StageDecl {
   std::function<void(H5::Group&, const std::any&)> write;
   std::function<std::any(const H5::Group&)> read;
   std::vector<LayoutItem> layout;  // what write() writes, for the docs
+  // The same fields, by the same names, to a FieldSink (field_sink.hpp): the Python module.
+  std::function<void(FieldSink&, const std::any&)> expose;
 
   std::vector<SummaryColumn> columns;  // this stage's summary columns
   // Flags the output raises without failing the trial (trials.csv `flags`), e.g. "drift".

@@ -64,6 +64,9 @@ class StageBuilder {
       shared->write(g, std::any_cast<const Out&>(o));
     };
     d_.read = [shared](const H5::Group& g) { return std::any(shared->read(g)); };
+    d_.expose = [shared](FieldSink& s, const std::any& o) {
+      shared->expose(s, std::any_cast<const Out&>(o));
+    };
     return *this;
   }
   StageBuilder& column(std::string name, std::string unit, std::string doc,

@@ -1,5 +1,6 @@
 #include "stages/load/load_h5.hpp"
 
+#include "stages/common/field_sink.hpp"
 #include "stages/common/h5store.hpp"
 
 namespace quadwalk {
@@ -75,6 +76,38 @@ Raw read_raw(const H5::Group& g) {
   raw.meta.speed_label = h5::attr_string(g, "speed_label");
   raw.meta.notes = h5::attr_string(g, "notes");
   return raw;
+}
+
+void expose_raw(FieldSink& s, const Raw& raw) {
+  s.matrix("force_N", "N", raw.force_N, true);
+  const auto force_time = times(raw.force_t0_s, raw.force_rate_hz, raw.force_N.rows());
+  s.list("force_time_s", "s", force_time, false);
+  s.number("force_rate_hz", "Hz", raw.force_rate_hz);
+  s.number("force_t0_s", "s", raw.force_t0_s);
+  s.array3("markers_m", "m", raw.markers_m);
+  s.texts("marker_names", raw.marker_names);
+  const Eigen::Index m = raw.markers_m.empty() ? 0 : raw.markers_m.front().rows();
+  const auto marker_time = times(raw.marker_t0_s, raw.marker_rate_hz, m);
+  s.list("marker_time_s", "s", marker_time, false);
+  s.number("marker_rate_hz", "Hz", raw.marker_rate_hz);
+  s.number("marker_t0_s", "s", raw.marker_t0_s);
+  if (!raw.plate_force_N.empty()) {
+    s.array3("plate_force_N", "N", raw.plate_force_N);
+    s.array3("plate_cop_m", "m", raw.plate_cop_m);
+  }
+  std::vector<std::string> files, hashes;
+  for (const auto& f : raw.sources) {
+    files.push_back(f.path);
+    hashes.push_back(f.sha256);
+  }
+  s.texts("source_files", files);
+  s.texts("source_sha256", hashes);
+  s.text("markers_file", raw.markers_file);
+  s.text("force_file", raw.force_file);
+  s.texts("warnings", raw.warnings);
+  s.text("dog", raw.meta.dog);
+  s.text("speed_label", raw.meta.speed_label);
+  s.text("notes", raw.meta.notes);
 }
 
 }  // namespace quadwalk

@@ -21,7 +21,11 @@ namespace quadwalk {
 // varying samples, lab_up, header/parameter conflicts, the TRC Time column).
 inline constexpr long kLoadVersion = 4;
 
+class FieldSink;
+
 void write_raw(H5::Group& g, const Raw& raw);
 Raw read_raw(const H5::Group& g);
+// The fields write_raw writes, by the same names, to a FieldSink (the Python module).
+void expose_raw(FieldSink& s, const Raw& raw);
 
 }  // namespace quadwalk

@@ -21,7 +21,7 @@ const StageDecl& load_stage() {
           .compute([](const StageContext& c, const StageData&, const LoadOptions& o) {
             return load_trial_folder(c.trial_dir, c.files, o);
           })
-          .layout(h5::Layout<Raw>().adapter(write_raw, read_raw,
+          .layout(h5::Layout<Raw>().adapter(write_raw, read_raw, expose_raw,
                                             "written by write_raw (stages/load/load_h5.hpp)"))
           .warnings([](const Raw& raw) { return raw.warnings; })
           .build();

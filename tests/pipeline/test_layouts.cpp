@@ -12,6 +12,7 @@
 #include "pipeline/lib/config.hpp"
 #include "pipeline/lib/registry.hpp"
 #include "pipeline/lib/trial_runner.hpp"
+#include "stages/common/field_sink.hpp"
 #include "stages/common/h5store.hpp"
 #include "stages/common/param_field.hpp"
 #include "tests/pipeline/trial_fixture.hpp"
@@ -115,5 +116,64 @@ TEST(StageLayouts, EveryStageReadsBackWhatItWrote) {
     H5::Group to = root.createGroup(s->name);
     s->write(to, s->read(from));
     expect_same_groups(from, to, "/" + s->name);
+  }
+}
+
+namespace {
+
+// The names a stage's expose() hands out, and the table columns under "table.column".
+class NameSink : public FieldSink {
+ public:
+  std::set<std::string> names;
+  void number(const std::string& n, const std::string&, double) override { names.insert(n); }
+  void integer(const std::string& n, long) override { names.insert(n); }
+  void text(const std::string& n, const std::string&) override { names.insert(n); }
+  void texts(const std::string& n, const std::vector<std::string>&) override { names.insert(n); }
+  void list(const std::string& n, const std::string&, const std::vector<double>&, bool) override {
+    names.insert(n);
+  }
+  void matrix(const std::string& n, const std::string&, const Eigen::MatrixXd&, bool) override {
+    names.insert(n);
+  }
+  void array3(const std::string& n, const std::string&,
+              const std::vector<Eigen::MatrixXd>&) override {
+    names.insert(n);
+  }
+  void table(const std::string& n, const std::vector<TableColumn>& cols) override {
+    names.insert(n);
+    for (const auto& c : cols) names.insert(n + "." + c.name);
+  }
+};
+
+}  // namespace
+
+// The Python module's view of each stage (StageDecl::expose) names exactly what the stage's
+// group holds: every attribute, dataset and table column, none more.
+TEST(StageLayouts, ExposeNamesWhatTheGroupHolds) {
+  const TempDir tmp = TempDir::for_current_test();
+  const DogConfig dog = load_dog_file(fixture::source_dir() / "config/dogs/dog3.yaml");
+  const TrialRun run =
+      process_trial(fixture::source_dir() / "sample_trials/dog3/trial_01", dog, tmp / "out");
+  ASSERT_TRUE(run.summary.ok()) << run.summary.status;
+  h5::quiet_errors();
+  const H5::H5File file(run.h5_file.string(), H5F_ACC_RDONLY);
+  for (const StageDecl* s : builtin_registry().stages()) {
+    const H5::Group g = file.openGroup(s->name);
+    std::set<std::string> in_file;
+    for (const auto& a : attribute_names(g)) in_file.insert(a);
+    for (hsize_t i = 0; i < g.getNumObjs(); ++i) {
+      const std::string n = g.getObjnameByIdx(i);
+      in_file.insert(n);
+      const H5::DataSet d = g.openDataSet(n);
+      if (d.getTypeClass() == H5T_COMPOUND) {
+        const H5::CompType t = d.getCompType();
+        for (int k = 0; k < t.getNmembers(); ++k) {
+          in_file.insert(n + "." + t.getMemberName(static_cast<unsigned>(k)));
+        }
+      }
+    }
+    NameSink sink;
+    s->expose(sink, s->read(g));
+    EXPECT_EQ(sink.names, in_file) << s->name;
   }
 }
