@@ -28,6 +28,8 @@ namespace {
 std::string folder_hash(const fs::path& dir, FileCache& cache) {
   std::vector<fs::path> files;
   std::error_code ec;
+  // A lab file given by hand (the Python module's read_trial) is a trial of that one file.
+  if (fs::is_regular_file(dir, ec)) files.push_back(dir);
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
     if (!e.is_regular_file() || name.empty() || name[0] == '.') continue;
@@ -81,13 +83,6 @@ bool group_fresh(const H5::H5File& file, const Provenance& expected) {
   return h5::has_attr(g, "input_hash") && h5::attr_string(g, "input_hash") == expected.input_hash;
 }
 
-// The whole file's hash: every stage's expected input hash, in order.
-std::string run_hash_of(const std::vector<Provenance>& expected) {
-  std::string all;
-  for (const auto& p : expected) all += p.stage + " " + p.input_hash + "\n";
-  return sha256_hex(all);
-}
-
 // The row of a failed trial: its names and the reason, no numbers.
 TrialSummary failed_row(const TrialSummary& s, const std::string& status) {
   TrialSummary failed;
@@ -98,6 +93,68 @@ TrialSummary failed_row(const TrialSummary& s, const std::string& status) {
 }
 
 }  // namespace
+
+std::string run_hash_of(const std::vector<Provenance>& expected) {
+  std::string all;
+  for (const auto& p : expected) all += p.stage + " " + p.input_hash + "\n";
+  return sha256_hex(all);
+}
+
+H5::H5File start_trial_file(const fs::path& h5_file, const DogConfig& dog, const std::string& trial,
+                            const fs::path& trial_dir) {
+  H5::H5File file = h5::create_in_memory(h5_file.string());
+  H5::Group root = file.openGroup("/");
+  h5::set_attr(root, "quadwalk_version", std::string(kQuadwalkVersion));
+  h5::set_attr(root, "build_commit", std::string(kBuildCommit));
+  h5::set_attr(root, "dog", dog.id);
+  h5::set_attr(root, "dog_file", dog.file.string());
+  h5::set_attr(root, "breed", dog.breed);
+  h5::set_attr(root, "sex", dog.sex);
+  h5::set_attr(root, "exclude_from_fig4", static_cast<long>(dog.exclude_from_fig4 ? 1 : 0));
+  h5::set_attr(root, "trial", trial);
+  h5::set_attr(root, "trial_dir", trial_dir.string());
+  h5::set_attr(root, "mass_kg", dog.mass_kg);
+  h5::set_attr(root, "hindlimb_m", dog.hindlimb_m);
+  h5::set_attr(root, "back_m", dog.back_m);
+  h5::set_attr(root, "forelimb_m", dog.forelimb_m);
+  return file;
+}
+
+void write_stage_group(H5::H5File& file, const StageDecl& stage, const std::any& output,
+                       const Provenance& provenance) {
+  H5::Group root = file.openGroup("/");
+  H5::Group g = root.createGroup(stage.name);
+  stage.write(g, output);
+  write_provenance(g, provenance);
+}
+
+void finish_trial_file(H5::H5File& file, const fs::path& h5_file, const TrialSummary& summary,
+                       const Registry& registry, const std::string& run_hash) {
+  {
+    H5::Group root = file.openGroup("/");
+    h5::set_attr(root, "status", summary.status);
+    h5::set_attr(root, "summary_json", summary_json(summary, registry).dump());
+    h5::set_attr(root, "run_hash", run_hash);
+  }
+  const std::string image = h5::file_image(file);
+  file.close();
+  OutputFile out(h5_file);
+  out.write(image);
+  out.commit();
+}
+
+void write_trial_file(const fs::path& h5_file, const DogConfig& dog, const std::string& trial,
+                      const fs::path& trial_dir, const std::vector<Provenance>& expected,
+                      const StageData& data, const TrialSummary& summary) {
+  h5::quiet_errors();
+  const Registry& registry = dog.params.registry();
+  H5::H5File file = start_trial_file(h5_file, dog, trial, trial_dir);
+  for (std::size_t i = 0; i < registry.stages().size() && i < expected.size(); ++i) {
+    const StageDecl& stage = *registry.stages()[i];
+    if (data.has(stage.name)) write_stage_group(file, stage, data.at(stage.name), expected[i]);
+  }
+  finish_trial_file(file, h5_file, summary, registry, run_hash_of(expected));
+}
 
 std::string trial_name(const fs::path& trial_dir) {
   fs::path p = trial_dir.lexically_normal();
@@ -165,25 +222,11 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
   // (with the OS reason), never HDF5 half-way through the file.
   std::optional<H5::H5File> file;
   try {
-    file.emplace(h5::create_in_memory(run.h5_file.string()));
+    file.emplace(start_trial_file(run.h5_file, dog, s.trial, trial_dir));
   } catch (const H5::Exception& e) {
     s.status = "failed: cannot create " + run.h5_file.string() + " in memory: " + e.getDetailMsg();
     return run;
   }
-  H5::Group root = file->openGroup("/");
-  h5::set_attr(root, "quadwalk_version", std::string(kQuadwalkVersion));
-  h5::set_attr(root, "build_commit", std::string(kBuildCommit));
-  h5::set_attr(root, "dog", dog.id);
-  h5::set_attr(root, "dog_file", dog.file.string());
-  h5::set_attr(root, "breed", dog.breed);
-  h5::set_attr(root, "sex", dog.sex);
-  h5::set_attr(root, "exclude_from_fig4", static_cast<long>(dog.exclude_from_fig4 ? 1 : 0));
-  h5::set_attr(root, "trial", s.trial);
-  h5::set_attr(root, "trial_dir", trial_dir.string());
-  h5::set_attr(root, "mass_kg", dog.mass_kg);
-  h5::set_attr(root, "hindlimb_m", dog.hindlimb_m);
-  h5::set_attr(root, "back_m", dog.back_m);
-  h5::set_attr(root, "forelimb_m", dog.forelimb_m);
 
   StageContext context;
   context.dog = &dog;
@@ -210,13 +253,11 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
     // The others computed, each written to its group with the provenance expected for it.
     std::map<std::string, const Provenance*> provenance_of;
     for (const auto& p : expected) provenance_of[p.stage] = &p;
-    run_chain(registry, dog.params, context, data,
-              [&](const StageDecl& stage, const StageData& outputs) {
-                H5::Group g = root.createGroup(stage.name);
-                stage.write(g, outputs.at(stage.name));
-                write_provenance(g, *provenance_of.at(stage.name));
-                run.recomputed.push_back(stage.name);
-              });
+    run_chain(
+        registry, dog.params, context, data, [&](const StageDecl& stage, const StageData& outputs) {
+          write_stage_group(*file, stage, outputs.at(stage.name), *provenance_of.at(stage.name));
+          run.recomputed.push_back(stage.name);
+        });
     fill_summary(s, registry, data);
   } catch (const InputError& e) {
     s.status = std::string("failed: ") + e.what();
@@ -241,16 +282,8 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
   if (!cacheable) return run;  // nothing written: the existing file (if any) is left as it was
   throw_if_interrupted();
   try {
-    h5::set_attr(root, "status", s.status);
-    h5::set_attr(root, "summary_json", summary_json(s, registry).dump());
-    h5::set_attr(root, "run_hash", run_hash);
-    root.close();
-    const std::string image = h5::file_image(*file);
-    file->close();
+    finish_trial_file(*file, run.h5_file, s, registry, run_hash);
     file.reset();
-    OutputFile out(run.h5_file);
-    out.write(image);
-    out.commit();
   } catch (const H5::Exception& e) {
     s = failed_row(s,
                    "failed: HDF5: cannot make " + run.h5_file.string() + ": " + e.getDetailMsg());

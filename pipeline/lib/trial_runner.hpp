@@ -15,6 +15,8 @@
 // recomputed, and with them everything that reads them. A file whose run hash matches is left
 // untouched.
 
+#include <H5Cpp.h>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -62,6 +64,28 @@ std::vector<Provenance> expected_provenance(const std::filesystem::path& trial_d
 // (pipeline/lib/interrupt.hpp) at a stage boundary after SIGINT or SIGTERM; nothing is left.
 TrialRun process_trial(const std::filesystem::path& trial_dir, const DogConfig& dog,
                        const std::filesystem::path& out_dir, const TrialOptions& options = {});
+
+// The pieces of a trial file, shared by process_trial and the Python module's to_hdf5 so both
+// write the same file. start_trial_file: an in-memory file with the root attributes (dog,
+// trial, morphology, versions); write_stage_group: one stage's group with its provenance;
+// finish_trial_file: status, summary_json and run_hash, then the file written atomically
+// (OutputFile; OutputError, H5::Exception).
+H5::H5File start_trial_file(const std::filesystem::path& h5_file, const DogConfig& dog,
+                            const std::string& trial, const std::filesystem::path& trial_dir);
+void write_stage_group(H5::H5File& file, const StageDecl& stage, const std::any& output,
+                       const Provenance& provenance);
+void finish_trial_file(H5::H5File& file, const std::filesystem::path& h5_file,
+                       const TrialSummary& summary, const Registry& registry,
+                       const std::string& run_hash);
+// The whole file of outputs computed in memory (run_chain): every stage `data` holds, with
+// `expected` (expected_provenance) as its provenance.
+void write_trial_file(const std::filesystem::path& h5_file, const DogConfig& dog,
+                      const std::string& trial, const std::filesystem::path& trial_dir,
+                      const std::vector<Provenance>& expected, const StageData& data,
+                      const TrialSummary& summary);
+// The file's run_hash: every stage's expected input hash, in order (a file whose run_hash
+// matches is up to date).
+std::string run_hash_of(const std::vector<Provenance>& expected);
 
 // The summary row stored in a trial file (root attribute summary_json).
 TrialSummary read_trial_summary(const std::filesystem::path& h5_file);
