@@ -13,21 +13,12 @@
 #include <string>
 
 #include "pipeline/cli/commands.hpp"
+#include "pipeline/lib/model_commands.hpp"
 #include "stages/common/constants.hpp"
 #include "stages/common/errors.hpp"
 #include "stages/model/limit.hpp"
 
 namespace quadwalk::cli {
-
-namespace {
-
-void require_positive_flag(double v, const char* flag) {
-  if (!(v > 0.0 && std::isfinite(v))) {
-    throw ConfigError("", flag, fmt::format("must be a positive number (got {})", v));
-  }
-}
-
-}  // namespace
 
 void add_limit_command(CLI::App& app, int& exit_code) {
   struct Options {
@@ -55,34 +46,15 @@ void add_limit_command(CLI::App& app, int& exit_code) {
   sub->add_option("--integrator", opt->integrator, "increments | cvode")->capture_default_str();
   sub->add_flag("--json", opt->json, "print one JSON object");
   sub->callback([opt, &exit_code] {
-    const auto& m = opt->morph;
-    require_positive_flag(m.hindlimb_m, "--hind-m");
-    require_positive_flag(m.forelimb_m, "--fore-m");
-    require_positive_flag(m.back_m, "--back-m");
-    require_positive_flag(m.mass_kg, "--mass-kg");
-    if (!(m.p > 0.0 && m.p < 1.0)) throw ConfigError("", "--p", "must be in (0, 1)");
-    if (!(opt->theta_hind_deg > 0.0 && opt->theta_hind_deg < 90.0)) {
-      throw ConfigError("", "--theta-hind-deg", "must be in (0, 90)");
-    }
-    if (!std::isfinite(opt->phase_pct)) throw ConfigError("", "--phase-pct", "must be finite");
-    if (opt->steps < 4) throw ConfigError("", "--steps", "must be at least 4");
-    model::ModelParams p;
-    p.increments_per_theta = opt->steps;
-    try {
-      p.integrator = model::parse_integrator(opt->integrator);
-    } catch (const std::invalid_argument& e) {
-      throw ConfigError("", "--integrator", e.what());
-    }
-    const model::WalkingLimit w =
-        model::walking_limit(m, opt->theta_hind_deg * pi / 180.0, opt->phase_pct, p);
+    LimitRequest r;
+    r.morph = opt->morph;
+    r.theta_hind_deg = opt->theta_hind_deg;
+    r.phase_pct = opt->phase_pct;
+    r.steps = opt->steps;
+    r.integrator = opt->integrator;
+    const model::WalkingLimit w = run_limit_request(r, cli_flag);
     if (opt->json) {
-      nlohmann::json j;
-      j["froude_limit"] = w.froude_limit;
-      j["V_mps"] = w.V_mps;
-      j["T_s"] = w.T_s;
-      j["E_total_J"] = w.E_total_J;
-      j["theta_hind_at_deg"] = w.theta_hind_at_rad * 180.0 / pi;
-      j["at_contact"] = w.at_contact;
+      const nlohmann::json j = limit_json(w);
       std::cout << j.dump() << "\n";
     } else {
       std::cout << fmt::format("froude_limit {:.6g}\nV_mps {:.6g}\nT_s {:.6g}\n", w.froude_limit,

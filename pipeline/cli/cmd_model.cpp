@@ -13,6 +13,7 @@
 #include <string>
 
 #include "pipeline/cli/commands.hpp"
+#include "pipeline/lib/model_commands.hpp"
 #include "pipeline/lib/output_file.hpp"
 #include "stages/common/constants.hpp"
 #include "stages/common/errors.hpp"
@@ -23,62 +24,6 @@
 namespace quadwalk::cli {
 
 namespace {
-
-constexpr double kDeg = 180.0 / pi;
-
-void require_positive(double v, const char* flag) {
-  if (!(v > 0.0 && std::isfinite(v))) {
-    throw ConfigError("", flag, fmt::format("must be a positive number (got {})", v));
-  }
-}
-
-const char* foot_name(model::Foot f) {
-  return f == model::Foot::hind ? "hind" : "fore";
-}
-
-nlohmann::json to_json(const model::ModelOutput& o) {
-  nlohmann::json j;
-  j["Ep_amp_mod_J"] = o.Ep_amp_mod_J;
-  j["Ek_amp_J"] = o.Ek_amp_J;
-  j["Erot_amp_J"] = o.Erot_amp_J;
-  j["E_total_J"] = o.E_total_J;
-  j["theta_hind_deg"] = o.theta_hind_rad * kDeg;
-  j["theta_fore_deg"] = o.theta_fore_rad * kDeg;
-  j["theta_fore_star_deg"] = o.theta_fore_star_rad * kDeg;
-  j["phase_geom_pct"] = o.phase_geom_pct;
-  j["phase_time_pct"] = o.phase_time_pct;
-  j["gamma_hind_deg"] = o.gamma_hind_rad * kDeg;
-  j["gamma_fore_deg"] = o.gamma_fore_rad * kDeg;
-  j["strategy"] = model::to_string(o.strategy);
-  j["integrator"] = model::to_string(o.integrator);
-  j["dE_hind_J"] = o.dE_hind_J;
-  j["dE_fore_J"] = o.dE_fore_J;
-  j["dE_step_J"] = o.dE_step_J;
-  j["v_hind_mps"] = o.v_hind_mps;
-  j["v_fore_mps"] = o.v_fore_mps;
-  j["V_mps"] = o.V_mps;
-  j["V_model_mps"] = o.V_model_mps;
-  j["T_s"] = o.T_s;
-  j["froude"] = o.V_mps * o.V_mps / (g_mps2 * o.morph.hindlimb_m);
-  j["I_kgm2"] = o.I_kgm2;
-  j["step_m"] = o.geometry.step_m;
-  j["foot_gap_m"] = o.geometry.foot_gap_m;
-  j["az_min_mps2"] = o.az_min_mps2;
-  j["energy_solver"] = o.energy_kinsol ? "kinsol" : "brent";
-  nlohmann::json cs = nlohmann::json::array();
-  for (const auto& c : o.contacts) {
-    cs.push_back({{"t_s", c.t_s},
-                  {"foot", foot_name(c.foot)},
-                  {"gamma_deg", c.gamma_rad * kDeg},
-                  {"v_before_mps", c.v_before_mps},
-                  {"v_after_mps", c.v_after_mps},
-                  {"dE_coll_J", c.dE_coll_J},
-                  {"E_before_J", c.E_before_J},
-                  {"E_after_J", c.E_after_J}});
-  }
-  j["contacts"] = cs;
-  return j;
-}
 
 // The series and scalars under /model (units on every dataset).
 void write_h5(const std::string& path, const model::ModelOutput& o) {
@@ -134,43 +79,15 @@ void add_model_command(CLI::App& app, int& exit_code) {
   sub->add_flag("--json", opt->json, "print one JSON object");
   sub->add_option("-o,--out", opt->out, "write the series to this HDF5 file (/model)");
   sub->callback([opt, &exit_code] {
-    const auto& in = opt->in;
-    require_positive(in.morph.hindlimb_m, "--hind-m");
-    require_positive(in.morph.forelimb_m, "--fore-m");
-    require_positive(in.morph.back_m, "--back-m");
-    require_positive(in.morph.mass_kg, "--mass-kg");
-    if (!(in.morph.p > 0.0 && in.morph.p < 1.0)) {
-      throw ConfigError("", "--p", "must be in (0, 1)");
-    }
-    require_positive(in.V_mps, "--speed-mps");
-    require_positive(in.T_s, "--period-s");
-    if (!std::isfinite(in.phase_pct)) throw ConfigError("", "--phase-pct", "must be finite");
-    if (!(in.V_mps * in.T_s < 4.0 * in.morph.hindlimb_m)) {
-      throw ConfigError("", "--speed-mps",
-                        "V T must be below 4 L_hind for a hind-leg sweep to exist (Eq. 2)");
-    }
-    model::ModelParams p;
-    try {
-      p.strategy = model::parse_strategy(opt->strategy);
-    } catch (const std::invalid_argument& e) {
-      throw ConfigError("", "--strategy", e.what());
-    }
-    try {
-      p.integrator = model::parse_integrator(opt->integrator);
-    } catch (const std::invalid_argument& e) {
-      throw ConfigError("", "--integrator", e.what());
-    }
-    try {
-      p.phase_input = model::parse_phase_input(opt->phase_input);
-    } catch (const std::invalid_argument& e) {
-      throw ConfigError("", "--phase-input", e.what());
-    }
-    p.increments_per_theta = opt->steps;
-    if (opt->steps < 4) throw ConfigError("", "--steps", "must be at least 4");
-
-    const model::ModelOutput o = model::run_model(in, p);
+    ModelRequest r;
+    r.in = opt->in;
+    r.strategy = opt->strategy;
+    r.integrator = opt->integrator;
+    r.phase_input = opt->phase_input;
+    r.steps = opt->steps;
+    const model::ModelOutput o = run_model_request(r, cli_flag);
     if (!opt->out.empty()) write_h5(opt->out, o);
-    const nlohmann::json j = to_json(o);
+    const nlohmann::json j = model_json(o);
     if (opt->json) {
       std::cout << j.dump() << "\n";
     } else {
