@@ -42,8 +42,10 @@ std::string num(const std::optional<double>& v) {
   return buf;
 }
 
+}  // namespace
+
 bool is_text_column(const Registry& r, const std::string& name) {
-  if (name == "flags") return true;
+  if (name == "dog" || name == "trial" || name == "status" || name == "flags") return true;
   for (const StageDecl* s : r.stages()) {
     for (const auto& c : s->columns) {
       if (c.name == name) return c.text;
@@ -51,8 +53,6 @@ bool is_text_column(const Registry& r, const std::string& name) {
   }
   return false;
 }
-
-}  // namespace
 
 std::string csv_quoted(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;

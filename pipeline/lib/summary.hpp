@@ -39,6 +39,9 @@ std::vector<std::string> summary_columns(const Registry& registry = builtin_regi
 // 6 significant digits (%.6g).
 std::string summary_csv_row(const TrialSummary& s, const Registry& registry = builtin_registry());
 std::string summary_csv_header(const Registry& registry = builtin_registry());
+// True for the text columns (dog, trial, status, flags and the stages' text columns such as
+// direction); the others hold numbers.
+bool is_text_column(const Registry& registry, const std::string& column);
 // A CSV field: quoted when it holds a comma, a quote or a line break (a line break written as a
 // space). For quadwalk's own words (the stages' text columns: direction, flags).
 std::string csv_quoted(const std::string& s);
