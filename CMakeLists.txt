@@ -17,6 +17,26 @@ endif()
 # asked for: the presets in CMakePresets.json that CI and development use (scripts/test.sh).
 option(QUADWALK_WERROR "Treat warnings in quadwalk's own code as errors" OFF)
 option(QUADWALK_BUILD_TESTS "Build the test suite" ON)
+# The Python module (python/, docs/python.md): built when pybind11 is found. Its libraries are
+# then compiled position-independent so they can be linked into the extension.
+option(QUADWALK_BUILD_PYTHON "Build the Python module under build/python/ when pybind11 is found"
+       ON)
+if(QUADWALK_BUILD_PYTHON)
+  # Debian's interpreter (numpy, pybind11 and pandas are its packages), also where another
+  # python3 comes first on PATH.
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(NOT pybind11_FOUND)
+    message(STATUS "quadwalk: pybind11 not found, the Python module is not built")
+    set(QUADWALK_BUILD_PYTHON OFF)
+  endif()
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode kinsol nvecserial sunmatrixdense sunlinsoldense)
@@ -34,6 +54,9 @@ include(cmake/QuadwalkVersion.cmake)
 
 add_subdirectory(stages)
 add_subdirectory(pipeline)
+if(QUADWALK_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(QUADWALK_BUILD_TESTS)
   enable_testing()

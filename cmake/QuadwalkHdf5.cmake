@@ -17,8 +17,14 @@ if(_qw_hdf5_static)
   message(STATUS "quadwalk: HDF5 linked statically (${_qw_hdf5_static})")
   target_include_directories(quadwalk_hdf5 SYSTEM INTERFACE ${HDF5_INCLUDE_DIRS})
   target_compile_definitions(quadwalk_hdf5 INTERFACE ${HDF5_DEFINITIONS})
-  target_link_libraries(quadwalk_hdf5 INTERFACE ${_qw_hdf5_static} ${HDF5_C_LIBRARY_sz}
-                        ${HDF5_C_LIBRARY_z} ${CMAKE_DL_LIBS} m)
+  # For programs only: Debian's libhdf5_cpp.a is not position-independent, so a shared object
+  # (the Python module, python/) links the shared libraries instead.
+  set(_qw_exe "$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>")
+  foreach(_qw_lib ${_qw_hdf5_static} ${HDF5_C_LIBRARY_sz} ${HDF5_C_LIBRARY_z})
+    target_link_libraries(quadwalk_hdf5 INTERFACE "$<${_qw_exe}:${_qw_lib}>")
+  endforeach()
+  target_link_libraries(quadwalk_hdf5 INTERFACE "$<$<NOT:${_qw_exe}>:hdf5::hdf5_cpp>"
+                        "$<$<NOT:${_qw_exe}>:hdf5::hdf5>" ${CMAKE_DL_LIBS} m)
 else()
   target_link_libraries(quadwalk_hdf5 INTERFACE hdf5::hdf5_cpp hdf5::hdf5)
 endif()

@@ -17,6 +17,9 @@ function(quadwalk_library name)
   add_library(${name} STATIC ${ARG_SOURCES})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
   target_link_libraries(${name} PUBLIC ${ARG_DEPS})
+  if(QUADWALK_BUILD_PYTHON)
+    set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)  # the extension
+  endif()
   quadwalk_warnings(${name})
 endfunction()
 

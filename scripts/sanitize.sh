@@ -33,7 +33,7 @@ CC=clang-14 CXX=clang++-14 cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Debug \
   -DCMAKE_C_FLAGS_DEBUG="-O1 -g" -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
   -DCMAKE_C_FLAGS="$FLAGS" -DCMAKE_CXX_FLAGS="$FLAGS" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DQUADWALK_WERROR=OFF -DQUADWALK_BUILD_FUZZ=ON -DQUADWALK_CRASH_POINTS=6 \
+  -DQUADWALK_WERROR=OFF -DQUADWALK_BUILD_FUZZ=ON -DQUADWALK_BUILD_PYTHON=OFF -DQUADWALK_CRASH_POINTS=6 \
   "-DQUADWALK_SAFETY_TEST_FILTER=-*SigtermDuringFigures*:*NamesRunNothingAndFiguresAreDrawn*:*ASafeReportWithItsFigure*:*PlantedLinksAreReplaced*" \
   >"$BUILD/configure.log" 2>&1 || { cat "$BUILD/configure.log"; exit 1; }
 cmake --build "$BUILD" -j"$JOBS"

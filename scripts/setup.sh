@@ -10,6 +10,8 @@ cd "$(dirname "$0")/.."
 PACKAGES=(build-essential cmake make gcc g++ pkg-config ca-certificates git libeigen3-dev libsundials-dev libhdf5-dev hdf5-tools
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libfmt-dev
   nlohmann-json3-dev nettle-dev libyaml-dev gnuplot-nox python3-h5py python3-scipy python3-numpy
+  # The Python module (python/, docs/python.md) and its tests and examples.
+  pybind11-dev python3-pybind11 python3-dev python3-pandas python3-matplotlib python3-pytest
   slurm-wlm munge
   # scripts/test.sh's sanitizer leg (scripts/sanitize.sh): clang with its sanitizer runtimes
   # and OpenMP, which SUNDIALS' CMake package asks for.
@@ -33,6 +35,8 @@ if [ "${1:-}" = "--deps-only" ]; then exit 0; fi
 # CMakePresets.json; scripts/test.sh builds the same folder with warnings as errors).
 cmake --preset release
 cmake --build --preset release -j"$(nproc)" --target quadwalk
+# The Python module: build/python/quadwalk (PYTHONPATH=build/python; docs/python.md).
+cmake --build --preset release -j"$(nproc)" --target quadwalk_python
 
 # The main job: the bundled study through every stage; tables and figures
 # in out/summary/ (trials.csv, table1.csv, Fig. 4, Fig. 3, report.html).
