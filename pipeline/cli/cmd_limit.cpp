@@ -22,37 +22,26 @@ namespace quadwalk::cli {
 
 void add_limit_command(CLI::App& app, int& exit_code) {
   struct Options {
-    model::Morphology morph;
-    double theta_hind_deg = 0;
-    double phase_pct = 0;
-    int steps = 125;
-    std::string integrator = "increments";
+    LimitRequest r;  // pipeline/lib/model_commands.hpp: checked and run there
     bool json = false;
   };
   auto opt = std::make_shared<Options>();
-  opt->morph.p = 0.6;
   CLI::App* sub = app.add_subcommand(
       "limit", "Froude number at which the stiff-limbed model can no longer keep contact");
-  auto& mo = opt->morph;
+  auto& mo = opt->r.morph;
   sub->add_option("--hind-m", mo.hindlimb_m, "hindlimb length L_hind (m)")->required();
   sub->add_option("--fore-m", mo.forelimb_m, "forelimb length L_fore (m)")->required();
   sub->add_option("--back-m", mo.back_m, "back length hip to shoulder B (m)")->required();
   sub->add_option("--mass-kg", mo.mass_kg, "body mass (kg)")->required();
   sub->add_option("--p", mo.p, "COM fraction from hip towards shoulder")->capture_default_str();
-  sub->add_option("--theta-hind-deg", opt->theta_hind_deg, "hind-leg sweep theta_hind (deg)")
+  sub->add_option("--theta-hind-deg", opt->r.theta_hind_deg, "hind-leg sweep theta_hind (deg)")
       ->required();
-  sub->add_option("--phase-pct", opt->phase_pct, "limb phase (%)")->required();
-  sub->add_option("--steps", opt->steps, "increments per theta_hind")->capture_default_str();
-  sub->add_option("--integrator", opt->integrator, "increments | cvode")->capture_default_str();
+  sub->add_option("--phase-pct", opt->r.phase_pct, "limb phase (%)")->required();
+  sub->add_option("--steps", opt->r.steps, "increments per theta_hind")->capture_default_str();
+  sub->add_option("--integrator", opt->r.integrator, "increments | cvode")->capture_default_str();
   sub->add_flag("--json", opt->json, "print one JSON object");
   sub->callback([opt, &exit_code] {
-    LimitRequest r;
-    r.morph = opt->morph;
-    r.theta_hind_deg = opt->theta_hind_deg;
-    r.phase_pct = opt->phase_pct;
-    r.steps = opt->steps;
-    r.integrator = opt->integrator;
-    const model::WalkingLimit w = run_limit_request(r, cli_flag);
+    const model::WalkingLimit w = run_limit_request(opt->r, cli_flag);
     if (opt->json) {
       const nlohmann::json j = limit_json(w);
       std::cout << j.dump() << "\n";

@@ -49,43 +49,32 @@ void write_h5(const std::string& path, const model::ModelOutput& o) {
 
 void add_model_command(CLI::App& app, int& exit_code) {
   struct Options {
-    model::ModelInput in;
-    std::string strategy = "immediate";
-    std::string integrator = "increments";
-    std::string phase_input = "geometric";
-    int steps = 125;
+    ModelRequest r;  // pipeline/lib/model_commands.hpp: checked and run there
     bool json = false;
     std::string out;
   };
   auto opt = std::make_shared<Options>();
-  opt->in.morph.p = 0.6;
   CLI::App* sub = app.add_subcommand("model", "One run of the stiff-limbed 4-bar linkage model");
-  auto& mo = opt->in.morph;
+  auto& mo = opt->r.in.morph;
   sub->add_option("--hind-m", mo.hindlimb_m, "hindlimb length L_hind (m)")->required();
   sub->add_option("--fore-m", mo.forelimb_m, "forelimb length L_fore (m)")->required();
   sub->add_option("--back-m", mo.back_m, "back length hip to shoulder B (m)")->required();
   sub->add_option("--mass-kg", mo.mass_kg, "body mass (kg)")->required();
   sub->add_option("--p", mo.p, "COM fraction from hip towards shoulder")->capture_default_str();
-  sub->add_option("--speed-mps", opt->in.V_mps, "mean horizontal speed V (m/s)")->required();
-  sub->add_option("--period-s", opt->in.T_s, "stride period T (s)")->required();
-  sub->add_option("--phase-pct", opt->in.phase_pct, "limb phase (%)")->required();
-  sub->add_option("--strategy", opt->strategy, "immediate | after_fore | after_hind")
+  sub->add_option("--speed-mps", opt->r.in.V_mps, "mean horizontal speed V (m/s)")->required();
+  sub->add_option("--period-s", opt->r.in.T_s, "stride period T (s)")->required();
+  sub->add_option("--phase-pct", opt->r.in.phase_pct, "limb phase (%)")->required();
+  sub->add_option("--strategy", opt->r.strategy, "immediate | after_fore | after_hind")
       ->capture_default_str();
-  sub->add_option("--steps", opt->steps, "increments per theta_hind")->capture_default_str();
-  sub->add_option("--integrator", opt->integrator, "increments | cvode")->capture_default_str();
-  sub->add_option("--phase-input", opt->phase_input,
+  sub->add_option("--steps", opt->r.steps, "increments per theta_hind")->capture_default_str();
+  sub->add_option("--integrator", opt->r.integrator, "increments | cvode")->capture_default_str();
+  sub->add_option("--phase-input", opt->r.phase_input,
                   "geometric (Eq. 3, the paper) | timing (Eq. 1, solved)")
       ->capture_default_str();
   sub->add_flag("--json", opt->json, "print one JSON object");
   sub->add_option("-o,--out", opt->out, "write the series to this HDF5 file (/model)");
   sub->callback([opt, &exit_code] {
-    ModelRequest r;
-    r.in = opt->in;
-    r.strategy = opt->strategy;
-    r.integrator = opt->integrator;
-    r.phase_input = opt->phase_input;
-    r.steps = opt->steps;
-    const model::ModelOutput o = run_model_request(r, cli_flag);
+    const model::ModelOutput o = run_model_request(opt->r, cli_flag);
     if (!opt->out.empty()) write_h5(opt->out, o);
     const nlohmann::json j = model_json(o);
     if (opt->json) {

@@ -25,32 +25,22 @@ namespace quadwalk::cli {
 
 void add_sweep_command(CLI::App& app, int& exit_code) {
   struct Options {
-    std::string panel = "all";
-    double theta_hind_deg = model::kSweepDefaultThetaHindDeg;
-    double froude = model::kSweepDefaultFroude;
-    double step_pct = 1.0;
-    int steps = 125;
+    SweepRequest r;  // pipeline/lib/model_commands.hpp: checked and run there
     std::string out;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "sweep", "Collision losses against limb phase for the three powering strategies (Fig. 5)");
-  sub->add_option("--panel", opt->panel, "A | B | C | D | all")->capture_default_str();
-  sub->add_option("--theta-hind-deg", opt->theta_hind_deg, "hind-leg sweep theta_hind (deg)")
+  sub->add_option("--panel", opt->r.panel, "A | B | C | D | all")->capture_default_str();
+  sub->add_option("--theta-hind-deg", opt->r.theta_hind_deg, "hind-leg sweep theta_hind (deg)")
       ->capture_default_str();
-  sub->add_option("--froude", opt->froude, "Froude number V^2 / (g L_hind) of the sweep")
+  sub->add_option("--froude", opt->r.froude, "Froude number V^2 / (g L_hind) of the sweep")
       ->capture_default_str();
-  sub->add_option("--step-pct", opt->step_pct, "phase step (%)")->capture_default_str();
-  sub->add_option("--steps", opt->steps, "increments per theta_hind")->capture_default_str();
+  sub->add_option("--step-pct", opt->r.step_pct, "phase step (%)")->capture_default_str();
+  sub->add_option("--steps", opt->r.steps, "increments per theta_hind")->capture_default_str();
   sub->add_option("-o,--out", opt->out, "output folder")->required();
   sub->callback([opt, &exit_code] {
-    SweepRequest r;
-    r.panel = opt->panel;
-    r.theta_hind_deg = opt->theta_hind_deg;
-    r.froude = opt->froude;
-    r.step_pct = opt->step_pct;
-    r.steps = opt->steps;
-    const SweepResult sweep = run_sweep_request(r, cli_flag);
+    const SweepResult sweep = run_sweep_request(opt->r, cli_flag);
     std::filesystem::create_directories(opt->out);
     const std::filesystem::path csv = std::filesystem::path(opt->out) / "sweep.csv";
     write_file_atomically(csv, sweep.csv);

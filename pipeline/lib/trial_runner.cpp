@@ -144,16 +144,22 @@ void finish_trial_file(H5::H5File& file, const fs::path& h5_file, const TrialSum
 }
 
 void write_trial_file(const fs::path& h5_file, const DogConfig& dog, const std::string& trial,
-                      const fs::path& trial_dir, const std::vector<Provenance>& expected,
-                      const StageData& data, const TrialSummary& summary) {
+                      const fs::path& trial_dir, const std::vector<Provenance>& provenance,
+                      const std::string& run_hash, const StageData& data,
+                      const TrialSummary& summary) {
   h5::quiet_errors();
   const Registry& registry = dog.params.registry();
   H5::H5File file = start_trial_file(h5_file, dog, trial, trial_dir);
-  for (std::size_t i = 0; i < registry.stages().size() && i < expected.size(); ++i) {
-    const StageDecl& stage = *registry.stages()[i];
-    if (data.has(stage.name)) write_stage_group(file, stage, data.at(stage.name), expected[i]);
+  for (const StageDecl* stage : registry.stages()) {
+    if (!data.has(stage->name)) continue;
+    const auto p = std::find_if(provenance.begin(), provenance.end(),
+                                [&](const Provenance& x) { return x.stage == stage->name; });
+    if (p == provenance.end()) {
+      throw std::logic_error("write_trial_file: no provenance for stage " + stage->name);
+    }
+    write_stage_group(file, *stage, data.at(stage->name), *p);
   }
-  finish_trial_file(file, h5_file, summary, registry, run_hash_of(expected));
+  finish_trial_file(file, h5_file, summary, registry, run_hash);
 }
 
 std::string trial_name(const fs::path& trial_dir) {

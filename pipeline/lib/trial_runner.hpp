@@ -77,12 +77,14 @@ void write_stage_group(H5::H5File& file, const StageDecl& stage, const std::any&
 void finish_trial_file(H5::H5File& file, const std::filesystem::path& h5_file,
                        const TrialSummary& summary, const Registry& registry,
                        const std::string& run_hash);
-// The whole file of outputs computed in memory (run_chain): every stage `data` holds, with
-// `expected` (expected_provenance) as its provenance.
+// The whole file of outputs held in memory (run_chain, or read back): every stage `data`
+// holds, each with its entry of `provenance` (by stage name: expected_provenance, or the
+// groups' stored provenance), and `run_hash` (run_hash_of(expected_provenance(...)), or the
+// file's stored one).
 void write_trial_file(const std::filesystem::path& h5_file, const DogConfig& dog,
                       const std::string& trial, const std::filesystem::path& trial_dir,
-                      const std::vector<Provenance>& expected, const StageData& data,
-                      const TrialSummary& summary);
+                      const std::vector<Provenance>& provenance, const std::string& run_hash,
+                      const StageData& data, const TrialSummary& summary);
 // The file's run_hash: every stage's expected input hash, in order (a file whose run_hash
 // matches is up to date).
 std::string run_hash_of(const std::vector<Provenance>& expected);

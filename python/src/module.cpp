@@ -195,6 +195,7 @@ struct Result {
   // not pay for hashing); a file read back by load_trial carries its stored provenance.
   std::shared_ptr<FileCache> files;
   std::optional<std::vector<Provenance>> provenance;
+  std::string run_hash;  // with `provenance`: the file's
 };
 
 Trial read_trial(const py::object& where, const std::string& lab_up) {
@@ -318,7 +319,8 @@ void to_hdf5(const Result& r, const py::object& path) {
   // The provenance the CLI's file carries: the trial's files start the chain.
   const std::vector<Provenance> provenance =
       r.provenance ? *r.provenance : expected_provenance(r.trial_dir, *r.dog, *r.files);
-  write_trial_file(file, *r.dog, r.trial, r.trial_dir, provenance, *r.data, r.summary);
+  write_trial_file(file, *r.dog, r.trial, r.trial_dir, provenance,
+                   r.provenance ? r.run_hash : run_hash_of(provenance), *r.data, r.summary);
 }
 
 Result load_trial(const py::object& path) {
@@ -342,6 +344,7 @@ Result load_trial(const py::object& path) {
     Result r;
     r.trial = h5::attr_string(root, "trial");
     r.trial_dir = h5::attr_string(root, "trial_dir");
+    r.run_hash = h5::attr_string(root, "run_hash");
     r.summary = summary_from_json(nlohmann::json::parse(h5::attr_string(root, "summary_json")));
     auto data = std::make_shared<StageData>();
     r.provenance.emplace();

@@ -99,15 +99,19 @@ void expect_same_groups(const H5::Group& a, const H5::Group& b, const std::strin
   }
 }
 
+// sample_trials/dog3/trial_01 processed into tmp/out.
+TrialRun dog3_trial_01(const TempDir& tmp) {
+  const DogConfig dog = load_dog_file(fixture::source_dir() / "config/dogs/dog3.yaml");
+  h5::quiet_errors();
+  return process_trial(fixture::source_dir() / "sample_trials/dog3/trial_01", dog, tmp / "out");
+}
+
 }  // namespace
 
 TEST(StageLayouts, EveryStageReadsBackWhatItWrote) {
   const TempDir tmp = TempDir::for_current_test();
-  const DogConfig dog = load_dog_file(fixture::source_dir() / "config/dogs/dog3.yaml");
-  const TrialRun run =
-      process_trial(fixture::source_dir() / "sample_trials/dog3/trial_01", dog, tmp / "out");
+  const TrialRun run = dog3_trial_01(tmp);
   ASSERT_TRUE(run.summary.ok()) << run.summary.status;
-  h5::quiet_errors();
   const H5::H5File original(run.h5_file.string(), H5F_ACC_RDONLY);
   H5::H5File copy = h5::create_file((tmp / "copy.h5").string());
   H5::Group root = copy.openGroup("/");
@@ -151,11 +155,8 @@ class NameSink : public FieldSink {
 // group holds: every attribute, dataset and table column, none more.
 TEST(StageLayouts, ExposeNamesWhatTheGroupHolds) {
   const TempDir tmp = TempDir::for_current_test();
-  const DogConfig dog = load_dog_file(fixture::source_dir() / "config/dogs/dog3.yaml");
-  const TrialRun run =
-      process_trial(fixture::source_dir() / "sample_trials/dog3/trial_01", dog, tmp / "out");
+  const TrialRun run = dog3_trial_01(tmp);
   ASSERT_TRUE(run.summary.ok()) << run.summary.status;
-  h5::quiet_errors();
   const H5::H5File file(run.h5_file.string(), H5F_ACC_RDONLY);
   for (const StageDecl* s : builtin_registry().stages()) {
     const H5::Group g = file.openGroup(s->name);

@@ -49,7 +49,8 @@ def test_limit_equals_cli_limit_json():
 
 
 def test_sweep_equals_cli_sweep_csv(tmp_path):
-    p = cli("sweep", "--panel", "B", "--step-pct", 10, "-o", tmp_path)
+    # cwd: gnuplot also leaves empty fig5.png/.svg in the working folder (a known CLI fault).
+    p = cli("sweep", "--panel", "B", "--step-pct", 10, "-o", tmp_path, cwd=tmp_path)
     assert p.returncode == 0, p.stderr
     expected = pd.read_csv(tmp_path / "sweep.csv", dtype={"panel": str, "strategy": str})
     got = quadwalk.sweep(panel="B", step_pct=10)

@@ -104,15 +104,10 @@ def test_dog_as_dict_equals_dog_file():
         assert same(a[k], v), k
 
 
-def test_to_hdf5_writes_the_file_the_cli_writes(tmp_path):
-    folder = SOURCE / "sample_trials" / "dog4" / "trial_02"
-    cli_json("trial", folder, "--dog", dog_file("dog4"), "--json", "-o", tmp_path / "cli")
-    r = quadwalk.process(folder, dog_file("dog4"))
-    r.to_hdf5(tmp_path / "py.h5")
-    with h5py.File(tmp_path / "cli" / "trial_02.h5") as a, h5py.File(tmp_path / "py.h5") as b:
-        assert dict(a.attrs) .keys() == dict(b.attrs).keys()
-        for k in a.attrs:
-            assert a.attrs[k] == b.attrs[k], k  # run_hash and summary_json included
+def assert_same_files(path_a, path_b):
+    """Every group, dataset and attribute of two trial files equal (run_hash and summary_json
+    included)."""
+    with h5py.File(path_a) as a, h5py.File(path_b) as b:
 
         def walk(g, h, path):
             assert sorted(g.keys()) == sorted(h.keys()), path
@@ -126,6 +121,19 @@ def test_to_hdf5_writes_the_file_the_cli_writes(tmp_path):
                     np.testing.assert_array_equal(g[k][()], h[k][()], err_msg=f"{path}/{k}")
 
         walk(a, b, "")
+
+
+def test_to_hdf5_writes_the_file_the_cli_writes(tmp_path):
+    folder = SOURCE / "sample_trials" / "dog4" / "trial_02"
+    cli_json("trial", folder, "--dog", dog_file("dog4"), "--json", "-o", tmp_path / "cli")
+    r = quadwalk.process(folder, dog_file("dog4"))
+    r.to_hdf5(tmp_path / "py.h5")
+    assert_same_files(tmp_path / "cli" / "trial_02.h5", tmp_path / "py.h5")
+    # From a Trial read beforehand: the same provenance (the files as they were read).
+    quadwalk.process(quadwalk.read_trial(folder), dog_file("dog4")).to_hdf5(tmp_path / "t.h5")
+    with h5py.File(tmp_path / "cli" / "trial_02.h5") as a, h5py.File(tmp_path / "t.h5") as b:
+        assert a.attrs["run_hash"] == b.attrs["run_hash"]
+        assert a.attrs["summary_json"] == b.attrs["summary_json"]
     # Read back: the same result object.
     back = quadwalk.load_trial(tmp_path / "py.h5")
     for k, v in r.summary.items():
@@ -152,3 +160,20 @@ def test_c3d_file_gives_the_numbers_of_its_plain_text_trial(tmp_path):
     b = quadwalk.process(folder, dog_file("dog1")).summary
     assert a["V_mps"] == pytest.approx(b["V_mps"], rel=1e-3)
     assert a["phase_pct"] == pytest.approx(b["phase_pct"], abs=0.5)
+
+
+def test_a_failed_trial_file_loads_and_writes_back_the_same(tmp_path):
+    folder = SOURCE / "sample_trials" / "dog1" / "trial_05"
+    dog = tmp_path / "dog1.yaml"
+    # A marker name the trial does not have: the events stage fails, raw and filter complete.
+    dog.write_text(dog_file("dog1").read_text().replace("LH: LH", "LH: left_hind"))
+    row = cli_json("trial", folder, "--dog", dog, "--json", "-o", tmp_path / "cli")
+    assert row["status"].startswith("failed: ")
+    with pytest.raises((quadwalk.InputError, quadwalk.ConfigError, quadwalk.NumericsError)) as e:
+        quadwalk.process(folder, dog)
+    assert row["status"].endswith(str(e.value))  # the CLI's message
+    r = quadwalk.load_trial(tmp_path / "cli" / "trial_05.h5")
+    assert r.summary["status"] == row["status"]
+    assert r.stages == ["raw", "filter"]
+    r.to_hdf5(tmp_path / "back.h5")
+    assert_same_files(tmp_path / "cli" / "trial_05.h5", tmp_path / "back.h5")
