@@ -25,9 +25,12 @@ def test_memory_and_refcounts_stable_over_10000_process_calls():
     dog = quadwalk._quadwalk.load_dog(str(dog_file("dog1")))
     refs_trial, refs_dog = sys.getrefcount(trial._core), sys.getrefcount(dog)
 
+    # A coarse model (the binding's memory is under test, not the numerics): 30% less time.
+    coarse = {"model": {"increments_per_theta": 8, "scan_points": 16}}
+
     def calls(n):
         for i in range(n):
-            r = quadwalk.process(trial, dog)
+            r = quadwalk.process(trial, dog, **coarse)
             r.summary
             if i % 10 == 0:
                 r.com.series["vx_mps"]  # the views and their owner (every 10th: time)
