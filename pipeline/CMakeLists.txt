@@ -2,7 +2,7 @@
 file(GLOB QUADWALK_PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/*.cpp)
 quadwalk_library(quadwalk_pipeline SOURCES ${QUADWALK_PIPELINE_SOURCES}
   DEPS quadwalk_load_stage quadwalk_filter_stage quadwalk_events_stage quadwalk_com_stage
-       quadwalk_energetics_stage quadwalk_model_stage quadwalk_simulate
+       quadwalk_energetics_stage quadwalk_model_stage quadwalk_simulate quadwalk_uncertainty
        quadwalk_hdf5 yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 
 # The binary: one subcommand per file in cli/.

@@ -1,4 +1,5 @@
-// `quadwalk run CONFIG.yaml [-o OUT] [-j N] [--force] [--shard K/N] [--wait] [-q|-v]`:
+// `quadwalk run CONFIG.yaml [-o OUT] [-j N] [--force] [--shard K/N] [--uncertainty DRAWS]
+// [--wait] [-q|-v]`:
 // every trial of a study (or of one dog file) through every stage, then the
 // study stages (pipeline/lib/study_stages.hpp): the summaries under OUT/summary/, each
 // rebuilt only when what it reads changed.
@@ -20,6 +21,7 @@
 #include "pipeline/lib/study_record.hpp"
 #include "pipeline/lib/study_stages.hpp"
 #include "stages/common/errors.hpp"
+#include "stages/uncertainty/params.hpp"
 
 namespace quadwalk::cli {
 namespace {
@@ -66,6 +68,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     bool verbose = false;
     bool no_figures = false;
     bool wait = false;
+    long uncertainty = -1;  // -1: as the configuration says
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
@@ -95,6 +98,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
                 "write the summary tables and figure data but draw no figure (no gnuplot)");
   sub->add_flag("--wait", opt->wait,
                 "when another run holds OUT's lock, wait for it (default: exit with status 3)");
+  sub->add_option("--uncertainty", opt->uncertainty,
+                  "Monte Carlo draws per trial for every dog (0: off), in place of the "
+                  "configuration's uncertainty.draws (docs/stages/uncertainty.md)")
+      ->check(CLI::Range(0L, 100000L));
   sub->callback([opt, &exit_code] {
     int shard_k = 1, shard_n = 1;
     if (!opt->shard.empty()) {
@@ -105,7 +112,14 @@ void add_run_command(CLI::App& app, int& exit_code) {
         throw ConfigError("", "--shard", "expected K/N with 1 <= K <= N, got '" + opt->shard + "'");
       }
     }
-    const StudyConfig study = load_run_config(opt->config);
+    StudyConfig study = load_run_config(opt->config);
+    if (opt->uncertainty >= 0) {
+      for (auto& dog : study.dogs) {
+        auto& u = dog.params.get<UncertaintyParams>("uncertainty");
+        u.requested = opt->uncertainty > 0;
+        u.draws = opt->uncertainty;
+      }
+    }
     std::vector<BatchJob> jobs = study_jobs(study);  // validates every glob before any work
     check_fig3_trials(study, jobs);
     const std::filesystem::path out = opt->out_dir;

@@ -6,10 +6,14 @@ namespace quadwalk {
 
 void run_chain(const Registry& registry, const ParamSet& params, const StageContext& context,
                StageData& data, const StageHook& after_stage) {
+  StageContext with_params = context;
+  with_params.params = &params;
   for (const StageDecl* stage : registry.stages()) {
     if (data.has(stage->name)) continue;
+    const std::any& p = params.at(stage->name);
+    if (!stage->is_enabled(p)) continue;
     throw_if_interrupted();  // a stage boundary: nothing half-made
-    data.put(stage->name, stage->compute(context, data, params.at(stage->name)));
+    data.put(stage->name, stage->compute(with_params, data, p));
     if (after_stage) after_stage(*stage, data);
   }
 }

@@ -67,6 +67,7 @@ void ParamSet::apply_section(const std::string& section, const YAML::Node& node,
   for (const auto& p : s->params) {
     if (!p.top_level) names.push_back(p.key);
   }
+  if (s->on_section) s->on_section(at(section));
   for (const auto& kv : node) {
     const std::string name = kv.first.Scalar();
     const ParamField* field = s->param(name);

@@ -3,6 +3,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "pipeline/lib/uncertainty_stage.hpp"
 #include "stages/com/com_stage.hpp"
 #include "stages/energetics/energetics_stage.hpp"
 #include "stages/events/events_stage.hpp"
@@ -90,12 +91,9 @@ Registry Registry::with(const StageDecl* extra) const {
 const Registry& builtin_registry() {
   // The pipeline, in order: one line per stage.
   static const Registry r({
-      &load_stage(),
-      &filter_stage(),
-      &events_stage(),
-      &com_stage(),
-      &energetics_stage(),
+      &load_stage(), &filter_stage(), &events_stage(), &com_stage(), &energetics_stage(),
       &model_stage(),
+      &uncertainty_stage(),  // optional: only with an uncertainty: section (off by default)
   });
   return r;
 }

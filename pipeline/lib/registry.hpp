@@ -35,7 +35,7 @@ class Registry {
   std::vector<const StageDecl*> stages_;
 };
 
-// load -> filter -> events -> com -> energetics -> model.
+// load -> filter -> events -> com -> energetics -> model (-> uncertainty, when asked for).
 const Registry& builtin_registry();
 
 }  // namespace quadwalk

@@ -2,6 +2,7 @@
 
 #include <H5Cpp.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include "pipeline/lib/interrupt.hpp"
 #include "pipeline/lib/output_file.hpp"
 #include "pipeline/lib/plots.hpp"
+#include "pipeline/lib/uncertainty_summary.hpp"
 #include "stages/common/h5store.hpp"
 #include "stages/common/sha256.hpp"
 #include "stages/common/version.hpp"
@@ -111,6 +113,8 @@ const char* study_input_name(StudyInput in) {
       return "figures";
     case StudyInput::figures_drawn:
       return "figures_drawn";
+    case StudyInput::uncertainty:
+      return "uncertainty";
   }
   return "?";
 }
@@ -189,6 +193,18 @@ const std::vector<StudyStage>& study_stages() {
                if (!note.empty()) b.note(note);
              }
            }},
+      // The per-trial intervals; no file when no trial has an /uncertainty group.
+      {.name = "uncertainty",
+       .version = 1,
+       .reads = {StudyInput::uncertainty},
+       .outputs =
+           [](const StudySummary& s) {
+             return any_uncertainty(s) ? Names{"uncertainty.csv"} : Names{};
+           },
+       .build =
+           [](StudyBuild& b) {
+             if (any_uncertainty(b.study)) b.put("uncertainty.csv", uncertainty_csv(b.study));
+           }},
       // Embeds Table 1 and Fig. 4's caption, and links to every figure drawn (a placeholder
       // for each one that is not).
       {.name = "report",
@@ -246,6 +262,14 @@ std::string study_stage_input_text(const StudyStage& stage, const StudySummary& 
         break;
       case StudyInput::figures_drawn:
         for (const auto& stem : figures_drawn(s, summary_dir)) v += stem + "\n";
+        break;
+      case StudyInput::uncertainty:
+        // The group's hash chains every result it was computed from; the name and status say
+        // which rows the file gets.
+        for (std::size_t i = 0; i < s.trials.size() && i < s.trial_files.size(); ++i) {
+          v += section(s.trials[i].dog + "/" + s.trials[i].trial + (s.trials[i].ok() ? " ok" : ""),
+                       trial_uncertainty_hash(s.trial_files[i]));
+        }
         break;
     }
     text += section(study_input_name(in), v);
@@ -356,6 +380,22 @@ StudyStagesResult run_study_stages(const StudySummary& s, const fs::path& out_di
         }
       }
       continue;  // no record: built again next run
+    }
+    // Files the last build made that this one does not (uncertainty.csv once the analysis is
+    // off): removed, so none outlives the inputs it came from. Only plain names of files in
+    // the summary folder, whatever the record says.
+    const auto old_outputs = old ? old->find("outputs") : nlohmann::ordered_json::const_iterator{};
+    if (old && old_outputs != old->end() && old_outputs->is_array()) {
+      for (const auto& o : *old_outputs) {
+        if (!o.is_string()) continue;
+        const std::string name = o.get<std::string>();
+        if (name.empty() || name[0] == '.' || name.find('/') != std::string::npos ||
+            std::find(outputs.begin(), outputs.end(), name) != outputs.end()) {
+          continue;
+        }
+        std::error_code ec;
+        if (fs::is_regular_file(fs::symlink_status(dir / name, ec))) fs::remove(dir / name, ec);
+      }
     }
     records[stage.name] = {{"version", stage.version}, {"input_hash", hash}, {"outputs", outputs}};
   }

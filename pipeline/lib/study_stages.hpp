@@ -27,6 +27,7 @@ enum class StudyInput {
   fig3_trial_files,  // for each trial fig3_trials names: its row and its file's run_hash
   figures,           // whether figures are drawn (run's --no-figures)
   figures_drawn,     // which figures' .svg files exist under OUT/summary/ (the report links them)
+  uncertainty,       // per trial: dog/trial, whether it passed, its /uncertainty group's input_hash
 };
 const char* study_input_name(StudyInput in);
 

@@ -60,6 +60,7 @@ std::vector<Provenance> expected_provenance(const fs::path& trial_dir, const Dog
   std::map<std::string, std::string> hash_of;
   std::vector<Provenance> out;
   for (const StageDecl* s : registry.stages()) {
+    if (!s->is_enabled(dog.params.at(s->name))) continue;  // off: no group, not in the run hash
     // What the stage's result depends on: the code that computes it, the trial's files (for
     // the reader), the results of the stages it reads, its settings and the dog facts it uses.
     std::string upstream = code_identity() + "\n";
@@ -149,7 +150,7 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
         run.summary =
             summary_from_json(nlohmann::json::parse(h5::attr_string(old_root, "summary_json")));
         run.up_to_date = true;
-        run.reused = registry.names();
+        for (const auto& p : expected) run.reused.push_back(p.stage);
         return run;
       }
       for (std::size_t i = 0; i < expected.size(); ++i) fresh[i] = group_fresh(*old, expected[i]);
@@ -199,7 +200,7 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
     for (std::size_t i = 0; i < expected.size(); ++i) {
       if (!fresh[i] || !old) continue;
       throw_if_interrupted();
-      const StageDecl& stage = *registry.stages()[i];
+      const StageDecl& stage = *registry.find(expected[i].stage);
       if (H5Ocopy(old->getId(), stage.name.c_str(), file->getId(), stage.name.c_str(), H5P_DEFAULT,
                   H5P_DEFAULT) < 0) {
         throw H5::GroupIException("H5Ocopy", "cannot copy group " + stage.name);

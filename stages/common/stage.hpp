@@ -26,6 +26,7 @@ class Group;
 namespace quadwalk {
 
 class FileCache;
+class ParamSet;
 
 // What a stage's compute may use besides the outputs of earlier stages.
 struct StageContext {
@@ -33,6 +34,10 @@ struct StageContext {
   std::filesystem::path trial_dir;  // the trial folder (the load stage reads it)
   std::string config_file;          // where the parameters came from, for ConfigError
   FileCache* files = nullptr;       // each input file read and hashed once
+  // Every stage's settings, set by the pipeline's run_chain (pipeline/lib/chain.hpp). Opaque to
+  // stages/: only a stage declared in pipeline/lib that re-runs the chain (the uncertainty
+  // draws, pipeline/lib/uncertainty_stage.cpp) uses it.
+  const ParamSet* params = nullptr;
 };
 
 // The outputs of the stages computed (or read back) so far, by stage name.
@@ -87,6 +92,13 @@ struct StageDecl {
   std::vector<ParamField> params;            // the keys of this stage's YAML section
   std::function<std::any()> default_params;  // a Params with every default
   std::function<std::vector<std::string>(const std::any&)> validate;  // Params::validate
+  // An optional stage: computed only when this says so for its Params (empty = always). When
+  // off it costs nothing: not computed, no HDF5 group, not part of the trial file's run hash.
+  // It must be one that no other stage reads.
+  std::function<bool(const std::any&)> enabled;
+  // Called on the Params when a configuration file has the stage's section, before its keys are
+  // applied: an optional stage that the section's presence turns on.
+  std::function<void(std::any&)> on_section;
 
   // The stage's pure core, wrapped: (context, earlier outputs, params) -> Output.
   std::function<std::any(const StageContext&, const StageData&, const std::any&)> compute;
@@ -100,6 +112,8 @@ struct StageDecl {
   std::function<std::vector<std::string>(const std::any&)> flags;
   // Non-fatal findings for the log; the same whether the output was computed or read back.
   std::function<std::vector<std::string>(const std::any&)> warnings;
+
+  bool is_enabled(const std::any& settings) const { return !enabled || enabled(settings); }
 
   const ParamField* param(const std::string& key) const {
     for (const auto& p : params) {

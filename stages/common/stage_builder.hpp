@@ -50,6 +50,15 @@ class StageBuilder {
     d_.params.push_back(std::move(f));
     return *this;
   }
+  // An optional stage (StageDecl::enabled), and what its section's presence sets.
+  StageBuilder& enabled_when(std::function<bool(const P&)> fn) {
+    d_.enabled = [fn = std::move(fn)](const std::any& p) { return fn(std::any_cast<const P&>(p)); };
+    return *this;
+  }
+  StageBuilder& on_section(std::function<void(P&)> fn) {
+    d_.on_section = [fn = std::move(fn)](std::any& p) { fn(std::any_cast<P&>(p)); };
+    return *this;
+  }
   StageBuilder& compute(Compute fn) {
     d_.compute = [fn = std::move(fn)](const StageContext& c, const StageData& in,
                                       const std::any& p) {

@@ -74,6 +74,8 @@ const Actual& actual() {
       }
     }
     for (const StageDecl* s : builtin_registry().stages()) {
+      // The goldens are made at the defaults: a stage that is off there made none of them.
+      if (!s->is_enabled(s->default_params())) continue;
       out.versions += s->name + " " + std::to_string(s->version) + "\n";
     }
     // scripts/update_golden.sh: write the answer files instead of comparing.
@@ -187,6 +189,7 @@ TEST(Golden, EnergeticsAndModelScalars) {
 TEST(Golden, RecordsTheCurrentStageVersions) {
   const auto old = golden_versions();
   for (const StageDecl* s : builtin_registry().stages()) {
+    if (!s->is_enabled(s->default_params())) continue;  // off at the defaults: made no golden
     ASSERT_TRUE(old.count(s->name)) << "no golden version for stage " << s->name;
     EXPECT_EQ(old.at(s->name), s->version)
         << "stage '" << s->name << "' changed version: review the golden outputs' changes "

@@ -70,10 +70,15 @@ DogConfig dog3_with(const TempDir& tmp, const std::string& extra, const Registry
 
 TEST(Registry, BuiltinStagesInPipelineOrder) {
   EXPECT_EQ(builtin_registry().names(),
-            (std::vector<std::string>{"raw", "filter", "events", "com", "energetics", "model"}));
+            (std::vector<std::string>{"raw", "filter", "events", "com", "energetics", "model",
+                                      "uncertainty"}));
   // The stages with settings: raw has lab_up (issue 15), energetics none.
   EXPECT_EQ(builtin_registry().sections(),
-            (std::vector<std::string>{"raw", "filter", "events", "com", "model"}));
+            (std::vector<std::string>{"raw", "filter", "events", "com", "model", "uncertainty"}));
+  // Only the uncertainty stage is optional, and off at its defaults (issue 17).
+  for (const StageDecl* s : builtin_registry().stages()) {
+    EXPECT_EQ(s->is_enabled(s->default_params()), s->name != "uncertainty") << s->name;
+  }
 }
 
 TEST(Registry, ExtraStageFlowsIntoProvenanceFileHashAndRow) {
@@ -114,7 +119,8 @@ TEST(Registry, ExtraStageFlowsIntoProvenanceFileHashAndRow) {
   const TrialRun again = process_trial(kTrial, other, tmp / "out");
   ASSERT_TRUE(again.summary.ok()) << again.summary.status;
   EXPECT_EQ(again.recomputed, (std::vector<std::string>{"stride_work"}));
-  EXPECT_EQ(again.reused.size(), builtin_registry().stages().size());
+  // Every built-in stage but the uncertainty analysis, which is off.
+  EXPECT_EQ(again.reused.size(), builtin_registry().stages().size() - 1);
   EXPECT_DOUBLE_EQ(*again.summary.number("stride_work_J"), 3.0 * sum_pos_Em_J);
 }
 

@@ -96,7 +96,8 @@ StudyStage flaky_stage(const std::string& name, const std::string& file, const b
 TEST(StudyStages, RegistryDeclaresEveryStudyOutput) {
   Names names;
   for (const auto& s : study_stages()) names.push_back(s.name);
-  EXPECT_EQ(names, (Names{"trials", "table1", "fig4_fits", "fig4", "fig3", "report"}));
+  EXPECT_EQ(names,
+            (Names{"trials", "table1", "fig4_fits", "fig4", "fig3", "uncertainty", "report"}));
   const StudySummary s = synthetic_study("unused");
   EXPECT_EQ(stage_named(study_stages(), "fig4_fits").outputs(s),
             (Names{"fig4_fits.csv", "fig4_data.csv", "fig4_caption.txt"}));
@@ -109,7 +110,7 @@ TEST(StudyStages, SecondRunRebuildsNothingAndLeavesEveryFileAlone) {
   const TempDir out = TempDir::for_current_test();
   const StudySummary s = synthetic_study(out.path());
   const StudyStagesResult first = run_study_stages(s, out.path(), tables_only());
-  EXPECT_EQ(first.rebuilt, (Names{"trials", "table1", "fig4_fits", "report"}));
+  EXPECT_EQ(first.rebuilt, (Names{"trials", "table1", "fig4_fits", "uncertainty", "report"}));
   EXPECT_EQ(first.skipped, (Names{"fig4", "fig3"}));
   EXPECT_TRUE(first.failed.empty());
 
@@ -141,7 +142,7 @@ TEST(StudyStages, SecondRunRebuildsNothingAndLeavesEveryFileAlone) {
   const auto before = mtimes(out / "summary");
   const StudyStagesResult second = run_study_stages(s, out.path(), tables_only());
   EXPECT_TRUE(second.rebuilt.empty());
-  EXPECT_EQ(second.up_to_date, (Names{"trials", "table1", "fig4_fits", "report"}));
+  EXPECT_EQ(second.up_to_date, (Names{"trials", "table1", "fig4_fits", "uncertainty", "report"}));
   EXPECT_TRUE(second.written.empty());
   EXPECT_EQ(mtimes(out / "summary"), before);  // provenance.json included
 }
@@ -186,16 +187,16 @@ TEST(StudyStages, DeletedOutputRebuildsItsStageOnlyWithTheSameBytes) {
 
   // Without its record file, or with a broken one, every stage is built again; --force too.
   fs::remove(out / "summary" / kStudyProvenanceFile);
-  EXPECT_EQ(run_study_stages(s, out.path(), tables_only()).rebuilt.size(), 4u);
+  EXPECT_EQ(run_study_stages(s, out.path(), tables_only()).rebuilt.size(), 5u);
   fixture::write_text(out / "summary" / kStudyProvenanceFile, "{\"stages\": {\"trials\": 3,");
-  EXPECT_EQ(run_study_stages(s, out.path(), tables_only()).rebuilt.size(), 4u);
+  EXPECT_EQ(run_study_stages(s, out.path(), tables_only()).rebuilt.size(), 5u);
   fixture::write_text(out / "summary" / kStudyProvenanceFile,
                       "{\"stages\": {\"trials\": {\"version\": \"1\", \"input_hash\": 5}}}");
-  EXPECT_EQ(run_study_stages(s, out.path(), tables_only()).rebuilt.size(), 4u);
+  EXPECT_EQ(run_study_stages(s, out.path(), tables_only()).rebuilt.size(), 5u);
   EXPECT_TRUE(run_study_stages(s, out.path(), tables_only()).rebuilt.empty());
   StudyStageOptions force = tables_only();
   force.force = true;
-  EXPECT_EQ(run_study_stages(s, out.path(), force).rebuilt.size(), 4u);
+  EXPECT_EQ(run_study_stages(s, out.path(), force).rebuilt.size(), 5u);
 }
 
 TEST(StudyStages, VersionChangeRebuildsTheStageAndTheStagesAfterIt) {
@@ -233,7 +234,8 @@ TEST(StudyStages, FailedStageRecordsNoHashAndIsRetried) {
 
   const StudyStagesResult first = run_study_stages(s, out.path(), tables_only(), stages);
   EXPECT_EQ(first.failed, (Names{"flaky", "lazy"}));
-  EXPECT_EQ(first.rebuilt, (Names{"trials", "table1", "fig4_fits", "report", "flaky", "lazy"}));
+  EXPECT_EQ(first.rebuilt,
+            (Names{"trials", "table1", "fig4_fits", "uncertainty", "report", "flaky", "lazy"}));
   // Errors, each naming its stage: the command exits 1 (docs/spec/interface.md).
   EXPECT_EQ(first.errors, (Names{"flaky: made to fail", "lazy: did not write lazy.txt"}));
   EXPECT_TRUE(first.notes.empty());
@@ -297,7 +299,8 @@ TEST(StudyStages, FiguresRebuildOnlyWhenTheirTrialsChange) {
   s.fig3_trials = {"dog3/trial_01"};
 
   const StudyStagesResult first = run_study_stages(s, out.path());
-  EXPECT_EQ(first.rebuilt, (Names{"trials", "table1", "fig4_fits", "fig4", "fig3", "report"}));
+  EXPECT_EQ(first.rebuilt,
+            (Names{"trials", "table1", "fig4_fits", "fig4", "fig3", "uncertainty", "report"}));
   EXPECT_TRUE(first.failed.empty());
   for (const char* f : {"fig4.gp", "fig4.png", "fig4.svg", "fig3_dog3_trial_01.gp",
                         "fig3_dog3_trial_01.png", "fig3_dog3_trial_01.svg"}) {
@@ -354,8 +357,8 @@ TEST(StudyStages, RunAndSummarizeShareTheRecords) {
       "run " + (root / "study.yaml").string() + " -o " + out.string() + " -j 1 -v";
 
   std::string log = run(study_run, {"env", "PATH=/nonexistent"});
-  EXPECT_NE(log.find("quadwalk: summaries: rebuilt trials,table1,fig4_fits,fig4,fig3,report; "
-                     "up to date -; failed fig4,fig3 (built again by the next run)"),
+  EXPECT_NE(log.find("quadwalk: summaries: rebuilt trials,table1,fig4_fits,fig4,fig3,uncertainty,"
+                     "report; up to date -; failed fig4,fig3 (built again by the next run)"),
             std::string::npos)
       << log;
   // gnuplot is part of the install (scripts/setup.sh installs gnuplot-nox): never skipped.
@@ -363,13 +366,13 @@ TEST(StudyStages, RunAndSummarizeShareTheRecords) {
   log = run(study_run);
   // The report too: it now shows the figures where it had placeholders.
   EXPECT_NE(log.find("quadwalk: summaries: rebuilt fig4,fig3,report; up to date trials,table1,"
-                     "fig4_fits\n"),
+                     "fig4_fits,uncertainty\n"),
             std::string::npos)
       << log;
   const auto before = mtimes(out / "summary");
   log = run(study_run);
   EXPECT_NE(log.find("quadwalk: summaries: rebuilt -; up to date trials,table1,fig4_fits,fig4,"
-                     "fig3,report\n"),
+                     "fig3,uncertainty,report\n"),
             std::string::npos)
       << log;
   // The same study from the trial files: nothing to rebuild.
@@ -377,8 +380,8 @@ TEST(StudyStages, RunAndSummarizeShareTheRecords) {
   EXPECT_EQ(mtimes(out / "summary"), before);
   // --force rebuilds the summaries too.
   log = run(study_run + " --force");
-  EXPECT_NE(log.find("quadwalk: summaries: rebuilt trials,table1,fig4_fits,fig4,fig3,report; up "
-                     "to date -\n"),
+  EXPECT_NE(log.find("quadwalk: summaries: rebuilt trials,table1,fig4_fits,fig4,fig3,uncertainty,"
+                     "report; up to date -\n"),
             std::string::npos)
       << log;
 }

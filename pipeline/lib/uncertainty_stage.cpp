@@ -1,0 +1,230 @@
+#include "pipeline/lib/uncertainty_stage.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "pipeline/lib/chain.hpp"
+#include "pipeline/lib/params.hpp"
+#include "stages/common/errors.hpp"
+#include "stages/common/stage_builder.hpp"
+#include "stages/filter/filter.hpp"
+#include "stages/load/raw.hpp"
+
+namespace quadwalk {
+namespace {
+
+using U = uncertainty::UncertaintyOutput;
+using P = UncertaintyParams;
+using Values = std::array<double, uncertainty::kQuantityCount>;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The quantities from the chain's outputs, through the stages' declared summary columns (one
+// fact, one place): the same numbers trials.csv shows.
+Values quantities_of(const Registry& chain, const StageData& data) {
+  TrialSummary s;
+  fill_summary(s, chain, data);
+  Values v;
+  for (std::size_t q = 0; q < v.size(); ++q) {
+    const std::string name = uncertainty::kQuantities[q].name;
+    std::optional<double> x;
+    if (name == "dE_step_mod_J") {
+      const auto h = s.number("dE_hind_mod_J"), f = s.number("dE_fore_mod_J");
+      if (h && f) x = *h + *f;
+    } else {
+      x = s.number(name);
+    }
+    v[q] = x ? *x : kNaN;
+  }
+  return v;
+}
+
+// The chain re-run from `data` on; a fault in the data (the draw's trial would fail) is NaN.
+bool run_draw(const Registry& chain, const ParamSet& params, const StageContext& context,
+              StageData& data, Values& out) {
+  try {
+    run_chain(chain, params, context, data);
+  } catch (const InputError&) {
+    out.fill(kNaN);
+    return false;
+  } catch (const NumericsError&) {
+    out.fill(kNaN);
+    return false;
+  } catch (const ConfigError&) {
+    out.fill(kNaN);
+    return false;
+  }
+  out = quantities_of(chain, data);
+  return true;
+}
+
+void append(std::array<std::vector<double>, uncertainty::kQuantityCount>& to, const Values& v) {
+  for (std::size_t q = 0; q < v.size(); ++q) to[q].push_back(v[q]);
+}
+
+std::string trial_of(const StageContext& c) {
+  std::filesystem::path p = c.trial_dir.lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  return p.filename().string();
+}
+
+U compute(const StageContext& c, const StageData& in, const P& p) {
+  if (!c.params || !c.dog) throw std::logic_error("uncertainty: computed outside run_chain");
+  const ParamSet& params = *c.params;
+  // The stages a draw re-runs: every stage before this one.
+  std::vector<const StageDecl*> before;
+  for (const StageDecl* s : params.registry().stages()) {
+    if (s->name == "uncertainty") break;
+    before.push_back(s);
+  }
+  const Registry chain(before);
+
+  U out;
+  out.estimate = quantities_of(chain, in);
+  out.draws = p.draws;
+  out.seed = p.seed;
+  const Raw& raw = in.get<Raw>("raw");
+  out.noise = uncertainty::estimate_noise(raw, in.get<FilterOutput>("filter"), p);
+  const std::string trial = trial_of(c);
+
+  Values v;
+  for (long d = 0; d < p.draws; ++d) {
+    uncertainty::NormalStream rng(uncertainty::draw_seed(p.seed, c.dog->id, trial, d));
+    StageData data;
+    data.put("raw", uncertainty::perturbed_raw(raw, out.noise, rng));
+    const Subject dog = uncertainty::perturbed_subject(*c.dog, out.noise, rng);
+    StageContext context = c;
+    context.dog = &dog;
+    if (!run_draw(chain, params, context, data, v)) ++out.failed_draws;
+    append(out.measurement, v);
+  }
+
+  if (p.processing) {
+    std::string labels, choices;
+    for (const auto& choice : uncertainty::processing_choices(p)) {
+      const StageDecl* stage = chain.find(choice.section);
+      const ParamField* field = stage ? stage->param(choice.key) : nullptr;
+      if (!field) continue;  // a registry without that stage or key
+      const std::string current = field->get(params.at(choice.section));
+      for (const auto& value : choice.values) {
+        if (value == current) continue;
+        ParamSet varied = params;
+        field->set(varied.at(choice.section),
+                   ParamValue{value, "uncertainty", choice.section + "." + choice.key});
+        // The stages before the varied one keep their default outputs.
+        StageData data;
+        for (const StageDecl* s : chain.stages()) {
+          if (s->name == choice.section) break;
+          data.put(s->name, in.at(s->name));
+        }
+        run_draw(chain, varied, c, data, v);
+        append(out.processing, v);
+        const std::string label = choice.section + "." + choice.key + "=" + value;
+        labels += (labels.empty() ? "" : ";") + label;
+        choices += (choices.empty() ? "" : ";") + choice.name;
+      }
+    }
+    out.processing_labels = labels;
+    out.processing_choices = choices;
+  }
+  return out;
+}
+
+h5::Layout<U> layout() {
+  h5::Layout<U> l;
+  std::vector<h5::Layout<U>::TableColumn> measurement, processing;
+  for (std::size_t q = 0; q < uncertainty::kQuantityCount; ++q) {
+    const std::string name = uncertainty::kQuantities[q].name;
+    const std::string unit = uncertainty::kQuantities[q].unit;
+    l.scalar(
+        "estimate_" + name, unit, [q](U& u) -> double& { return u.estimate[q]; },
+        "the default processing's value");
+    measurement.push_back(
+        {name, unit, [q](U& u) -> std::vector<double>& { return u.measurement[q]; }});
+    processing.push_back(
+        {name, unit, [q](U& u) -> std::vector<double>& { return u.processing[q]; }});
+  }
+  l.table("measurement", measurement, "one row per Monte Carlo draw; NaN: the draw failed")
+      .table("processing", processing,
+             "one row per processing variation (processing_labels); NaN: it failed")
+      .text("processing_labels", &U::processing_labels, "section.key=value of each variation")
+      .text("processing_choices", &U::processing_choices, "the choice each variation belongs to")
+      .scalar("force_noise_Fx_N", "N", [](U& u) -> double& { return u.noise.force_N[0]; })
+      .scalar("force_noise_Fy_N", "N", [](U& u) -> double& { return u.noise.force_N[1]; })
+      .scalar("force_noise_Fz_N", "N", [](U& u) -> double& { return u.noise.force_N[2]; })
+      .scalar("marker_noise_m", "m", [](U& u) -> double& { return u.noise.marker_m; })
+      .scalar("plate_drift_N", "N", [](U& u) -> double& { return u.noise.plate_drift_N; })
+      .scalar("mass_rel", "1", [](U& u) -> double& { return u.noise.mass_rel; })
+      .scalar("length_m", "m", [](U& u) -> double& { return u.noise.length_m; })
+      .integer("draws", &U::draws)
+      .integer("failed_draws", &U::failed_draws)
+      .integer("seed", &U::seed)
+      .note("method",
+            "measurement: the trial's inputs perturbed by the measurement model above and every "
+            "stage re-run per draw; processing: each choice varied one at a time "
+            "(docs/stages/uncertainty.md)");
+  return l;
+}
+
+}  // namespace
+
+const StageDecl& uncertainty_stage() {
+  static const StageDecl decl =
+      StageBuilder<P, U>("uncertainty", 1,
+                         "Monte Carlo measurement uncertainty and processing sensitivity")
+          .reads({"raw", "filter", "events", "com", "energetics", "model"})
+          .reads_dog({"mass_kg", "hindlimb_m", "back_m", "forelimb_m", "markers"})
+          .enabled_when([](const P& p) { return p.enabled(); })
+          .on_section([](P& p) { p.requested = true; })
+          .param(integer_param<P>("draws", &P::draws, "1",
+                                  "Monte Carlo draws per trial (0: off; only run when the "
+                                  "uncertainty section is present)",
+                                  Range::between(0, 100000)))
+          .param(
+              integer_param<P>("seed", &P::seed, "1", "base seed of the draws", Range::at_least(0)))
+          .param(boolean_param<P>("estimate_noise", &P::estimate_noise,
+                                  "estimate force and marker noise from the trial's residuals"))
+          .param(number_param<P>("force_noise_N", &P::force_noise_N, "N",
+                                 "force noise per channel (RMS) when not estimated",
+                                 Range::at_least(0)))
+          .param(number_param<P>("marker_noise_m", &P::marker_noise_m, "m",
+                                 "marker noise per coordinate (RMS) when not estimated",
+                                 Range::at_least(0)))
+          .param(number_param<P>("plate_drift_N", &P::plate_drift_N, "N",
+                                 "s.d. of each force channel's zero drift over the record",
+                                 Range::at_least(0)))
+          .param(number_param<P>("mass_rel", &P::mass_rel, "1", "relative s.d. of the mass",
+                                 Range::between(0, 0.5)))
+          .param(number_param<P>("length_m", &P::length_m, "m", "s.d. of each morphology length",
+                                 Range::between(0, 0.1)))
+          .param(boolean_param<P>("processing", &P::processing,
+                                  "vary each processing choice one at a time"))
+          .param(number_param<P>("grf_cutoff_lo_hz", &P::grf_cutoff_lo_hz, "Hz",
+                                 "GRF cutoff range, low end", Range::above(0)))
+          .param(number_param<P>("grf_cutoff_hi_hz", &P::grf_cutoff_hi_hz, "Hz",
+                                 "GRF cutoff range, high end", Range::above(0)))
+          .param(number_param<P>("marker_cutoff_lo_hz", &P::marker_cutoff_lo_hz, "Hz",
+                                 "marker cutoff range, low end", Range::above(0)))
+          .param(number_param<P>("marker_cutoff_hi_hz", &P::marker_cutoff_hi_hz, "Hz",
+                                 "marker cutoff range, high end", Range::above(0)))
+          .param(number_param<P>("contact_speed_lo_mps", &P::contact_speed_lo_mps, "m/s",
+                                 "contact speed threshold range, low end", Range::above(0)))
+          .param(number_param<P>("contact_speed_hi_mps", &P::contact_speed_hi_mps, "m/s",
+                                 "contact speed threshold range, high end", Range::above(0)))
+          .param(number_param<P>("contact_height_lo_m", &P::contact_height_lo_m, "m",
+                                 "contact height band range, low end", Range::above(0)))
+          .param(number_param<P>("contact_height_hi_m", &P::contact_height_hi_m, "m",
+                                 "contact height band range, high end", Range::above(0)))
+          .compute(compute)
+          .layout(layout())
+          .warnings([](const U& u) {
+            if (u.failed_draws == 0) return std::vector<std::string>{};
+            return std::vector<std::string>{
+                "uncertainty: " + std::to_string(u.failed_draws) + " of " +
+                std::to_string(u.draws) +
+                " draws failed the trial (left out of the intervals; docs/stages/uncertainty.md)"};
+          })
+          .build();
+  return decl;
+}
+
+}  // namespace quadwalk

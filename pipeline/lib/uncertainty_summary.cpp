@@ -1,0 +1,82 @@
+#include "pipeline/lib/uncertainty_summary.hpp"
+
+#include <H5Cpp.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "pipeline/lib/summary.hpp"
+#include "pipeline/lib/uncertainty_stage.hpp"
+#include "stages/common/h5store.hpp"
+
+namespace fs = std::filesystem;
+
+namespace quadwalk {
+namespace {
+
+std::string g6(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string row(const TrialSummary& t, const char* quantity, const uncertainty::Interval& i,
+                const char* source) {
+  return csv_text(t.dog) + "," + csv_text(t.trial) + "," + quantity + "," + g6(i.estimate) + "," +
+         g6(i.mean) + "," + g6(i.sd) + "," + g6(i.lo95) + "," + g6(i.hi95) + "," + source + "\n";
+}
+
+}  // namespace
+
+std::string trial_uncertainty_hash(const fs::path& h5_file) {
+  const std::string name = uncertainty_stage().name;
+  try {
+    h5::quiet_errors();
+    const H5::H5File f(h5_file.string(), H5F_ACC_RDONLY);
+    if (!f.nameExists(name)) return "";
+    const H5::Group g = f.openGroup(name);
+    return h5::has_attr(g, "input_hash") ? h5::attr_string(g, "input_hash") : "";
+  } catch (const H5::Exception&) {
+    return "";
+  }
+}
+
+std::optional<uncertainty::UncertaintyOutput> read_trial_uncertainty(const fs::path& h5_file) {
+  const StageDecl& decl = uncertainty_stage();
+  h5::quiet_errors();
+  const H5::H5File f(h5_file.string(), H5F_ACC_RDONLY);
+  if (!f.nameExists(decl.name)) return std::nullopt;
+  return std::any_cast<uncertainty::UncertaintyOutput>(decl.read(f.openGroup(decl.name)));
+}
+
+bool any_uncertainty(const StudySummary& s) {
+  for (std::size_t i = 0; i < s.trials.size() && i < s.trial_files.size(); ++i) {
+    if (s.trials[i].ok() && !trial_uncertainty_hash(s.trial_files[i]).empty()) return true;
+  }
+  return false;
+}
+
+std::string uncertainty_csv_header() {
+  return "dog,trial,quantity,estimate,mean,sd,lo95,hi95,source";
+}
+
+std::string uncertainty_csv(const StudySummary& s) {
+  std::string out = uncertainty_csv_header() + "\n";
+  for (std::size_t i = 0; i < s.trials.size() && i < s.trial_files.size(); ++i) {
+    if (!s.trials[i].ok()) continue;
+    const auto u = read_trial_uncertainty(s.trial_files[i]);
+    if (!u) continue;
+    const bool processing = !u->processing_choices.empty();
+    for (std::size_t q = 0; q < uncertainty::kQuantityCount; ++q) {
+      const char* name = uncertainty::kQuantities[q].name;
+      const uncertainty::QuantityIntervals iv = uncertainty::intervals(*u, q);
+      out += row(s.trials[i], name, iv.measurement, "measurement");
+      if (processing) out += row(s.trials[i], name, iv.processing, "processing");
+      out += row(s.trials[i], name, iv.total, "total");
+    }
+  }
+  return out;
+}
+
+}  // namespace quadwalk

@@ -1,0 +1,30 @@
+#pragma once
+// OUT/summary/uncertainty.csv: the intervals of every trial's /uncertainty group
+// (docs/stages/uncertainty.md), one row per trial, quantity and source.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "pipeline/lib/summaries.hpp"
+#include "stages/uncertainty/uncertainty.hpp"
+
+namespace quadwalk {
+
+// The input_hash of a trial file's /uncertainty group; "" when it has none (the analysis was
+// off, the trial failed) or the file cannot be read.
+std::string trial_uncertainty_hash(const std::filesystem::path& h5_file);
+// The group read back through the stage's layout; nullopt when the file has none.
+std::optional<uncertainty::UncertaintyOutput> read_trial_uncertainty(
+    const std::filesystem::path& h5_file);
+// Whether any trial of the study has the group.
+bool any_uncertainty(const StudySummary& s);
+
+// The header: dog,trial,quantity,estimate,mean,sd,lo95,hi95,source.
+std::string uncertainty_csv_header();
+// Every passed trial with the group: per quantity a `measurement` row, a `processing` row when
+// processing choices were varied, and a `total` row (the two combined; the measurement
+// interval alone when processing was not varied).
+std::string uncertainty_csv(const StudySummary& s);
+
+}  // namespace quadwalk

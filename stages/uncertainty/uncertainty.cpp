@@ -1,0 +1,291 @@
+#include "stages/uncertainty/uncertainty.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace quadwalk::uncertainty {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kPi = 3.14159265358979323846;
+
+std::uint64_t fnv1a(std::string_view s, std::uint64_t h) {
+  for (const char c : s) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+// The robust s.d. of x - y over the rows where both are finite.
+double residual_sd(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, Eigen::Index col) {
+  std::vector<double> r;
+  r.reserve(static_cast<std::size_t>(x.rows()));
+  for (Eigen::Index i = 0; i < x.rows() && i < y.rows(); ++i) {
+    const double d = x(i, col) - y(i, col);
+    if (std::isfinite(d)) r.push_back(d);
+  }
+  return robust_sd(std::move(r));
+}
+
+}  // namespace
+
+std::uint64_t NormalStream::next_u64() {
+  std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+double NormalStream::uniform() {
+  // 53 random bits, shifted off 0 so the logarithm below is finite.
+  return (static_cast<double>(next_u64() >> 11) + 0.5) * 0x1.0p-53;
+}
+
+double NormalStream::normal() {
+  if (has_spare_) {
+    has_spare_ = false;
+    return spare_;
+  }
+  const double r = std::sqrt(-2.0 * std::log(uniform()));
+  const double a = 2.0 * kPi * uniform();
+  spare_ = r * std::sin(a);
+  has_spare_ = true;
+  return r * std::cos(a);
+}
+
+std::uint64_t draw_seed(long seed, std::string_view dog, std::string_view trial, long draw) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  h = fnv1a(dog, h);
+  h = fnv1a("/", h);
+  h = fnv1a(trial, h);
+  // Mixed through SplitMix64 so neighbouring seeds and draws give unrelated streams.
+  NormalStream mix(h ^ (static_cast<std::uint64_t>(seed) * 0x9e3779b97f4a7c15ULL));
+  const std::uint64_t base = mix.next_u64();
+  NormalStream d(base + static_cast<std::uint64_t>(draw) * 0xd1b54a32d192ed03ULL);
+  return d.next_u64();
+}
+
+double robust_sd(std::vector<double> values) {
+  values.erase(
+      std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
+      values.end());
+  if (values.empty()) return kNaN;
+  const double med = quantile(values, 0.5);
+  for (auto& v : values) v = std::fabs(v - med);
+  return 1.4826 * quantile(std::move(values), 0.5);
+}
+
+double residual_variance_fraction(const FilterDesign& design) {
+  if (!design.applied || design.rate_hz <= 0 || design.design_cutoff_hz <= 0) return kNaN;
+  const double wc = std::tan(kPi * design.design_cutoff_hz / design.rate_hz);
+  const int n = design.order_per_pass;
+  // Midpoint rule on 4000 points: the integrand is smooth, error far below 1e-4.
+  const int points = 4000;
+  double sum = 0.0;
+  for (int i = 0; i < points; ++i) {
+    const double f = (i + 0.5) / points * design.rate_hz / 2.0;
+    const double w = std::tan(kPi * f / design.rate_hz);
+    // One pass: |H|^2 = 1 / (1 + (w / wc)^(2n)); forward + backward multiply the magnitudes.
+    const double h2 = 1.0 / (1.0 + std::pow(w / wc, 2.0 * n));
+    const double h_total = design.passes == 2 ? h2 : std::sqrt(h2);
+    sum += (1.0 - h_total) * (1.0 - h_total);
+  }
+  return sum / points;
+}
+
+NoiseModel configured_noise(const UncertaintyParams& p) {
+  NoiseModel m;
+  m.force_N = {p.force_noise_N, p.force_noise_N, p.force_noise_N};
+  m.marker_m = p.marker_noise_m;
+  m.plate_drift_N = p.plate_drift_N;
+  m.mass_rel = p.mass_rel;
+  m.length_m = p.length_m;
+  return m;
+}
+
+NoiseModel estimate_noise(const Raw& raw, const FilterOutput& filtered,
+                          const UncertaintyParams& params) {
+  NoiseModel m = configured_noise(params);
+  if (!params.estimate_noise) return m;
+  const double kf = residual_variance_fraction(filtered.force_design);
+  if (std::isfinite(kf) && kf > 0) {
+    for (Eigen::Index c = 0; c < 3 && c < raw.force_N.cols(); ++c) {
+      const double sd = residual_sd(raw.force_N, filtered.force_N, c);
+      if (std::isfinite(sd)) m.force_N[static_cast<std::size_t>(c)] = sd / std::sqrt(kf);
+    }
+  }
+  const double km = residual_variance_fraction(filtered.marker_design);
+  if (std::isfinite(km) && km > 0 && filtered.markers_m.size() == raw.markers_m.size()) {
+    std::vector<double> per_channel;
+    for (std::size_t k = 0; k < raw.markers_m.size(); ++k) {
+      for (Eigen::Index c = 0; c < raw.markers_m[k].cols(); ++c) {
+        const double sd = residual_sd(raw.markers_m[k], filtered.markers_m[k], c);
+        if (std::isfinite(sd)) per_channel.push_back(sd);
+      }
+    }
+    const double sd = quantile(per_channel, 0.5);
+    if (std::isfinite(sd)) m.marker_m = sd / std::sqrt(km);
+  }
+  return m;
+}
+
+Raw perturbed_raw(const Raw& raw, const NoiseModel& model, NormalStream& rng) {
+  Raw out = raw;
+  Eigen::MatrixXd& f = out.force_N;
+  const Eigen::Index n = f.rows();
+  for (Eigen::Index c = 0; c < f.cols() && c < 3; ++c) {
+    const double sd = model.force_N[static_cast<std::size_t>(c)];
+    // The drift: a ramp from -d/2 to +d/2 over the record.
+    const double d = model.plate_drift_N * rng.normal();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double ramp =
+          n > 1 ? d * (static_cast<double>(i) / static_cast<double>(n - 1) - 0.5) : 0;
+      f(i, c) += sd * rng.normal() + ramp;
+    }
+  }
+  for (auto& m : out.markers_m) {
+    for (Eigen::Index c = 0; c < m.cols(); ++c) {
+      for (Eigen::Index i = 0; i < m.rows(); ++i) {
+        if (std::isfinite(m(i, c))) m(i, c) += model.marker_m * rng.normal();
+      }
+    }
+  }
+  return out;
+}
+
+Subject perturbed_subject(const Subject& dog, const NoiseModel& model, NormalStream& rng) {
+  Subject out = dog;
+  out.mass_kg *= 1.0 + model.mass_rel * rng.normal();
+  out.hindlimb_m += model.length_m * rng.normal();
+  out.back_m += model.length_m * rng.normal();
+  out.forelimb_m += model.length_m * rng.normal();
+  return out;
+}
+
+std::vector<ProcessingChoice> processing_choices(const UncertaintyParams& p) {
+  auto num = [](double v) {
+    std::string s = std::to_string(v);
+    s.erase(s.find_last_not_of('0') + 1);
+    if (!s.empty() && s.back() == '.') s.pop_back();
+    return s;
+  };
+  return {
+      {"grf_cutoff", "filter", "cutoff_hz", {num(p.grf_cutoff_lo_hz), num(p.grf_cutoff_hi_hz)}},
+      {"filter_reading", "filter", "reading", {"second_order_twice", "fourth_order_design"}},
+      {"marker_cutoff",
+       "filter",
+       "marker_cutoff_hz",
+       {num(p.marker_cutoff_lo_hz), num(p.marker_cutoff_hi_hz)}},
+      {"contact_speed",
+       "events",
+       "contact_speed_mps",
+       {num(p.contact_speed_lo_mps), num(p.contact_speed_hi_mps)}},
+      {"contact_height",
+       "events",
+       "contact_height_m",
+       {num(p.contact_height_lo_m), num(p.contact_height_hi_m)}},
+      {"phase_window", "events", "phase_window", {"after", "nearest"}},
+      {"phase_input", "model", "phase_input", {"geometric", "timing"}},
+  };
+}
+
+double quantile(std::vector<double> v, double p) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return kNaN;
+  std::sort(v.begin(), v.end());
+  const double pos = p * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+Interval measurement_interval(double estimate, const std::vector<double>& draws) {
+  Interval r;
+  r.estimate = estimate;
+  double sum = 0.0;
+  for (const double d : draws) {
+    if (!std::isfinite(d)) continue;
+    sum += d;
+    ++r.n;
+  }
+  if (r.n == 0) {
+    r.mean = r.sd = r.lo95 = r.hi95 = kNaN;
+    return r;
+  }
+  r.mean = sum / static_cast<double>(r.n);
+  double ss = 0.0;
+  for (const double d : draws) {
+    if (std::isfinite(d)) ss += (d - r.mean) * (d - r.mean);
+  }
+  r.sd = r.n > 1 ? std::sqrt(ss / static_cast<double>(r.n - 1)) : 0.0;
+  r.lo95 = quantile(draws, 0.025);
+  r.hi95 = quantile(draws, 0.975);
+  return r;
+}
+
+Interval processing_interval(double estimate, const std::vector<double>& values,
+                             const std::vector<std::string>& choice_of) {
+  // Per choice: the largest change down (<= 0) and up (>= 0).
+  std::map<std::string, std::pair<double, double>> span;
+  Interval r;
+  r.estimate = estimate;
+  r.mean = estimate;
+  for (std::size_t i = 0; i < values.size() && i < choice_of.size(); ++i) {
+    if (!std::isfinite(values[i]) || !std::isfinite(estimate)) continue;
+    const double d = values[i] - estimate;
+    auto& s = span[choice_of[i]];
+    s.first = std::min(s.first, d);
+    s.second = std::max(s.second, d);
+    ++r.n;
+  }
+  double down = 0.0, up = 0.0, var = 0.0;
+  for (const auto& [name, s] : span) {
+    down += s.first * s.first;
+    up += s.second * s.second;
+    const double big = std::max(-s.first, s.second) / 1.96;
+    var += big * big;
+  }
+  r.lo95 = estimate - std::sqrt(down);
+  r.hi95 = estimate + std::sqrt(up);
+  r.sd = std::sqrt(var);
+  return r;
+}
+
+Interval total_interval(const Interval& m, const Interval& p) {
+  Interval r;
+  r.estimate = m.estimate;
+  r.mean = m.mean;
+  r.n = m.n;
+  auto q = [](double a, double b) { return std::sqrt(a * a + b * b); };
+  r.sd = q(m.sd, p.sd);
+  r.lo95 = m.estimate - q(m.estimate - m.lo95, p.estimate - p.lo95);
+  r.hi95 = m.estimate + q(m.hi95 - m.estimate, p.hi95 - p.estimate);
+  return r;
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  if (text.empty()) return out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = text.find(';', start);
+    out.push_back(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return out;
+}
+
+QuantityIntervals intervals(const UncertaintyOutput& u, std::size_t q) {
+  QuantityIntervals r;
+  r.measurement = measurement_interval(u.estimate[q], u.measurement[q]);
+  r.processing =
+      processing_interval(u.estimate[q], u.processing[q], split_list(u.processing_choices));
+  r.total = total_interval(r.measurement, r.processing);
+  return r;
+}
+
+}  // namespace quadwalk::uncertainty

@@ -1,0 +1,147 @@
+#pragma once
+// The uncertainty analysis' pure parts (docs/stages/uncertainty.md): the measurement model
+// (its parts estimated from the trial, the seeded perturbation of a trial's inputs), the
+// processing choices and the intervals. No I/O. Re-running the stage chain on a perturbed
+// input is the pipeline's part (pipeline/lib/uncertainty_stage.cpp): stages/ cannot call the
+// chain, which the pipeline owns.
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "stages/common/subject.hpp"
+#include "stages/filter/filter.hpp"
+#include "stages/load/raw.hpp"
+#include "stages/uncertainty/params.hpp"
+
+namespace quadwalk::uncertainty {
+
+// The quantities every draw reports, in this order, with their units (their names are the
+// trials.csv columns they come from; dE_step_mod_J = dE_hind_mod_J + dE_fore_mod_J).
+struct Quantity {
+  const char* name;
+  const char* unit;
+};
+inline constexpr std::array<Quantity, 9> kQuantities = {{{"ER", "1"},
+                                                         {"CR", "1"},
+                                                         {"phase_pct", "%"},
+                                                         {"theta_hind_deg", "deg"},
+                                                         {"V_mps", "m/s"},
+                                                         {"froude", "1"},
+                                                         {"Ep_amp_obs_J", "J"},
+                                                         {"Ep_amp_mod_J", "J"},
+                                                         {"dE_step_mod_J", "J"}}};
+inline constexpr std::size_t kQuantityCount = kQuantities.size();
+
+// Deterministic, portable normal deviates (SplitMix64 + Box-Muller): the same numbers with
+// every compiler and standard library, unlike std::normal_distribution.
+class NormalStream {
+ public:
+  explicit NormalStream(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next_u64();
+  double uniform();  // in (0, 1)
+  double normal();   // N(0, 1)
+
+ private:
+  std::uint64_t state_;
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
+
+// The seed of draw `draw` of one trial: the configured seed mixed with the dog's and the
+// trial's names (FNV-1a), so trials get independent streams whatever order they run in.
+std::uint64_t draw_seed(long seed, std::string_view dog, std::string_view trial, long draw);
+
+// The measurement model of one trial.
+struct NoiseModel {
+  std::array<double, 3> force_N{};  // white noise s.d. per force channel (Fx, Fy, Fz)
+  double marker_m = 0.0;            // white noise s.d. per marker coordinate
+  double plate_drift_N = 0.0;       // s.d. of each channel's end-to-end zero drift
+  double mass_rel = 0.0;
+  double length_m = 0.0;
+};
+
+// s.d. from the median absolute deviation (1.4826 MAD), NaN ignored; NaN when empty. Robust to
+// the few large residuals a foot strike or a swing leaves above the cutoff.
+double robust_sd(std::vector<double> values);
+
+// The fraction of white noise's variance left in (x - lowpass(x)) by the zero-lag filter
+// `design`: mean over [0, fs/2] of (1 - |H(f)|^2)^2, |H|^2 the digital Butterworth magnitude
+// of one pass (bilinear transform). Dividing a residual's variance by it gives the noise's.
+double residual_variance_fraction(const FilterDesign& design);
+
+// The noise of the raw record estimated from its residual about the filtered one: per force
+// channel, and one value over every marker coordinate (the median of the per-channel robust
+// s.d.s), each corrected by residual_variance_fraction. A value that cannot be estimated (no
+// samples, filtering off) falls back to the configured one.
+NoiseModel estimate_noise(const Raw& raw, const FilterOutput& filtered,
+                          const UncertaintyParams& params);
+// The configured model, nothing estimated.
+NoiseModel configured_noise(const UncertaintyParams& params);
+
+// A copy of `raw` with the model's noise and drift added to the force record and its noise to
+// every present marker coordinate (missing samples stay missing).
+Raw perturbed_raw(const Raw& raw, const NoiseModel& model, NormalStream& rng);
+// A copy of the dog with its mass scaled by (1 + mass_rel N) and each length moved by
+// length_m N.
+Subject perturbed_subject(const Subject& dog, const NoiseModel& model, NormalStream& rng);
+
+// One processing choice varied over its documented range: the settings tried in place of the
+// configured one (a value equal to the configured one is skipped by the caller).
+struct ProcessingChoice {
+  std::string name;     // "grf_cutoff", "filter_reading", ...
+  std::string section;  // the stage's YAML section
+  std::string key;      // the key in it
+  std::vector<std::string> values;
+};
+std::vector<ProcessingChoice> processing_choices(const UncertaintyParams& params);
+
+// What the intervals of one quantity are.
+struct Interval {
+  double estimate = 0.0;  // the default processing of the unperturbed trial
+  double mean = 0.0, sd = 0.0;
+  double lo95 = 0.0, hi95 = 0.0;
+  long n = 0;  // draws (or variations) that gave a value
+};
+
+// The p-th quantile (0..1) of the finite values, linear between order statistics (numpy's
+// default); NaN when there is none.
+double quantile(std::vector<double> values, double p);
+// Measurement: the draws' mean, s.d. and 2.5/97.5 % quantiles.
+Interval measurement_interval(double estimate, const std::vector<double>& draws);
+// Processing: `values[i]` is the quantity under variation i, `choice_of[i]` its choice's name.
+// Per choice the largest change down and up from the estimate; the interval adds the choices'
+// changes in quadrature on each side (independent choices, each range read as a 95 % bound).
+// sd = the quadrature sum of each choice's largest |change| / 1.96; mean = the estimate.
+Interval processing_interval(double estimate, const std::vector<double>& values,
+                             const std::vector<std::string>& choice_of);
+// Total: measurement and processing half-widths added in quadrature on each side.
+Interval total_interval(const Interval& measurement, const Interval& processing);
+
+// The /uncertainty group of a trial: every draw of every quantity, the processing variations,
+// and the measurement model the draws used.
+struct UncertaintyOutput {
+  std::array<double, kQuantityCount> estimate{};                  // the default result
+  std::array<std::vector<double>, kQuantityCount> measurement{};  // one value per draw; NaN: failed
+  // One value per processing variation (NaN: the variation failed the trial).
+  std::array<std::vector<double>, kQuantityCount> processing{};
+  std::string processing_labels;   // "section.key=value" per variation, ';'-separated
+  std::string processing_choices;  // the choice (ProcessingChoice::name) per variation, ';'
+  NoiseModel noise;                // the model the draws used
+  long draws = 0, failed_draws = 0, seed = 0;
+};
+
+// The ';'-separated fields of a label list ("" gives none).
+std::vector<std::string> split_list(const std::string& text);
+
+// The three intervals of quantity q.
+struct QuantityIntervals {
+  Interval measurement, processing, total;
+};
+QuantityIntervals intervals(const UncertaintyOutput& u, std::size_t q);
+
+}  // namespace quadwalk::uncertainty

@@ -1,0 +1,207 @@
+// The uncertainty stage in the trial runner: off unless asked for (then nothing changes),
+// deterministic draws, cached by provenance (a changed seed recomputes only its group), a
+// processing variation equal to running the trial with that setting, and the mass draws'
+// closed-form scaling.
+#include <gtest/gtest.h>
+
+#include <H5Cpp.h>
+
+#include <cmath>
+
+#include "pipeline/lib/trial_runner.hpp"
+#include "pipeline/lib/uncertainty_stage.hpp"
+#include "pipeline/lib/uncertainty_summary.hpp"
+#include "stages/common/errors.hpp"
+#include "stages/common/h5store.hpp"
+#include "stages/filter/params.hpp"
+#include "stages/load/file_cache.hpp"
+#include "tests/pipeline/trial_fixture.hpp"
+
+namespace fs = std::filesystem;
+using namespace quadwalk;
+using quadwalk::testing::TempDir;
+using uncertainty::UncertaintyOutput;
+
+namespace {
+
+using Names = std::vector<std::string>;
+
+const fs::path& trial_dir() {
+  static const fs::path d = fixture::source_dir() / "sample_trials/dog3/trial_01";
+  return d;
+}
+
+DogConfig dog3() {
+  return load_dog_file(fixture::source_dir() / "config/dogs/dog3.yaml");
+}
+
+// dog3 with the analysis on: `draws` draws, processing variations as asked.
+DogConfig dog3_with(long draws, bool processing, long seed = 1) {
+  DogConfig d = dog3();
+  auto& u = d.params.get<UncertaintyParams>("uncertainty");
+  u.requested = true;
+  u.draws = draws;
+  u.processing = processing;
+  u.seed = seed;
+  return d;
+}
+
+std::size_t index_of(const std::string& quantity) {
+  for (std::size_t q = 0; q < uncertainty::kQuantityCount; ++q) {
+    if (quantity == uncertainty::kQuantities[q].name) return q;
+  }
+  throw std::logic_error(quantity);
+}
+
+std::string root_attr(const fs::path& f, const std::string& name) {
+  const H5::H5File h(f.string(), H5F_ACC_RDONLY);
+  return h5::attr_string(h.openGroup("/"), name);
+}
+
+std::string group_hash(const fs::path& f, const std::string& group) {
+  const H5::H5File h(f.string(), H5F_ACC_RDONLY);
+  return h5::attr_string(h.openGroup(group), "input_hash");
+}
+
+}  // namespace
+
+TEST(UncertaintyStage, OffUnlessAskedFor) {
+  const TempDir tmp = TempDir::for_current_test();
+  const TrialRun run = process_trial(trial_dir(), dog3(), tmp / "out");
+  ASSERT_EQ(run.summary.status, "ok");
+  EXPECT_EQ(run.recomputed, (Names{"raw", "filter", "events", "com", "energetics", "model"}));
+  EXPECT_FALSE(read_trial_uncertainty(run.h5_file).has_value());
+  EXPECT_EQ(trial_uncertainty_hash(run.h5_file), "");
+  // draws: 0 in a file turns it off too.
+  DogConfig zero = dog3_with(0, true);
+  FileCache files;
+  EXPECT_EQ(expected_provenance(trial_dir(), zero, files).size(), 6u);
+}
+
+TEST(UncertaintyStage, SectionInADogFileTurnsItOnAndIsChecked) {
+  const TempDir tmp = TempDir::for_current_test();
+  const std::string dog = fixture::read_text(fixture::source_dir() / "config/dogs/dog3.yaml");
+  fixture::write_text(tmp / "on.yaml", dog + "uncertainty: {draws: 7, seed: 3}\n");
+  const DogConfig on = load_dog_file(tmp / "on.yaml");
+  const auto& u = on.params.get<UncertaintyParams>("uncertainty");
+  EXPECT_TRUE(u.enabled());
+  EXPECT_EQ(u.draws, 7);
+  EXPECT_EQ(u.seed, 3);
+  EXPECT_NE(on.params.section_text("uncertainty").find("uncertainty.draws=7"), std::string::npos);
+  fixture::write_text(tmp / "empty.yaml", dog + "uncertainty: {}\n");
+  EXPECT_EQ(load_dog_file(tmp / "empty.yaml").params.get<UncertaintyParams>("uncertainty").draws,
+            200);  // the documented default once the section is there
+  fixture::write_text(tmp / "typo.yaml", dog + "uncertainty:\n  draw: 7\n");
+  try {
+    load_dog_file(tmp / "typo.yaml");
+    FAIL() << "a misspelt key was accepted";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("typo.yaml"), std::string::npos) << what;
+    EXPECT_NE(what.find("uncertainty.draw"), std::string::npos) << what;
+    EXPECT_NE(what.find("uncertainty.draws"), std::string::npos) << what;  // did you mean
+  }
+}
+
+TEST(UncertaintyStage, DrawsAreDeterministicAndCachedByProvenance) {
+  const TempDir tmp = TempDir::for_current_test();
+  const TrialRun plain = process_trial(trial_dir(), dog3(), tmp / "plain");
+  const TrialRun a = process_trial(trial_dir(), dog3_with(6, false), tmp / "a");
+  ASSERT_EQ(a.summary.status, "ok");
+  EXPECT_EQ(a.recomputed.back(), "uncertainty");
+  // The row is the row without it: the analysis adds no trials.csv column.
+  EXPECT_EQ(summary_csv_row(a.summary), summary_csv_row(plain.summary));
+  for (const std::string g : {"raw", "filter", "events", "com", "energetics", "model"}) {
+    EXPECT_EQ(group_hash(a.h5_file, g), group_hash(plain.h5_file, g)) << g;
+  }
+  const auto ua = read_trial_uncertainty(a.h5_file);
+  ASSERT_TRUE(ua.has_value());
+  EXPECT_EQ(ua->draws, 6);
+  EXPECT_EQ(ua->failed_draws, 0);
+  ASSERT_EQ(ua->measurement[0].size(), 6u);
+  EXPECT_TRUE(ua->processing_labels.empty());
+  // The estimate is the trial's own result.
+  EXPECT_DOUBLE_EQ(ua->estimate[index_of("ER")], *plain.summary.number("ER"));
+  EXPECT_DOUBLE_EQ(ua->estimate[index_of("phase_pct")], *plain.summary.number("phase_pct"));
+  // Draws scatter about it.
+  const auto& er = ua->measurement[index_of("ER")];
+  EXPECT_NE(er[0], er[1]);
+
+  // A fresh run elsewhere: the same numbers, bit for bit.
+  const TrialRun b = process_trial(trial_dir(), dog3_with(6, false), tmp / "b");
+  const auto ub = read_trial_uncertainty(b.h5_file);
+  for (std::size_t q = 0; q < uncertainty::kQuantityCount; ++q) {
+    EXPECT_EQ(ub->measurement[q], ua->measurement[q]) << uncertainty::kQuantities[q].name;
+  }
+
+  // Another seed: only the uncertainty group is recomputed, the draws change.
+  const TrialRun c = process_trial(trial_dir(), dog3_with(6, false, 2), tmp / "a");
+  EXPECT_EQ(c.recomputed, (Names{"uncertainty"}));
+  EXPECT_EQ(c.reused, (Names{"raw", "filter", "events", "com", "energetics", "model"}));
+  EXPECT_NE(read_trial_uncertainty(c.h5_file)->measurement[0], ua->measurement[0]);
+
+  // Off again: the group goes, and the file is the one a run without it makes.
+  const TrialRun d = process_trial(trial_dir(), dog3(), tmp / "a");
+  EXPECT_TRUE(d.recomputed.empty());
+  EXPECT_FALSE(read_trial_uncertainty(d.h5_file).has_value());
+  EXPECT_EQ(root_attr(d.h5_file, "run_hash"), root_attr(plain.h5_file, "run_hash"));
+}
+
+// Only the mass varies: the COM's Ep fluctuation m g z does not depend on it (z = the double
+// integral of (Fz - mean Fz) / m), nor do the kinematics; the model's energies all scale with
+// it at a fixed geometry and speed (Ep, the collision losses, and I = m B^2 p (1 - p) / 3).
+TEST(UncertaintyStage, MassDrawsScaleOnlyTheModelsEnergies) {
+  const TempDir tmp = TempDir::for_current_test();
+  DogConfig dog = dog3_with(12, false);
+  auto& u = dog.params.get<UncertaintyParams>("uncertainty");
+  u.estimate_noise = false;
+  u.force_noise_N = 0;
+  u.marker_noise_m = 0;
+  u.plate_drift_N = 0;
+  u.length_m = 0;
+  u.mass_rel = 0.01;
+  const TrialRun run = process_trial(trial_dir(), dog, tmp / "out");
+  const auto r = read_trial_uncertainty(run.h5_file);
+  ASSERT_TRUE(r.has_value());
+  const auto& est = r->estimate;
+  std::vector<double> rel;
+  for (std::size_t d = 0; d < 12; ++d) {
+    auto at = [&](const char* q) { return r->measurement[index_of(q)][d]; };
+    EXPECT_EQ(at("V_mps"), est[index_of("V_mps")]);
+    EXPECT_EQ(at("phase_pct"), est[index_of("phase_pct")]);
+    EXPECT_EQ(at("theta_hind_deg"), est[index_of("theta_hind_deg")]);
+    EXPECT_NEAR(at("Ep_amp_obs_J"), est[index_of("Ep_amp_obs_J")],
+                1e-9 * est[index_of("Ep_amp_obs_J")]);
+    const double ratio = at("Ep_amp_mod_J") / at("dE_step_mod_J");
+    EXPECT_NEAR(ratio, est[index_of("Ep_amp_mod_J")] / est[index_of("dE_step_mod_J")],
+                1e-6 * ratio);
+    rel.push_back(at("Ep_amp_mod_J") / est[index_of("Ep_amp_mod_J")] - 1.0);
+  }
+  // The relative spread of Ep_amp_mod is the mass's: 1 % (12 draws: within 0.5-1.5 %).
+  const uncertainty::Interval iv = uncertainty::measurement_interval(0.0, rel);
+  EXPECT_GT(iv.sd, 0.005);
+  EXPECT_LT(iv.sd, 0.015);
+}
+
+// A processing variation is the trial run with that setting: the same numbers by another path.
+TEST(UncertaintyStage, ProcessingVariationEqualsRunningWithTheSetting) {
+  const TempDir tmp = TempDir::for_current_test();
+  const TrialRun run = process_trial(trial_dir(), dog3_with(1, true), tmp / "out");
+  const auto r = read_trial_uncertainty(run.h5_file);
+  ASSERT_TRUE(r.has_value());
+  const auto labels = uncertainty::split_list(r->processing_labels);
+  ASSERT_EQ(labels.size(), 11u);  // 5 ranges x 2 ends + 4 alternatives of 1 (the default skipped)
+  EXPECT_EQ(uncertainty::split_list(r->processing_choices).size(), 11u);
+  ASSERT_EQ(labels[1], "filter.cutoff_hz=35");
+  DogConfig at35 = dog3();
+  at35.params.get<FilterParams>("filter").force_cutoff_hz = 35.0;
+  const TrialRun direct = process_trial(trial_dir(), at35, tmp / "direct");
+  for (const char* q : {"ER", "CR", "Ep_amp_obs_J"}) {
+    EXPECT_DOUBLE_EQ(r->processing[index_of(q)][1], *direct.summary.number(q)) << q;
+  }
+  // The intervals contain the estimate, and total is at least as wide as each part.
+  const auto iv = uncertainty::intervals(*r, index_of("CR"));
+  EXPECT_LE(iv.processing.lo95, iv.processing.estimate);
+  EXPECT_GE(iv.processing.hi95, iv.processing.estimate);
+  EXPECT_GE(iv.total.hi95 - iv.total.lo95, iv.processing.hi95 - iv.processing.lo95);
+}

@@ -1,0 +1,201 @@
+// The uncertainty core against independent expectations: the random stream's moments, the
+// residual-variance fraction against the real filter run on white noise, the noise estimate on
+// a record of known noise, and the intervals against hand calculations.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "stages/filter/filter.hpp"
+#include "stages/filter/zero_lag.hpp"
+#include "stages/uncertainty/uncertainty.hpp"
+
+using namespace quadwalk;
+using namespace quadwalk::uncertainty;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double sample_sd(const std::vector<double>& v) {
+  double m = 0, s = 0;
+  for (double x : v) m += x;
+  m /= static_cast<double>(v.size());
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+}  // namespace
+
+TEST(NormalStream, DeterministicWithUnitMoments) {
+  NormalStream a(42), b(42), c(43);
+  std::vector<double> xs;
+  bool differs = false;
+  for (int i = 0; i < 200000; ++i) {
+    const double x = a.normal();
+    ASSERT_EQ(x, b.normal());  // same seed, same numbers
+    differs = differs || x != c.normal();
+    xs.push_back(x);
+  }
+  EXPECT_TRUE(differs);
+  double mean = 0;
+  for (double x : xs) mean += x;
+  mean /= static_cast<double>(xs.size());
+  // Standard errors: 1/sqrt(n) = 0.0022 for the mean, 1/sqrt(2n) = 0.0016 for the s.d.
+  EXPECT_NEAR(mean, 0.0, 0.01);
+  EXPECT_NEAR(sample_sd(xs), 1.0, 0.008);
+  // The fraction beyond 1.96 s.d.: 5 % for a normal (s.e. 0.05 %).
+  long beyond = 0;
+  for (double x : xs) beyond += std::fabs(x) > 1.96;
+  EXPECT_NEAR(static_cast<double>(beyond) / static_cast<double>(xs.size()), 0.05, 0.003);
+}
+
+TEST(DrawSeed, EachDrawDogAndTrialHasItsOwnStream) {
+  const auto s = draw_seed(1, "dog1", "trial_01", 0);
+  EXPECT_EQ(s, draw_seed(1, "dog1", "trial_01", 0));
+  EXPECT_NE(s, draw_seed(1, "dog1", "trial_01", 1));
+  EXPECT_NE(s, draw_seed(2, "dog1", "trial_01", 0));
+  EXPECT_NE(s, draw_seed(1, "dog2", "trial_01", 0));
+  EXPECT_NE(s, draw_seed(1, "dog1", "trial_02", 0));
+  // The separator keeps "dog1"/"1trial" apart from "dog11"/"trial".
+  EXPECT_NE(draw_seed(1, "dog1", "1trial", 0), draw_seed(1, "dog11", "trial", 0));
+}
+
+TEST(Quantile, LinearBetweenOrderStatisticsAsNumpy) {
+  // numpy.quantile([4, 1, 3, 2], [0, 0.25, 0.5, 0.975, 1]) = [1, 1.75, 2.5, 3.925, 4]
+  const std::vector<double> v = {4, 1, 3, 2, std::nan("")};
+  EXPECT_DOUBLE_EQ(quantile(v, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(quantile(v, 0.25), 1.75);
+  EXPECT_DOUBLE_EQ(quantile(v, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(quantile(v, 0.975), 3.925);
+  EXPECT_DOUBLE_EQ(quantile(v, 1.0), 4.0);
+  EXPECT_TRUE(std::isnan(quantile({}, 0.5)));
+}
+
+TEST(RobustSd, IsTheSdOfNormalDataAndIgnoresAFewOutliers) {
+  NormalStream rng(7);
+  std::vector<double> v;
+  for (int i = 0; i < 100000; ++i) v.push_back(3.0 * rng.normal());
+  EXPECT_NEAR(robust_sd(v), 3.0, 0.05);
+  for (int i = 0; i < 500; ++i) v[static_cast<std::size_t>(i) * 200] = 1000.0;  // 0.5 % spikes
+  EXPECT_NEAR(robust_sd(v), 3.0, 0.1);
+}
+
+// The fraction against the filter itself run on white noise: an independent measurement.
+TEST(ResidualVarianceFraction, MatchesTheFilterOnWhiteNoise) {
+  for (const auto reading :
+       {FilterReading::second_order_twice, FilterReading::fourth_order_design}) {
+    for (const auto& [cutoff, rate] : {std::pair{25.0, 1000.0}, std::pair{10.0, 240.0}}) {
+      const FilterDesign d = design_filter(reading, cutoff, rate);
+      NormalStream rng(3);
+      const Eigen::Index n = 200000;
+      Eigen::VectorXd x(n);
+      for (Eigen::Index i = 0; i < n; ++i) x(i) = rng.normal();
+      const Eigen::VectorXd y = filtfilt(d.sos, x, d.padlen);
+      const Eigen::VectorXd r = x - y;
+      const double measured = r.squaredNorm() / x.squaredNorm();
+      EXPECT_NEAR(residual_variance_fraction(d), measured, 0.01 * measured)
+          << to_string(reading) << " " << cutoff << " Hz at " << rate << " Hz";
+    }
+  }
+}
+
+TEST(EstimateNoise, RecoversTheNoiseOfAKnownRecord) {
+  // A slow force and marker signal (far below the cutoffs) plus white noise of known s.d.
+  Raw raw;
+  raw.force_rate_hz = 1000;
+  raw.marker_rate_hz = 240;
+  NormalStream rng(11);
+  const Eigen::Index nf = 20000, nm = 4800;
+  raw.force_N.resize(nf, 3);
+  const std::array<double, 3> sd_N = {1.0, 2.0, 3.0};
+  for (Eigen::Index i = 0; i < nf; ++i) {
+    const double t = static_cast<double>(i) / raw.force_rate_hz;
+    for (Eigen::Index c = 0; c < 3; ++c) {
+      raw.force_N(i, c) =
+          100.0 * std::sin(2 * kPi * 1.5 * t) + sd_N[static_cast<std::size_t>(c)] * rng.normal();
+    }
+  }
+  for (int k = 0; k < 5; ++k) {
+    Eigen::MatrixXd m(nm, 3);
+    for (Eigen::Index i = 0; i < nm; ++i) {
+      const double t = static_cast<double>(i) / raw.marker_rate_hz;
+      for (Eigen::Index c = 0; c < 3; ++c)
+        m(i, c) = 0.1 * std::sin(2 * kPi * t) + 0.002 * rng.normal();
+    }
+    m(100, 0) = std::nan("");  // a missing sample is skipped
+    raw.markers_m.push_back(m);
+  }
+  FilterParams fp;
+  FilterInput in{raw.force_rate_hz, raw.force_N, raw.marker_rate_hz, raw.markers_m};
+  const FilterOutput filtered = run_filter(in, fp);
+  UncertaintyParams p;
+  const NoiseModel m = estimate_noise(raw, filtered, p);
+  for (std::size_t c = 0; c < 3; ++c) EXPECT_NEAR(m.force_N[c], sd_N[c], 0.03 * sd_N[c]);
+  EXPECT_NEAR(m.marker_m, 0.002, 0.00006);
+  // Off: the configured values.
+  p.estimate_noise = false;
+  const NoiseModel fixed = estimate_noise(raw, filtered, p);
+  EXPECT_EQ(fixed.force_N[1], p.force_noise_N);
+  EXPECT_EQ(fixed.marker_m, p.marker_noise_m);
+}
+
+TEST(PerturbedRaw, AddsTheModelsNoiseAndDriftKeepingGaps) {
+  Raw raw;
+  raw.force_N = Eigen::MatrixXd::Zero(50001, 3);
+  raw.markers_m = {Eigen::MatrixXd::Zero(20000, 3)};
+  raw.markers_m[0](5, 1) = std::nan("");
+  NoiseModel m;
+  m.force_N = {0.0, 0.0, 2.0};
+  m.marker_m = 0.001;
+  m.plate_drift_N = 4.0;
+  NormalStream rng(5);
+  const Raw out = perturbed_raw(raw, m, rng);
+  // Fx: pure drift, a straight line through 0 at the record's middle.
+  const double d = out.force_N(50000, 0) - out.force_N(0, 0);
+  EXPECT_NEAR(out.force_N(25000, 0), 0.0, 1e-12);
+  EXPECT_NEAR(out.force_N(12500, 0), -d / 4, 1e-12);
+  std::vector<double> fz, mk;
+  for (Eigen::Index i = 0; i < 50001; ++i) fz.push_back(out.force_N(i, 2));
+  for (Eigen::Index i = 0; i < 20000; ++i) mk.push_back(out.markers_m[0](i, 0));
+  // Fz: noise of s.d. 2 about a drift of at most a few N end to end: the s.d. of a ramp of
+  // height h is h / sqrt(12), so the total is sqrt(4 + h^2 / 12).
+  const double h = out.force_N(50000, 2) - out.force_N(0, 2);
+  EXPECT_NEAR(sample_sd(fz), std::sqrt(4.0 + h * h / 12.0), 0.05);
+  EXPECT_NEAR(sample_sd(mk), 0.001, 0.00002);
+  EXPECT_TRUE(std::isnan(out.markers_m[0](5, 1)));
+}
+
+TEST(Intervals, ProcessingAddsEachChoicesLargestChangeInQuadrature) {
+  // estimate 10; choice a: 9 and 12; choice b: 10.5; choice c failed (NaN).
+  const Interval p =
+      processing_interval(10.0, {9.0, 12.0, 10.5, std::nan("")}, {"a", "a", "b", "c"});
+  EXPECT_DOUBLE_EQ(p.lo95, 10.0 - 1.0);                    // only a moves it down
+  EXPECT_DOUBLE_EQ(p.hi95, 10.0 + std::sqrt(4.0 + 0.25));  // a up 2, b up 0.5
+  EXPECT_DOUBLE_EQ(p.sd, std::sqrt(4.0 + 0.25) / 1.96);
+  EXPECT_EQ(p.n, 3);
+
+  // Measurement: 1..5 -> mean 3, s.d. sqrt(2.5), quantiles 1.1 and 4.9.
+  const Interval m = measurement_interval(3.5, {1, 2, 3, 4, 5, std::nan("")});
+  EXPECT_DOUBLE_EQ(m.mean, 3.0);
+  EXPECT_DOUBLE_EQ(m.sd, std::sqrt(2.5));
+  EXPECT_DOUBLE_EQ(m.lo95, 1.1);
+  EXPECT_DOUBLE_EQ(m.hi95, 4.9);
+  EXPECT_EQ(m.n, 5);
+
+  const Interval t = total_interval(m, processing_interval(3.5, {3.0, 4.7}, {"x", "y"}));
+  EXPECT_DOUBLE_EQ(t.lo95, 3.5 - std::hypot(3.5 - 1.1, 0.5));
+  EXPECT_DOUBLE_EQ(t.hi95, 3.5 + std::hypot(4.9 - 3.5, 1.2));
+}
+
+TEST(ProcessingChoices, CoverTheIssuesList) {
+  UncertaintyParams p;
+  std::vector<std::string> keys;
+  for (const auto& c : processing_choices(p)) keys.push_back(c.section + "." + c.key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"filter.cutoff_hz", "filter.reading",
+                                            "filter.marker_cutoff_hz", "events.contact_speed_mps",
+                                            "events.contact_height_m", "events.phase_window",
+                                            "model.phase_input"}));
+  EXPECT_EQ(processing_choices(p)[0].values, (std::vector<std::string>{"15", "35"}));
+  EXPECT_EQ(split_list("a;b;"), (std::vector<std::string>{"a", "b", ""}));
+  EXPECT_TRUE(split_list("").empty());
+}
