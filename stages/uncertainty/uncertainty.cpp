@@ -221,8 +221,13 @@ Interval measurement_interval(double estimate, const std::vector<double>& draws)
     if (std::isfinite(d)) ss += (d - r.mean) * (d - r.mean);
   }
   r.sd = r.n > 1 ? std::sqrt(ss / static_cast<double>(r.n - 1)) : 0.0;
-  r.lo95 = quantile(draws, 0.025);
-  r.hi95 = quantile(draws, 0.975);
+  // The basic (reflected) bootstrap interval: the draws add noise to a record that already
+  // holds noise, so a quantity the noise biases (ER, through its sums of positive increments)
+  // sits in the draws as far beyond the estimate as the estimate sits beyond the noise-free
+  // value. Reflecting the quantiles about the estimate corrects that to first order; for an
+  // unbiased, symmetric spread it is the percentile interval (docs/validation.md measured both).
+  r.lo95 = 2.0 * estimate - quantile(draws, 0.975);
+  r.hi95 = 2.0 * estimate - quantile(draws, 0.025);
   return r;
 }
 

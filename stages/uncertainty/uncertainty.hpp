@@ -111,7 +111,8 @@ struct Interval {
 // The p-th quantile (0..1) of the finite values, linear between order statistics (numpy's
 // default); NaN when there is none.
 double quantile(std::vector<double> values, double p);
-// Measurement: the draws' mean, s.d. and 2.5/97.5 % quantiles.
+// Measurement: the draws' mean and s.d.; lo95/hi95 the basic bootstrap interval
+// [2 estimate - q97.5, 2 estimate - q2.5] of the draws' 2.5/97.5 % quantiles.
 Interval measurement_interval(double estimate, const std::vector<double>& draws);
 // Processing: `values[i]` is the quantity under variation i, `choice_of[i]` its choice's name.
 // Per choice the largest change down and up from the estimate; the interval adds the choices'

@@ -174,17 +174,18 @@ TEST(Intervals, ProcessingAddsEachChoicesLargestChangeInQuadrature) {
   EXPECT_DOUBLE_EQ(p.sd, std::sqrt(4.0 + 0.25) / 1.96);
   EXPECT_EQ(p.n, 3);
 
-  // Measurement: 1..5 -> mean 3, s.d. sqrt(2.5), quantiles 1.1 and 4.9.
+  // Measurement: 1..5 -> mean 3, s.d. sqrt(2.5), quantiles 1.1 and 4.9, reflected about the
+  // estimate 3.5: [7 - 4.9, 7 - 1.1].
   const Interval m = measurement_interval(3.5, {1, 2, 3, 4, 5, std::nan("")});
   EXPECT_DOUBLE_EQ(m.mean, 3.0);
   EXPECT_DOUBLE_EQ(m.sd, std::sqrt(2.5));
-  EXPECT_DOUBLE_EQ(m.lo95, 1.1);
-  EXPECT_DOUBLE_EQ(m.hi95, 4.9);
+  EXPECT_DOUBLE_EQ(m.lo95, 2.1);
+  EXPECT_DOUBLE_EQ(m.hi95, 5.9);
   EXPECT_EQ(m.n, 5);
 
   const Interval t = total_interval(m, processing_interval(3.5, {3.0, 4.7}, {"x", "y"}));
-  EXPECT_DOUBLE_EQ(t.lo95, 3.5 - std::hypot(3.5 - 1.1, 0.5));
-  EXPECT_DOUBLE_EQ(t.hi95, 3.5 + std::hypot(4.9 - 3.5, 1.2));
+  EXPECT_DOUBLE_EQ(t.lo95, 3.5 - std::hypot(3.5 - 2.1, 0.5));
+  EXPECT_DOUBLE_EQ(t.hi95, 3.5 + std::hypot(5.9 - 3.5, 1.2));
 }
 
 TEST(ProcessingChoices, CoverTheIssuesList) {
