@@ -2,6 +2,10 @@
 """The numpy/scipy baseline: the pipeline as a gait lab would write it in Python.
 
     /usr/bin/python3 bench/baseline.py STUDY_YAML OUT_DIR        # whole study, prints timings
+    /usr/bin/python3 bench/baseline.py --draws N STUDY_YAML [BENCH_KERNELS]
+        # N Monte Carlo draws of the study's first trial (issue 17: noise added to the raw
+        # record, the whole chain re-run in memory), median per draw; with the path of
+        # build/bench/bench_kernels also quadwalk's BM_UncertaintyDraw and the ratio
     (imported by bench/compare.py for the per-kernel timings)
 
 Same stages as quadwalk, same trials, same settings: read grf.csv/markers.csv (numpy), fill
@@ -224,12 +228,8 @@ def model(Lh, Lf, B, mass, p, V, T, phase, n=1000):
     return dict(E=E, Ep_amp_mod=np.ptp(Ep), theta=th)
 
 
-def process_trial(dog, trial_dir, out_dir, cutoff_hz=25.0, marker_cutoff_hz=10.0):
-    name = os.path.basename(trial_dir.rstrip("/"))
-    mass = float(dog["mass_kg"])
-    Lh, Lf, B = float(dog["hindlimb_m"]), float(dog["forelimb_m"]), float(dog["back_m"])
-    _, grf = read_csv(os.path.join(trial_dir, "grf.csv"))
-    mh, mk = read_csv(os.path.join(trial_dir, "markers.csv"))
+def chain(grf, mh, mk, mass, Lh, Lf, B, cutoff_hz=25.0, marker_cutoff_hz=10.0):
+    """filter -> events -> com -> energetics -> model on records in memory."""
     frate = 1.0 / np.median(np.diff(grf[:, 0]))
     mrate = 1.0 / np.median(np.diff(mk[:, 0]))
     force = filt(grf[:, 1:4], cutoff_hz, frate)
@@ -239,6 +239,17 @@ def process_trial(dog, trial_dir, out_dir, cutoff_hz=25.0, marker_cutoff_hz=10.0
     c = com(force, frate, grf[0, 0], ev, mass)
     en = energetics(c, mass)
     mo = model(Lh, Lf, B, mass, 0.6, ev["V"], ev["T"], ev["phase"])
+    return force, markers, ev, c, en, mo
+
+
+def process_trial(dog, trial_dir, out_dir, cutoff_hz=25.0, marker_cutoff_hz=10.0):
+    name = os.path.basename(trial_dir.rstrip("/"))
+    mass = float(dog["mass_kg"])
+    Lh, Lf, B = float(dog["hindlimb_m"]), float(dog["forelimb_m"]), float(dog["back_m"])
+    _, grf = read_csv(os.path.join(trial_dir, "grf.csv"))
+    mh, mk = read_csv(os.path.join(trial_dir, "markers.csv"))
+    force, markers, ev, c, en, mo = chain(grf, mh, mk, mass, Lh, Lf, B, cutoff_hz,
+                                          marker_cutoff_hz)
     row = dict(dog=dog["id"], trial=name, status="ok", V_mps=ev["V"], T_s=ev["T"],
                phase_pct=ev["phase"], theta_hind_deg=math.degrees(ev["theta"]),
                froude=ev["froude"], ER=en["ER"], CR=en["Ep_amp"] / mo["Ep_amp_mod"],
@@ -297,7 +308,46 @@ def run_study(study_yaml, out_dir):
     return rows
 
 
+def draws(study_yaml, n, bench_kernels=None):
+    """n draws of the first trial as the uncertainty stage makes them: white noise (2 N per
+    force channel, 1 mm per marker coordinate, the bundled trials' own), 1 % mass, 5 mm
+    lengths, then the whole chain in memory. Prints the median per draw; with bench_kernels,
+    quadwalk's BM_UncertaintyDraw (the same draw in C++) and the ratio."""
+    dog, trial_dir = study_trials(study_yaml)[0]
+    mass = float(dog["mass_kg"])
+    Lh, Lf, B = float(dog["hindlimb_m"]), float(dog["forelimb_m"]), float(dog["back_m"])
+    _, grf = read_csv(os.path.join(trial_dir, "grf.csv"))
+    mh, mk = read_csv(os.path.join(trial_dir, "markers.csv"))
+    rng = np.random.default_rng(1)
+    times = []
+    for _ in range(n):
+        t0 = time.perf_counter()
+        g = grf.copy()
+        g[:, 1:4] += 2.0 * rng.standard_normal(g[:, 1:4].shape)
+        m = mk.copy()
+        m[:, 1:] += 0.001 * rng.standard_normal(m[:, 1:].shape)  # NaN stays NaN
+        dl = 0.005 * rng.standard_normal(3)
+        chain(g, mh, m, mass * (1 + 0.01 * rng.standard_normal()), Lh + dl[0], Lf + dl[1],
+              B + dl[2])
+        times.append(time.perf_counter() - t0)
+    py_us = 1e6 * float(np.median(times))
+    print("baseline: %d draws of %s, median %.0f us per draw" % (n, trial_dir, py_us))
+    if bench_kernels:
+        import json
+        import subprocess
+        out = subprocess.run([bench_kernels, "--benchmark_filter=BM_UncertaintyDraw",
+                              "--benchmark_repetitions=5", "--benchmark_format=json"],
+                             check=True, capture_output=True, text=True).stdout
+        runs = [b for b in json.loads(out)["benchmarks"] if b.get("aggregate_name") == "median"]
+        cpp_us = runs[0]["cpu_time"]  # microseconds (the benchmark's unit)
+        print("quadwalk: BM_UncertaintyDraw median %.0f us per draw (CPU)" % cpp_us)
+        print("ratio: %.1fx (goal: at least 30x)" % (py_us / cpp_us))
+
+
 if __name__ == "__main__":
+    if len(sys.argv) > 1 and sys.argv[1] == "--draws":
+        draws(sys.argv[3], int(sys.argv[2]), sys.argv[4] if len(sys.argv) > 4 else None)
+        sys.exit(0)
     t0 = time.perf_counter()
     rows = run_study(sys.argv[1], sys.argv[2])
     dt = time.perf_counter() - t0

@@ -19,14 +19,17 @@
 #include <random>
 #include <vector>
 
+#include "pipeline/lib/chain.hpp"
 #include "pipeline/lib/config.hpp"
 #include "pipeline/lib/trial_runner.hpp"
+#include "pipeline/lib/uncertainty_stage.hpp"
 #include "stages/com/com.hpp"
 #include "stages/energetics/energetics.hpp"
 #include "stages/events/events.hpp"
 #include "stages/filter/filter.hpp"
 #include "stages/filter/zero_lag.hpp"
 #include "stages/load/trial_folder.hpp"
+#include "stages/uncertainty/uncertainty.hpp"
 
 #ifndef QUADWALK_SOURCE_DIR
 #error "QUADWALK_SOURCE_DIR must be defined"
@@ -246,6 +249,32 @@ void BM_TrialChain(benchmark::State& state) {
   state.SetLabel(t.dog.id + "/" + trial_name(t.dir) + ", all stages + HDF5 write");
 }
 BENCHMARK(BM_TrialChain)->Unit(benchmark::kMillisecond);
+
+// One Monte Carlo draw of the uncertainty stage (issue 17): the raw record perturbed by the
+// measurement model, then filter -> events -> com -> energetics -> model (with its energy
+// match) in memory through run_chain, as pipeline/lib/uncertainty_stage.cpp does per draw.
+void BM_UncertaintyDraw(benchmark::State& state) {
+  const Trial& t = sample_trial();
+  UncertaintyParams up;
+  const uncertainty::NoiseModel noise = uncertainty::estimate_noise(t.raw, t.filter, up);
+  StageContext context;
+  context.dog = &t.dog;
+  context.trial_dir = t.dir;
+  keep_freed_memory_for_draws();  // as the stage does before its first draw
+  long d = 0;
+  for (auto _ : state) {
+    uncertainty::NormalStream rng(uncertainty::draw_seed(1, t.dog.id, "bench", d++));
+    StageData data;
+    data.put("raw", uncertainty::perturbed_raw(t.raw, noise, rng));
+    const Subject dog = uncertainty::perturbed_subject(t.dog, noise, rng);
+    StageContext c = context;
+    c.dog = &dog;
+    run_chain(builtin_registry(), t.dog.params, c, data);  // uncertainty itself is off here
+    benchmark::DoNotOptimize(data.has("model"));
+  }
+  state.SetLabel(t.dog.id + "/" + trial_name(t.dir) + ", perturb + 5 stages in memory");
+}
+BENCHMARK(BM_UncertaintyDraw)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

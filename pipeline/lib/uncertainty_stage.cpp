@@ -2,6 +2,10 @@
 
 #include <cmath>
 #include <limits>
+#include <mutex>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "pipeline/lib/chain.hpp"
 #include "pipeline/lib/params.hpp"
@@ -69,6 +73,7 @@ std::string trial_of(const StageContext& c) {
 
 U compute(const StageContext& c, const StageData& in, const P& p) {
   if (!c.params || !c.dog) throw std::logic_error("uncertainty: computed outside run_chain");
+  keep_freed_memory_for_draws();
   const ParamSet& params = *c.params;
   // The stages a draw re-runs: every stage before this one.
   std::vector<const StageDecl*> before;
@@ -166,6 +171,16 @@ h5::Layout<U> layout() {
 }
 
 }  // namespace
+
+void keep_freed_memory_for_draws() {
+#if defined(__GLIBC__)
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 64 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  });
+#endif
+}
 
 const StageDecl& uncertainty_stage() {
   static const StageDecl decl =

@@ -13,4 +13,10 @@ namespace quadwalk {
 
 const StageDecl& uncertainty_stage();
 
+// Keeps freed memory in the process (glibc: no trimming, no mmap for blocks below 64 MiB): a
+// draw allocates and frees the same few MiB hundreds of times, and returning them to the
+// system each time cost as much as the model (page faults; docs/performance.md). Called once
+// before the first draw; the process keeps its peak heap, a few MiB.
+void keep_freed_memory_for_draws();
+
 }  // namespace quadwalk
