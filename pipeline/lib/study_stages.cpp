@@ -141,8 +141,8 @@ const std::vector<StudyStage>& study_stages() {
        .outputs = fixed({"trials.csv"}),
        .build = [](StudyBuild& b) { b.put("trials.csv", trials_csv(b.study)); }},
       {.name = "table1",
-       .version = 1,
-       .reads = {StudyInput::trial_rows, StudyInput::dogs},
+       .version = 2,  // the bootstrap intervals of the means (issue 17)
+       .reads = {StudyInput::trial_rows, StudyInput::dogs, StudyInput::uncertainty},
        .outputs = fixed({"table1.csv"}),
        .build = [](StudyBuild& b) { b.put("table1.csv", table1_csv(b.study)); }},
       {.name = "fig4_fits",

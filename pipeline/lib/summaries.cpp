@@ -1,5 +1,7 @@
 #include "pipeline/lib/summaries.hpp"
 
+#include "pipeline/lib/uncertainty_summary.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -194,13 +196,17 @@ std::string trials_csv(const StudySummary& s) {
 std::string table1_csv(const StudySummary& s) {
   std::string t1 =
       "dog,breed,sex,mass_kg,hindlimb_m,back_m,forelimb_m,n_trials,theta_hind_mean_deg,"
-      "theta_hind_sd_deg,phase_mean_pct,phase_sd_pct\n";
+      "theta_hind_sd_deg,phase_mean_pct,phase_sd_pct,theta_hind_lo95_deg,theta_hind_hi95_deg,"
+      "phase_lo95_pct,phase_hi95_pct\n";
   for (const auto& r : table1(s)) {
+    const Table1Bootstrap b = table1_bootstrap(s, r.dog.id);
     t1 += csv_text(r.dog.id) + "," + csv_text(r.dog.breed) + "," + csv_text(r.dog.sex) + "," +
           exact(r.dog.mass_kg) + "," + exact(r.dog.hindlimb_m) + "," + exact(r.dog.back_m) + "," +
           exact(r.dog.forelimb_m) + "," + std::to_string(r.n_trials) + "," +
           g6(r.theta_hind_mean_deg) + "," + g6(r.theta_hind_sd_deg) + "," + g6(r.phase_mean_pct) +
-          "," + g6(r.phase_sd_pct) + "\n";
+          "," + g6(r.phase_sd_pct) + "," + g6(b.theta_hind_deg.first) + "," +
+          g6(b.theta_hind_deg.second) + "," + g6(b.phase_pct.first) + "," + g6(b.phase_pct.second) +
+          "\n";
   }
   return t1;
 }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string_view>
 
 #include "pipeline/lib/summary.hpp"
 #include "pipeline/lib/uncertainty_stage.hpp"
@@ -55,6 +56,28 @@ bool any_uncertainty(const StudySummary& s) {
     if (s.trials[i].ok() && !trial_uncertainty_hash(s.trial_files[i]).empty()) return true;
   }
   return false;
+}
+
+Table1Bootstrap table1_bootstrap(const StudySummary& s, const std::string& dog) {
+  const std::size_t theta_q = 3, phase_q = 2;  // kQuantities: theta_hind_deg, phase_pct
+  static_assert(std::string_view(uncertainty::kQuantities[3].name) == "theta_hind_deg");
+  static_assert(std::string_view(uncertainty::kQuantities[2].name) == "phase_pct");
+  std::vector<std::vector<double>> theta, phase;
+  for (std::size_t i = 0; i < s.trials.size(); ++i) {
+    const TrialSummary& t = s.trials[i];
+    if (t.dog != dog || !t.ok() || !t.number("theta_hind_deg")) continue;
+    std::optional<uncertainty::UncertaintyOutput> u;
+    if (i < s.trial_files.size() && !trial_uncertainty_hash(s.trial_files[i]).empty()) {
+      u = read_trial_uncertainty(s.trial_files[i]);
+    }
+    theta.push_back(u ? u->measurement[theta_q] : std::vector<double>{*t.number("theta_hind_deg")});
+    const auto ph = t.number("phase_pct");
+    phase.push_back(u ? u->measurement[phase_q] : std::vector<double>{ph ? *ph : std::nan("")});
+  }
+  // One seed per dog, from its name: the interval does not depend on the other dogs.
+  const std::uint64_t seed = uncertainty::draw_seed(1, dog, "table1", 0);
+  return {uncertainty::bootstrap_mean_interval(theta, seed),
+          uncertainty::bootstrap_mean_interval(phase, seed + 1)};
 }
 
 std::string uncertainty_csv_header() {

@@ -20,6 +20,14 @@ std::optional<uncertainty::UncertaintyOutput> read_trial_uncertainty(
 // Whether any trial of the study has the group.
 bool any_uncertainty(const StudySummary& s);
 
+// Table 1's bootstrap columns of one dog: the 95 % intervals of its mean theta_hind and phase
+// (uncertainty::bootstrap_mean_interval over its passed trials, each with its own draws when
+// its file has an /uncertainty group).
+struct Table1Bootstrap {
+  std::pair<double, double> theta_hind_deg, phase_pct;
+};
+Table1Bootstrap table1_bootstrap(const StudySummary& s, const std::string& dog);
+
 // The header: dog,trial,quantity,estimate,mean,sd,lo95,hi95,source.
 std::string uncertainty_csv_header();
 // Every passed trial with the group: per quantity a `measurement` row, a `processing` row when

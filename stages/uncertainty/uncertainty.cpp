@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <utility>
 
 namespace quadwalk::uncertainty {
 namespace {
@@ -269,6 +270,35 @@ Interval total_interval(const Interval& m, const Interval& p) {
   r.lo95 = m.estimate - q(m.estimate - m.lo95, p.estimate - p.lo95);
   r.hi95 = m.estimate + q(m.hi95 - m.estimate, p.hi95 - p.estimate);
   return r;
+}
+
+std::pair<double, double> bootstrap_mean_interval(const std::vector<std::vector<double>>& trials,
+                                                  std::uint64_t seed, int resamples) {
+  std::vector<std::vector<double>> usable;
+  for (const auto& t : trials) {
+    std::vector<double> v;
+    for (const double x : t) {
+      if (std::isfinite(x)) v.push_back(x);
+    }
+    if (!v.empty()) usable.push_back(std::move(v));
+  }
+  if (usable.empty()) return {kNaN, kNaN};
+  NormalStream rng(seed);
+  const std::size_t n = usable.size();
+  auto pick = [&](std::size_t size) {
+    return std::min(size - 1, static_cast<std::size_t>(rng.uniform() * static_cast<double>(size)));
+  };
+  std::vector<double> means;
+  means.reserve(static_cast<std::size_t>(resamples));
+  for (int b = 0; b < resamples; ++b) {
+    double sum = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto& values = usable[pick(n)];
+      sum += values[pick(values.size())];
+    }
+    means.push_back(sum / static_cast<double>(n));
+  }
+  return {quantile(means, 0.025), quantile(std::move(means), 0.975)};
 }
 
 std::vector<std::string> split_list(const std::string& text) {

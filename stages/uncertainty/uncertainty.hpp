@@ -136,6 +136,14 @@ struct UncertaintyOutput {
   long draws = 0, failed_draws = 0, seed = 0;
 };
 
+// Per dog: the 95 % bootstrap interval (2.5/97.5 % quantiles) of the mean over its trials.
+// Each of `resamples` resamples draws the trials with replacement, and each drawn trial gives
+// one of its own values, picked at random: its Monte Carlo draws, or its one estimate when it
+// has none. So the interval carries both the trial-to-trial scatter and each trial's own
+// measurement uncertainty. Seeded: the same interval every time. NaN when no trial has a value.
+std::pair<double, double> bootstrap_mean_interval(const std::vector<std::vector<double>>& trials,
+                                                  std::uint64_t seed, int resamples = 2000);
+
 // The ';'-separated fields of a label list ("" gives none).
 std::vector<std::string> split_list(const std::string& text);
 

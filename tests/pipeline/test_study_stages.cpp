@@ -120,7 +120,7 @@ TEST(StudyStages, SecondRunRebuildsNothingAndLeavesEveryFileAlone) {
   EXPECT_EQ(fixture::read_text(out / "summary/trials.csv"), expected);
   // Table 1 of dogA: theta_hind 24..27 deg: mean 25.5, s.d. sqrt(5/3).
   EXPECT_NE(fixture::read_text(out / "summary/table1.csv")
-                .find("dogA,Collie,male,21.7,0.46,0.52,0.47,4,25.5,1.29099,11.5,1.29099\n"),
+                .find("dogA,Collie,male,21.7,0.46,0.52,0.47,4,25.5,1.29099,11.5,1.29099,"),
             std::string::npos);
 
   // The recorded hash is the SHA-256 of the documented text (name, version, quadwalk version,
@@ -205,12 +205,12 @@ TEST(StudyStages, VersionChangeRebuildsTheStageAndTheStagesAfterIt) {
   run_study_stages(s, out.path(), tables_only());
   std::vector<StudyStage> bumped = study_stages();
   for (auto& st : bumped) {
-    if (st.name == "table1") st.version = 2;
+    if (st.name == "table1") st.version = 3;
   }
   // The report comes after table1 (it embeds Table 1).
   EXPECT_EQ(run_study_stages(s, out.path(), tables_only(), bumped).rebuilt,
             (Names{"table1", "report"}));
-  EXPECT_EQ(records(out.path())["stages"]["table1"]["version"], 2);
+  EXPECT_EQ(records(out.path())["stages"]["table1"]["version"], 3);
   EXPECT_TRUE(run_study_stages(s, out.path(), tables_only(), bumped).rebuilt.empty());
 
   std::vector<StudyStage> fits_bumped = study_stages();
@@ -218,7 +218,7 @@ TEST(StudyStages, VersionChangeRebuildsTheStageAndTheStagesAfterIt) {
     if (st.name == "fig4_fits") st.version = 7;
   }
   EXPECT_EQ(run_study_stages(s, out.path(), tables_only(), fits_bumped).rebuilt,
-            (Names{"table1", "fig4_fits", "report"}));  // table1 back at version 1
+            (Names{"table1", "fig4_fits", "report"}));  // table1 back at version 2
 }
 
 TEST(StudyStages, FailedStageRecordsNoHashAndIsRetried) {

@@ -200,3 +200,24 @@ TEST(ProcessingChoices, CoverTheIssuesList) {
   EXPECT_EQ(split_list("a;b;"), (std::vector<std::string>{"a", "b", ""}));
   EXPECT_TRUE(split_list("").empty());
 }
+
+TEST(BootstrapMean, ResamplesTrialsAndTheirOwnDraws) {
+  // Two trials of one value each, 1 and 3: a resampled mean is 1, 2 or 3 with probabilities
+  // 1/4, 1/2, 1/4, so the 2.5 and 97.5 % quantiles are 1 and 3.
+  const auto two = bootstrap_mean_interval({{1.0}, {3.0}}, 9);
+  EXPECT_DOUBLE_EQ(two.first, 1.0);
+  EXPECT_DOUBLE_EQ(two.second, 3.0);
+  // One trial whose draws are +-1 about 5 (each equally often): the mean of one pick is 4 or 6.
+  const auto one = bootstrap_mean_interval({{4.0, 6.0, std::nan("")}}, 9);
+  EXPECT_DOUBLE_EQ(one.first, 4.0);
+  EXPECT_DOUBLE_EQ(one.second, 6.0);
+  // Many trials from N(10, 2^2), no draws: the interval of the mean is about 10 +- 1.96 * 2 /
+  // sqrt(n).
+  NormalStream rng(4);
+  std::vector<std::vector<double>> trials;
+  for (int i = 0; i < 400; ++i) trials.push_back({10.0 + 2.0 * rng.normal()});
+  const auto many = bootstrap_mean_interval(trials, 9);
+  EXPECT_NEAR(many.second - many.first, 2 * 1.96 * 2.0 / 20.0, 0.03);
+  EXPECT_TRUE(std::isnan(bootstrap_mean_interval({{std::nan("")}}, 1).first));
+  EXPECT_EQ(bootstrap_mean_interval(trials, 9), many);  // seeded
+}
