@@ -14,6 +14,7 @@
 #include "pipeline/lib/trial_runner.hpp"
 #include "stages/common/h5store.hpp"
 #include "stages/common/param_field.hpp"
+#include "stages/uncertainty/params.hpp"
 #include "tests/pipeline/trial_fixture.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -102,7 +103,11 @@ void expect_same_groups(const H5::Group& a, const H5::Group& b, const std::strin
 
 TEST(StageLayouts, EveryStageReadsBackWhatItWrote) {
   const TempDir tmp = TempDir::for_current_test();
-  const DogConfig dog = load_dog_file(fixture::source_dir() / "config/dogs/dog3.yaml");
+  DogConfig dog = load_dog_file(fixture::source_dir() / "config/dogs/dog3.yaml");
+  // The optional uncertainty stage on (few draws), so its group is read back too.
+  auto& u = dog.params.get<UncertaintyParams>("uncertainty");
+  u.requested = true;
+  u.draws = 3;
   const TrialRun run =
       process_trial(fixture::source_dir() / "sample_trials/dog3/trial_01", dog, tmp / "out");
   ASSERT_TRUE(run.summary.ok()) << run.summary.status;
