@@ -146,8 +146,8 @@ const std::vector<StudyStage>& study_stages() {
        .outputs = fixed({"table1.csv"}),
        .build = [](StudyBuild& b) { b.put("table1.csv", table1_csv(b.study)); }},
       {.name = "fig4_fits",
-       .version = 1,
-       .reads = {StudyInput::trial_rows, StudyInput::dogs},
+       .version = 2,  // the bootstrap intervals of the fits (issue 17)
+       .reads = {StudyInput::trial_rows, StudyInput::dogs, StudyInput::uncertainty},
        .outputs = fixed({"fig4_fits.csv", "fig4_data.csv", "fig4_caption.txt"}),
        .build =
            [](StudyBuild& b) {

@@ -217,7 +217,10 @@ Fig4Texts fig4_texts(const StudySummary& s) {
   std::string& fits = out.fits;
   std::string& data = out.data;
   std::string& caption = out.caption;
-  fits = "dog,quantity,included,n,c0,c1,c2,r2,froude_min,froude_max\n";
+  fits =
+      "dog,quantity,included,n,c0,c1,c2,r2,froude_min,froude_max,c0_lo95,c0_hi95,c1_lo95,"
+      "c1_hi95,c2_lo95,c2_hi95,froude_at_max,froude_at_max_lo95,froude_at_max_hi95,slope_mid,"
+      "slope_mid_lo95,slope_mid_hi95\n";
   data = "dog,froude,ER,CR\n";
   caption =
       "Fig. 4. Compression ratio CR (left axis, filled symbols) and energy recovery ER (right "
@@ -236,8 +239,19 @@ Fig4Texts fig4_texts(const StudySummary& s) {
         fits += ",,,";
       }
       const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
-      fits += "," + (x.empty() ? std::string() : g6(*lo)) + "," +
-              (x.empty() ? std::string() : g6(*hi)) + "\n";
+      fits +=
+          "," + (x.empty() ? std::string() : g6(*lo)) + "," + (x.empty() ? std::string() : g6(*hi));
+      // The bootstrap intervals (trials resampled with their own draws; uncertainty_summary.hpp).
+      const double mid = x.empty() ? 0.0 : 0.5 * (*lo + *hi);
+      const FitBootstrap b = fig4_bootstrap(s, f.dog, q, mid);
+      for (const auto& [clo, chi] : b.coeffs) fits += "," + g6(clo) + "," + g6(chi);
+      const bool er = std::string(q) == "ER";
+      const bool has_max = er && fit && fit->coeffs[2] < 0;
+      fits += "," + (has_max ? g6(-fit->coeffs[1] / (2.0 * fit->coeffs[2])) : std::string()) + "," +
+              (er ? g6(b.froude_at_max.first) : "") + "," + (er ? g6(b.froude_at_max.second) : "");
+      const bool cr = !er && fit;
+      fits += "," + (cr ? g6(fit->coeffs[1] + 2.0 * fit->coeffs[2] * mid) : std::string()) + "," +
+              (cr ? g6(b.slope_mid.first) : "") + "," + (cr ? g6(b.slope_mid.second) : "") + "\n";
     };
     fit_row("CR", f.cr_fit, f.froude_cr);
     fit_row("ER", f.er_fit, f.froude);

@@ -2,10 +2,12 @@
 
 #include <H5Cpp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string_view>
 
+#include "pipeline/lib/fits.hpp"
 #include "pipeline/lib/summary.hpp"
 #include "pipeline/lib/uncertainty_stage.hpp"
 #include "stages/common/h5store.hpp"
@@ -78,6 +80,68 @@ Table1Bootstrap table1_bootstrap(const StudySummary& s, const std::string& dog) 
   const std::uint64_t seed = uncertainty::draw_seed(1, dog, "table1", 0);
   return {uncertainty::bootstrap_mean_interval(theta, seed),
           uncertainty::bootstrap_mean_interval(phase, seed + 1)};
+}
+
+FitBootstrap fig4_bootstrap(const StudySummary& s, const std::string& dog,
+                            const std::string& quantity, double froude_mid) {
+  const std::size_t froude_q = 5, value_q = quantity == "ER" ? 0 : 1;
+  static_assert(std::string_view(uncertainty::kQuantities[5].name) == "froude");
+  static_assert(std::string_view(uncertainty::kQuantities[0].name) == "ER");
+  static_assert(std::string_view(uncertainty::kQuantities[1].name) == "CR");
+  // Per trial: its (Froude, value) pairs, one per finite draw.
+  std::vector<std::vector<std::pair<double, double>>> trials;
+  for (std::size_t i = 0; i < s.trials.size(); ++i) {
+    const TrialSummary& t = s.trials[i];
+    if (t.dog != dog || !t.ok() || !t.number("froude") || !t.number(quantity)) continue;
+    std::vector<std::pair<double, double>> pairs;
+    if (i < s.trial_files.size() && !trial_uncertainty_hash(s.trial_files[i]).empty()) {
+      const auto u = read_trial_uncertainty(s.trial_files[i]);
+      for (std::size_t d = 0; u && d < u->measurement[froude_q].size(); ++d) {
+        const double x = u->measurement[froude_q][d], y = u->measurement[value_q][d];
+        if (std::isfinite(x) && std::isfinite(y)) pairs.emplace_back(x, y);
+      }
+    }
+    if (pairs.empty()) pairs.emplace_back(*t.number("froude"), *t.number(quantity));
+    trials.push_back(std::move(pairs));
+  }
+  FitBootstrap out;
+  const double nan = std::nan("");
+  out.coeffs.fill({nan, nan});
+  out.froude_at_max = out.slope_mid = {nan, nan};
+  if (trials.size() < 3) return out;
+  uncertainty::NormalStream rng(uncertainty::draw_seed(1, dog, "fig4_" + quantity, 0));
+  auto pick = [&](std::size_t size) {
+    return std::min(size - 1, static_cast<std::size_t>(rng.uniform() * static_cast<double>(size)));
+  };
+  std::array<std::vector<double>, 3> c;
+  std::vector<double> at_max, slope;
+  for (int b = 0; b < 1000; ++b) {
+    std::vector<double> x, y;
+    for (std::size_t k = 0; k < trials.size(); ++k) {
+      const auto& pairs = trials[pick(trials.size())];
+      const auto& p = pairs[pick(pairs.size())];
+      x.push_back(p.first);
+      y.push_back(p.second);
+    }
+    std::vector<double> distinct = x;
+    std::sort(distinct.begin(), distinct.end());
+    if (std::unique(distinct.begin(), distinct.end()) - distinct.begin() < 3) continue;
+    const auto fit = fit_polynomial(x, y, 2);
+    if (!fit) continue;
+    ++out.resamples;
+    for (std::size_t j = 0; j < 3; ++j) c[j].push_back(fit->coeffs[j]);
+    if (fit->coeffs[2] < 0) at_max.push_back(-fit->coeffs[1] / (2.0 * fit->coeffs[2]));
+    slope.push_back(fit->coeffs[1] + 2.0 * fit->coeffs[2] * froude_mid);
+  }
+  auto ci = [](const std::vector<double>& v) {
+    return std::pair{uncertainty::quantile(v, 0.025), uncertainty::quantile(v, 0.975)};
+  };
+  for (std::size_t j = 0; j < 3; ++j) out.coeffs[j] = ci(c[j]);
+  // Only when (nearly) every resample has a maximum: else "where the maximum is" is no question
+  // the data answer.
+  if (static_cast<double>(at_max.size()) >= 0.975 * out.resamples) out.froude_at_max = ci(at_max);
+  out.slope_mid = ci(slope);
+  return out;
 }
 
 std::string uncertainty_csv_header() {

@@ -2,6 +2,7 @@
 // OUT/summary/uncertainty.csv: the intervals of every trial's /uncertainty group
 // (docs/stages/uncertainty.md), one row per trial, quantity and source.
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -27,6 +28,22 @@ struct Table1Bootstrap {
   std::pair<double, double> theta_hind_deg, phase_pct;
 };
 Table1Bootstrap table1_bootstrap(const StudySummary& s, const std::string& dog);
+
+// Fig. 4's bootstrap of one dog's quadratic fit of `quantity` (ER or CR) against Froude: 1,000
+// resamples of its trials with replacement, each resampled trial giving one of its own draws
+// (the same draw for its Froude number and the quantity; its values when it has no draws),
+// each resample fitted again. The 2.5/97.5 % quantiles of each coefficient, of the Froude
+// number of the fit's maximum (over the resamples whose fit has one, c2 < 0; NaN unless at
+// least 97.5 % of them have one) and of the fit's
+// slope at the middle of the dog's Froude range (c1 + 2 c2 x_mid: its mean slope over the
+// range). Resamples with fewer than three distinct Froude numbers are skipped.
+struct FitBootstrap {
+  std::array<std::pair<double, double>, 3> coeffs;
+  std::pair<double, double> froude_at_max, slope_mid;
+  int resamples = 0;  // fitted
+};
+FitBootstrap fig4_bootstrap(const StudySummary& s, const std::string& dog,
+                            const std::string& quantity, double froude_mid);
 
 // The header: dog,trial,quantity,estimate,mean,sd,lo95,hi95,source.
 std::string uncertainty_csv_header();

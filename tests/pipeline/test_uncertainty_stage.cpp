@@ -205,3 +205,35 @@ TEST(UncertaintyStage, ProcessingVariationEqualsRunningWithTheSetting) {
   EXPECT_GE(iv.processing.hi95, iv.processing.estimate);
   EXPECT_GE(iv.total.hi95 - iv.total.lo95, iv.processing.hi95 - iv.processing.lo95);
 }
+
+// Trials exactly on a quadratic, no draws: every resample with three distinct Froude numbers
+// fits it exactly, so each interval closes on the true coefficient, maximum and slope.
+TEST(UncertaintySummary, Fig4BootstrapOfExactQuadraticClosesOnIt) {
+  const TempDir tmp = TempDir::for_current_test();
+  StudySummary s;
+  s.dogs.push_back(DogInfo{"dogA", "", "", 20, 0.5, 0.5, 0.5, false});
+  const double c0 = 0.1, c1 = 4.0, c2 = -8.0;  // maximum at Fr 0.25
+  for (int i = 0; i < 6; ++i) {
+    TrialSummary t;
+    t.dog = "dogA";
+    t.trial = "trial_0" + std::to_string(i + 1);
+    t.status = "ok";
+    const double fr = 0.1 + 0.05 * i;
+    t.set_number("froude", fr);
+    t.set_number("ER", c0 + c1 * fr + c2 * fr * fr);
+    s.trials.push_back(t);
+    s.trial_files.push_back(tmp / (t.trial + ".h5"));  // none: the trials' own values
+  }
+  const FitBootstrap b = fig4_bootstrap(s, "dogA", "ER", 0.225);
+  EXPECT_GT(b.resamples, 900);  // 1000 less those with < 3 distinct points
+  const std::array<double, 3> c = {c0, c1, c2};
+  for (std::size_t j = 0; j < 3; ++j) {
+    EXPECT_NEAR(b.coeffs[j].first, c[j], 1e-9);
+    EXPECT_NEAR(b.coeffs[j].second, c[j], 1e-9);
+  }
+  EXPECT_NEAR(b.froude_at_max.first, 0.25, 1e-9);
+  EXPECT_NEAR(b.froude_at_max.second, 0.25, 1e-9);
+  EXPECT_NEAR(b.slope_mid.first, c1 + 2 * c2 * 0.225, 1e-9);
+  // A dog with two trials cannot be fitted.
+  EXPECT_TRUE(std::isnan(fig4_bootstrap(s, "nobody", "ER", 0.2).coeffs[0].first));
+}
