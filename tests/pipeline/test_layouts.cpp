@@ -15,6 +15,7 @@
 #include "stages/common/field_sink.hpp"
 #include "stages/common/h5store.hpp"
 #include "stages/common/param_field.hpp"
+#include "stages/uncertainty/params.hpp"
 #include "tests/pipeline/trial_fixture.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -99,9 +100,13 @@ void expect_same_groups(const H5::Group& a, const H5::Group& b, const std::strin
   }
 }
 
-// sample_trials/dog3/trial_01 processed into tmp/out.
+// sample_trials/dog3/trial_01 processed into tmp/out, with the optional uncertainty stage on
+// (few draws), so that every stage of the registry has its group.
 TrialRun dog3_trial_01(const TempDir& tmp) {
-  const DogConfig dog = load_dog_file(fixture::source_dir() / "config/dogs/dog3.yaml");
+  DogConfig dog = load_dog_file(fixture::source_dir() / "config/dogs/dog3.yaml");
+  auto& u = dog.params.get<UncertaintyParams>("uncertainty");
+  u.requested = true;
+  u.draws = 3;
   h5::configure_library();
   return process_trial(fixture::source_dir() / "sample_trials/dog3/trial_01", dog, tmp / "out");
 }

@@ -1,0 +1,169 @@
+#include "pipeline/lib/uncertainty_summary.hpp"
+
+#include <H5Cpp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string_view>
+
+#include "pipeline/lib/fits.hpp"
+#include "pipeline/lib/summary.hpp"
+#include "pipeline/lib/uncertainty_stage.hpp"
+#include "stages/common/h5store.hpp"
+
+namespace fs = std::filesystem;
+
+namespace quadwalk {
+namespace {
+
+std::string g6(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string row(const TrialSummary& t, const char* quantity, const uncertainty::Interval& i,
+                const char* source) {
+  return csv_text(t.dog) + "," + csv_text(t.trial) + "," + quantity + "," + g6(i.estimate) + "," +
+         g6(i.mean) + "," + g6(i.sd) + "," + g6(i.lo95) + "," + g6(i.hi95) + "," + source + "\n";
+}
+
+}  // namespace
+
+std::string trial_uncertainty_hash(const fs::path& h5_file) {
+  const std::string name = uncertainty_stage().name;
+  try {
+    h5::quiet_errors();
+    const H5::H5File f(h5_file.string(), H5F_ACC_RDONLY);
+    if (!f.nameExists(name)) return "";
+    const H5::Group g = f.openGroup(name);
+    return h5::has_attr(g, "input_hash") ? h5::attr_string(g, "input_hash") : "";
+  } catch (const H5::Exception&) {
+    return "";
+  }
+}
+
+std::optional<uncertainty::UncertaintyOutput> read_trial_uncertainty(const fs::path& h5_file) {
+  const StageDecl& decl = uncertainty_stage();
+  h5::quiet_errors();
+  const H5::H5File f(h5_file.string(), H5F_ACC_RDONLY);
+  if (!f.nameExists(decl.name)) return std::nullopt;
+  return std::any_cast<uncertainty::UncertaintyOutput>(decl.read(f.openGroup(decl.name)));
+}
+
+bool any_uncertainty(const StudySummary& s) {
+  for (std::size_t i = 0; i < s.trials.size() && i < s.trial_files.size(); ++i) {
+    if (s.trials[i].ok() && !trial_uncertainty_hash(s.trial_files[i]).empty()) return true;
+  }
+  return false;
+}
+
+Table1Bootstrap table1_bootstrap(const StudySummary& s, const std::string& dog) {
+  const std::size_t theta_q = 3, phase_q = 2;  // kQuantities: theta_hind_deg, phase_pct
+  static_assert(std::string_view(uncertainty::kQuantities[3].name) == "theta_hind_deg");
+  static_assert(std::string_view(uncertainty::kQuantities[2].name) == "phase_pct");
+  std::vector<std::vector<double>> theta, phase;
+  for (std::size_t i = 0; i < s.trials.size(); ++i) {
+    const TrialSummary& t = s.trials[i];
+    if (t.dog != dog || !t.ok() || !t.number("theta_hind_deg")) continue;
+    std::optional<uncertainty::UncertaintyOutput> u;
+    if (i < s.trial_files.size() && !trial_uncertainty_hash(s.trial_files[i]).empty()) {
+      u = read_trial_uncertainty(s.trial_files[i]);
+    }
+    theta.push_back(u ? u->measurement[theta_q] : std::vector<double>{*t.number("theta_hind_deg")});
+    const auto ph = t.number("phase_pct");
+    phase.push_back(u ? u->measurement[phase_q] : std::vector<double>{ph ? *ph : std::nan("")});
+  }
+  // One seed per dog, from its name: the interval does not depend on the other dogs.
+  const std::uint64_t seed = uncertainty::draw_seed(1, dog, "table1", 0);
+  return {uncertainty::bootstrap_mean_interval(theta, seed),
+          uncertainty::bootstrap_mean_interval(phase, seed + 1)};
+}
+
+FitBootstrap fig4_bootstrap(const StudySummary& s, const std::string& dog,
+                            const std::string& quantity, double froude_mid) {
+  const std::size_t froude_q = 5, value_q = quantity == "ER" ? 0 : 1;
+  static_assert(std::string_view(uncertainty::kQuantities[5].name) == "froude");
+  static_assert(std::string_view(uncertainty::kQuantities[0].name) == "ER");
+  static_assert(std::string_view(uncertainty::kQuantities[1].name) == "CR");
+  // Per trial: its (Froude, value) pairs, one per finite draw.
+  std::vector<std::vector<std::pair<double, double>>> trials;
+  for (std::size_t i = 0; i < s.trials.size(); ++i) {
+    const TrialSummary& t = s.trials[i];
+    if (t.dog != dog || !t.ok() || !t.number("froude") || !t.number(quantity)) continue;
+    std::vector<std::pair<double, double>> pairs;
+    if (i < s.trial_files.size() && !trial_uncertainty_hash(s.trial_files[i]).empty()) {
+      const auto u = read_trial_uncertainty(s.trial_files[i]);
+      for (std::size_t d = 0; u && d < u->measurement[froude_q].size(); ++d) {
+        const double x = u->measurement[froude_q][d], y = u->measurement[value_q][d];
+        if (std::isfinite(x) && std::isfinite(y)) pairs.emplace_back(x, y);
+      }
+    }
+    if (pairs.empty()) pairs.emplace_back(*t.number("froude"), *t.number(quantity));
+    trials.push_back(std::move(pairs));
+  }
+  FitBootstrap out;
+  const double nan = std::nan("");
+  out.coeffs.fill({nan, nan});
+  out.froude_at_max = out.slope_mid = {nan, nan};
+  if (trials.size() < 3) return out;
+  uncertainty::NormalStream rng(uncertainty::draw_seed(1, dog, "fig4_" + quantity, 0));
+  auto pick = [&](std::size_t size) {
+    return std::min(size - 1, static_cast<std::size_t>(rng.uniform() * static_cast<double>(size)));
+  };
+  std::array<std::vector<double>, 3> c;
+  std::vector<double> at_max, slope;
+  for (int b = 0; b < 1000; ++b) {
+    std::vector<double> x, y;
+    for (std::size_t k = 0; k < trials.size(); ++k) {
+      const auto& pairs = trials[pick(trials.size())];
+      const auto& p = pairs[pick(pairs.size())];
+      x.push_back(p.first);
+      y.push_back(p.second);
+    }
+    std::vector<double> distinct = x;
+    std::sort(distinct.begin(), distinct.end());
+    if (std::unique(distinct.begin(), distinct.end()) - distinct.begin() < 3) continue;
+    const auto fit = fit_polynomial(x, y, 2);
+    if (!fit) continue;
+    ++out.resamples;
+    for (std::size_t j = 0; j < 3; ++j) c[j].push_back(fit->coeffs[j]);
+    if (fit->coeffs[2] < 0) at_max.push_back(-fit->coeffs[1] / (2.0 * fit->coeffs[2]));
+    slope.push_back(fit->coeffs[1] + 2.0 * fit->coeffs[2] * froude_mid);
+  }
+  auto ci = [](const std::vector<double>& v) {
+    return std::pair{uncertainty::quantile(v, 0.025), uncertainty::quantile(v, 0.975)};
+  };
+  for (std::size_t j = 0; j < 3; ++j) out.coeffs[j] = ci(c[j]);
+  // Only when (nearly) every resample has a maximum: else "where the maximum is" is no question
+  // the data answer.
+  if (static_cast<double>(at_max.size()) >= 0.975 * out.resamples) out.froude_at_max = ci(at_max);
+  out.slope_mid = ci(slope);
+  return out;
+}
+
+std::string uncertainty_csv_header() {
+  return "dog,trial,quantity,estimate,mean,sd,lo95,hi95,source";
+}
+
+std::string uncertainty_csv(const StudySummary& s) {
+  std::string out = uncertainty_csv_header() + "\n";
+  for (std::size_t i = 0; i < s.trials.size() && i < s.trial_files.size(); ++i) {
+    if (!s.trials[i].ok()) continue;
+    const auto u = read_trial_uncertainty(s.trial_files[i]);
+    if (!u) continue;
+    const bool processing = !u->processing_choices.empty();
+    for (std::size_t q = 0; q < uncertainty::kQuantityCount; ++q) {
+      const char* name = uncertainty::kQuantities[q].name;
+      const uncertainty::QuantityIntervals iv = uncertainty::intervals(*u, q);
+      out += row(s.trials[i], name, iv.measurement, "measurement");
+      if (processing) out += row(s.trials[i], name, iv.processing, "processing");
+      out += row(s.trials[i], name, iv.total, "total");
+    }
+  }
+  return out;
+}
+
+}  // namespace quadwalk

@@ -1,0 +1,55 @@
+#pragma once
+// OUT/summary/uncertainty.csv: the intervals of every trial's /uncertainty group
+// (docs/stages/uncertainty.md), one row per trial, quantity and source.
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "pipeline/lib/summaries.hpp"
+#include "stages/uncertainty/uncertainty.hpp"
+
+namespace quadwalk {
+
+// The input_hash of a trial file's /uncertainty group; "" when it has none (the analysis was
+// off, the trial failed) or the file cannot be read.
+std::string trial_uncertainty_hash(const std::filesystem::path& h5_file);
+// The group read back through the stage's layout; nullopt when the file has none.
+std::optional<uncertainty::UncertaintyOutput> read_trial_uncertainty(
+    const std::filesystem::path& h5_file);
+// Whether any trial of the study has the group.
+bool any_uncertainty(const StudySummary& s);
+
+// Table 1's bootstrap columns of one dog: the 95 % intervals of its mean theta_hind and phase
+// (uncertainty::bootstrap_mean_interval over its passed trials, each with its own draws when
+// its file has an /uncertainty group).
+struct Table1Bootstrap {
+  std::pair<double, double> theta_hind_deg, phase_pct;
+};
+Table1Bootstrap table1_bootstrap(const StudySummary& s, const std::string& dog);
+
+// Fig. 4's bootstrap of one dog's quadratic fit of `quantity` (ER or CR) against Froude: 1,000
+// resamples of its trials with replacement, each resampled trial giving one of its own draws
+// (the same draw for its Froude number and the quantity; its values when it has no draws),
+// each resample fitted again. The 2.5/97.5 % quantiles of each coefficient, of the Froude
+// number of the fit's maximum (over the resamples whose fit has one, c2 < 0; NaN unless at
+// least 97.5 % of them have one) and of the fit's
+// slope at the middle of the dog's Froude range (c1 + 2 c2 x_mid: its mean slope over the
+// range). Resamples with fewer than three distinct Froude numbers are skipped.
+struct FitBootstrap {
+  std::array<std::pair<double, double>, 3> coeffs;
+  std::pair<double, double> froude_at_max, slope_mid;
+  int resamples = 0;  // fitted
+};
+FitBootstrap fig4_bootstrap(const StudySummary& s, const std::string& dog,
+                            const std::string& quantity, double froude_mid);
+
+// The header: dog,trial,quantity,estimate,mean,sd,lo95,hi95,source.
+std::string uncertainty_csv_header();
+// Every passed trial with the group: per quantity a `measurement` row, a `processing` row when
+// processing choices were varied, and a `total` row (the two combined; the measurement
+// interval alone when processing was not varied).
+std::string uncertainty_csv(const StudySummary& s);
+
+}  // namespace quadwalk
