@@ -96,7 +96,8 @@ std::vector<fs::path> render_gnuplot(const fs::path& stem, const std::string& bo
   for (const Terminal& t : kTerminals) {
     header += std::string("if (term eq '") + t.name + "') { set terminal " + t.settings + " size " +
               size_text(width_px, height_px) + (std::string(t.name) == "svg" ? " dynamic" : "") +
-              " font 'DejaVu Sans,10'; set output " + gnuplot_quoted(figure + t.suffix) + " }\n";
+              " font 'DejaVu Sans,10'; if (!exists(\"quadwalk_stdout\")) { set output " +
+              gnuplot_quoted(figure + t.suffix) + " } }\n";
   }
   write_file_atomically(script, header + body);
   std::vector<fs::path> made = {script};
@@ -111,8 +112,11 @@ std::vector<fs::path> render_gnuplot(const fs::path& stem, const std::string& bo
   run.timeout = figure_timeout();
   for (const Terminal& t : kTerminals) {
     // The same script on standard input, the image on standard output (`set output` with no
-    // name): gnuplot opens no file, and the image is written by quadwalk, checked.
-    run.input = std::string("term = '") + t.name + "'\n" + header + "set output\n" + body + "\n";
+    // name; quadwalk_stdout skips the script's own `set output`, which would create the named
+    // file in the working folder): gnuplot opens no file, and the image is written by
+    // quadwalk, checked.
+    run.input = std::string("term = '") + t.name + "'\nquadwalk_stdout = 1\n" + header +
+                "set output\n" + body + "\n";
     const ProcessResult r = run_process({"gnuplot"}, run);
     const fs::path image = fs::path(stem.string() + t.suffix);
     if (!r.ok() || r.out.empty()) {

@@ -35,7 +35,7 @@ std::string row(const TrialSummary& t, const char* quantity, const uncertainty::
 std::string trial_uncertainty_hash(const fs::path& h5_file) {
   const std::string name = uncertainty_stage().name;
   try {
-    h5::quiet_errors();
+    h5::configure_library();
     const H5::H5File f(h5_file.string(), H5F_ACC_RDONLY);
     if (!f.nameExists(name)) return "";
     const H5::Group g = f.openGroup(name);
@@ -47,7 +47,7 @@ std::string trial_uncertainty_hash(const fs::path& h5_file) {
 
 std::optional<uncertainty::UncertaintyOutput> read_trial_uncertainty(const fs::path& h5_file) {
   const StageDecl& decl = uncertainty_stage();
-  h5::quiet_errors();
+  h5::configure_library();
   const H5::H5File f(h5_file.string(), H5F_ACC_RDONLY);
   if (!f.nameExists(decl.name)) return std::nullopt;
   return std::any_cast<uncertainty::UncertaintyOutput>(decl.read(f.openGroup(decl.name)));

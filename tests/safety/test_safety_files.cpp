@@ -174,6 +174,11 @@ TEST(SafetyFiles, QuotesAndShellSyntaxInNamesRunNothingAndFiguresAreDrawn) {
     EXPECT_TRUE(fs::exists(out / "dogA" / (t + ".h5")));
   }
   EXPECT_GT(fs::file_size(out / "summary/fig4.svg"), 1000u);
+  // Nothing lands in the working folder: the kept scripts' own `set output` (for a user's
+  // `gnuplot fig4.gp`) is not run when quadwalk draws (it left empty fig*.png/svg there).
+  for (const auto& e : fs::directory_iterator(tmp.path())) {
+    EXPECT_NE(e.path().filename().string().rfind("fig", 0), 0u) << e.path();
+  }
   for (const char* f : {"FILE", "FILE2", "FILE3"}) {
     EXPECT_TRUE(find_named(tmp.path(), f).empty()) << f << " was created";
     EXPECT_FALSE(fs::exists(fs::current_path() / f)) << f;
