@@ -1,6 +1,10 @@
 # The Python package `quadwalk` (docs/python.md): the C++ extension _quadwalk over the same
 # pipeline library as the CLI, and the pure-Python part, assembled under build/python/quadwalk
 # so that PYTHONPATH=build/python imports it. pyproject.toml builds the same for pip.
+# No link-time optimisation (pybind11 adds it to Release modules unless told): it recompiled the
+# whole pipeline library serially at link time, slowly, with a linker warning, for no speed a
+# user sees (the stages are already optimised; the binding is a thin layer).
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(_quadwalk MODULE src/module.cpp)
 target_link_libraries(_quadwalk PRIVATE quadwalk_pipeline)
 quadwalk_warnings(_quadwalk)
