@@ -19,6 +19,11 @@ function(quadwalk_library name)
   target_link_libraries(${name} PUBLIC ${ARG_DEPS})
   if(QUADWALK_BUILD_PYTHON)
     set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)  # the extension
+    # -fPIC alone lets any global function be replaced at load time, so the compiler stops
+    # inlining and specialising calls between the library's own functions: the CLI, linked
+    # from the same archives, ran the study ~40% slower (docs/performance.md). Nothing here is
+    # meant to be interposed.
+    target_compile_options(${name} PRIVATE -fno-semantic-interposition)
   endif()
   quadwalk_warnings(${name})
 endfunction()

@@ -268,7 +268,7 @@ std::string study_stage_input_text(const StudyStage& stage, const StudySummary& 
         // which rows the file gets.
         for (std::size_t i = 0; i < s.trials.size() && i < s.trial_files.size(); ++i) {
           v += section(s.trials[i].dog + "/" + s.trials[i].trial + (s.trials[i].ok() ? " ok" : ""),
-                       trial_uncertainty_hash(s.trial_files[i]));
+                       trial_uncertainty_hash(s, i));
         }
         break;
     }
@@ -283,6 +283,10 @@ std::string study_stage_input_text(const StudyStage& stage, const StudySummary& 
 StudyStagesResult run_study_stages(const StudySummary& s, const fs::path& out_dir,
                                    const StudyStageOptions& options,
                                    const std::vector<StudyStage>& stages) {
+  // What the summary worked out for an earlier build is worked out again for this one (a caller
+  // may have changed it since).
+  s.uncertainty_hashes.reset();
+  s.fig4_texts_made.reset();
   const fs::path dir = output_folder(out_dir, "summary");
   remove_stale_temporaries(dir);
   const fs::path record_file = dir / kStudyProvenanceFile;

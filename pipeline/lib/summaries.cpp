@@ -212,6 +212,7 @@ std::string table1_csv(const StudySummary& s) {
 }
 
 Fig4Texts fig4_texts(const StudySummary& s) {
+  if (s.fig4_texts_made) return *s.fig4_texts_made;
   Fig4Texts out;
   const auto f4 = fig4(s);
   std::string& fits = out.fits;
@@ -306,6 +307,7 @@ Fig4Texts fig4_texts(const StudySummary& s) {
                        "plot " +
                        plot_cmds + "\n";
   }
+  s.fig4_texts_made = std::make_shared<const Fig4Texts>(out);
   return out;
 }
 

@@ -5,6 +5,7 @@
 // study's example trials, and report.html tying them together.
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -29,12 +30,21 @@ DogInfo dog_info(const DogConfig& dog);
 // The dog's facts as one JSON object (the study record, the summaries' input hash).
 nlohmann::ordered_json dog_info_json(const DogInfo& d);
 
+struct Fig4Texts;
+
 struct StudySummary {
   std::string study;
   std::vector<DogInfo> dogs;                       // in the study's order
   std::vector<TrialSummary> trials;                // in batch order
   std::vector<std::filesystem::path> trial_files;  // OUT/<dog>/<trial>.h5, same order
   std::vector<std::string> fig3_trials;            // "dog/trial"
+
+  // Worked out once, on first use, by the functions that own them (the study stages ask for
+  // them many times, and each costs a pass over every trial file or a bootstrap): each trial
+  // file's /uncertainty input hash ("" without one; trial_uncertainty_hash) and the Fig. 4
+  // texts (fig4_texts). run_study_stages starts each build without them.
+  mutable std::optional<std::vector<std::string>> uncertainty_hashes;
+  mutable std::shared_ptr<const Fig4Texts> fig4_texts_made;
 };
 
 // One row of table1.csv.

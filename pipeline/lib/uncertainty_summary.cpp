@@ -45,6 +45,16 @@ std::string trial_uncertainty_hash(const fs::path& h5_file) {
   }
 }
 
+const std::string& trial_uncertainty_hash(const StudySummary& s, std::size_t i) {
+  if (!s.uncertainty_hashes) {
+    std::vector<std::string> hashes;
+    for (const auto& f : s.trial_files) hashes.push_back(trial_uncertainty_hash(f));
+    s.uncertainty_hashes = std::move(hashes);
+  }
+  static const std::string none;
+  return i < s.uncertainty_hashes->size() ? (*s.uncertainty_hashes)[i] : none;
+}
+
 std::optional<uncertainty::UncertaintyOutput> read_trial_uncertainty(const fs::path& h5_file) {
   const StageDecl& decl = uncertainty_stage();
   h5::configure_library();
@@ -55,7 +65,7 @@ std::optional<uncertainty::UncertaintyOutput> read_trial_uncertainty(const fs::p
 
 bool any_uncertainty(const StudySummary& s) {
   for (std::size_t i = 0; i < s.trials.size() && i < s.trial_files.size(); ++i) {
-    if (s.trials[i].ok() && !trial_uncertainty_hash(s.trial_files[i]).empty()) return true;
+    if (s.trials[i].ok() && !trial_uncertainty_hash(s, i).empty()) return true;
   }
   return false;
 }
@@ -69,7 +79,7 @@ Table1Bootstrap table1_bootstrap(const StudySummary& s, const std::string& dog) 
     const TrialSummary& t = s.trials[i];
     if (t.dog != dog || !t.ok() || !t.number("theta_hind_deg")) continue;
     std::optional<uncertainty::UncertaintyOutput> u;
-    if (i < s.trial_files.size() && !trial_uncertainty_hash(s.trial_files[i]).empty()) {
+    if (i < s.trial_files.size() && !trial_uncertainty_hash(s, i).empty()) {
       u = read_trial_uncertainty(s.trial_files[i]);
     }
     theta.push_back(u ? u->measurement[theta_q] : std::vector<double>{*t.number("theta_hind_deg")});
@@ -94,7 +104,7 @@ FitBootstrap fig4_bootstrap(const StudySummary& s, const std::string& dog,
     const TrialSummary& t = s.trials[i];
     if (t.dog != dog || !t.ok() || !t.number("froude") || !t.number(quantity)) continue;
     std::vector<std::pair<double, double>> pairs;
-    if (i < s.trial_files.size() && !trial_uncertainty_hash(s.trial_files[i]).empty()) {
+    if (i < s.trial_files.size() && !trial_uncertainty_hash(s, i).empty()) {
       const auto u = read_trial_uncertainty(s.trial_files[i]);
       for (std::size_t d = 0; u && d < u->measurement[froude_q].size(); ++d) {
         const double x = u->measurement[froude_q][d], y = u->measurement[value_q][d];

@@ -15,6 +15,9 @@ namespace quadwalk {
 // The input_hash of a trial file's /uncertainty group; "" when it has none (the analysis was
 // off, the trial failed) or the file cannot be read.
 std::string trial_uncertainty_hash(const std::filesystem::path& h5_file);
+// The same for the study's trial `i` (s.trial_files[i]; "" past its end), every file read once
+// per summary (StudySummary::uncertainty_hashes).
+const std::string& trial_uncertainty_hash(const StudySummary& s, std::size_t i);
 // The group read back through the stage's layout; nullopt when the file has none.
 std::optional<uncertainty::UncertaintyOutput> read_trial_uncertainty(
     const std::filesystem::path& h5_file);
