@@ -41,6 +41,10 @@ function(quadwalk_test name)
     QUADWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     QUADWALK_SHARED_DIR="${QUADWALK_SHARED_DIR}")
   quadwalk_warnings(${name})
+  # The test programs' own code at -O1 in optimised builds: the libraries under test keep the
+  # build's optimisation (-O3 in Release), while the googletest-heavy test files, which spend
+  # their time in those libraries, compile in about half the time (CI's 20-minute budget).
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
   if(NOT ARG_TEST_FILTER)
     set(ARG_TEST_FILTER "*")
   endif()

@@ -27,10 +27,11 @@ fi
 
 FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 FLAGS="$FLAGS -fsanitize=fuzzer-no-link"
-# -O1: the usual sanitizer trade-off (fast to build, still fast enough to run, good reports).
+# -O1: the usual sanitizer trade-off (fast to build, still fast enough to run, good reports);
+# line tables only: file:line in every report, without the full debug info that slowed the build.
 mkdir -p "$BUILD"
 CC=clang-14 CXX=clang++-14 cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Debug \
-  -DCMAKE_C_FLAGS_DEBUG="-O1 -g" -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+  -DCMAKE_C_FLAGS_DEBUG="-O1 -gline-tables-only" -DCMAKE_CXX_FLAGS_DEBUG="-O1 -gline-tables-only" \
   -DCMAKE_C_FLAGS="$FLAGS" -DCMAKE_CXX_FLAGS="$FLAGS" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DQUADWALK_WERROR=OFF -DQUADWALK_BUILD_FUZZ=ON -DQUADWALK_BUILD_PYTHON=OFF -DQUADWALK_CRASH_POINTS=6 \
