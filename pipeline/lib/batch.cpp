@@ -53,6 +53,9 @@ TrialRun decode(const std::string& text) {
   return r;
 }
 
+// The one way a job becomes a trial run, for the worker processes and the in-process path (-j 1)
+// alike: the batch's options reach the trial the same way whatever -j is, which is what keeps
+// the summaries' bytes independent of it.
 TrialRun run_one(const BatchJob& job, const BatchOptions& options) {
   return process_trial(job.trial_dir, *job.dog, options.out_dir / job.dog->id,
                        TrialOptions{.force = options.force});

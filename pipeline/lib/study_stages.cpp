@@ -25,8 +25,8 @@ namespace {
 
 using Names = std::vector<std::string>;
 
-std::function<Names(const StudySummary&)> fixed(Names names) {
-  return [names = std::move(names)](const StudySummary&) { return names; };
+std::function<Names(const StudyRun&)> fixed(Names names) {
+  return [names = std::move(names)](const StudyRun&) { return names; };
 }
 
 const Names kFigureSuffixes = {".gp", ".png", ".svg"};
@@ -119,6 +119,42 @@ const char* study_input_name(StudyInput in) {
   return "?";
 }
 
+StudyRun::StudyRun(const StudySummary& study_summary) : summary(study_summary) {
+  for (const auto& f : summary.trial_files) stamps_.push_back(read_uncertainty_stamp(f));
+}
+
+const UncertaintyStamp& StudyRun::uncertainty_stamp(std::size_t i) const {
+  static const UncertaintyStamp none;
+  return i < stamps_.size() ? stamps_[i] : none;
+}
+
+bool StudyRun::any_uncertainty() const {
+  for (std::size_t i = 0; i < summary.trials.size(); ++i) {
+    if (summary.trials[i].ok() && !uncertainty_stamp(i).input_hash.empty()) return true;
+  }
+  return false;
+}
+
+const TrialUncertainties& StudyRun::uncertainties() {
+  if (!uncertainties_) {
+    // Only the trials that passed: no summary uses another's draws.
+    groups_.resize(summary.trials.size());
+    TrialUncertainties u(summary.trials.size(), nullptr);
+    for (std::size_t i = 0; i < summary.trials.size(); ++i) {
+      if (!summary.trials[i].ok() || uncertainty_stamp(i).input_hash.empty()) continue;
+      groups_[i] = read_trial_uncertainty(summary.trial_files[i]);
+      if (groups_[i]) u[i] = &*groups_[i];
+    }
+    uncertainties_ = std::move(u);
+  }
+  return *uncertainties_;
+}
+
+const Fig4Texts& StudyRun::fig4_texts() {
+  if (!fig4_texts_) fig4_texts_ = quadwalk::fig4_texts(summary, uncertainties());
+  return *fig4_texts_;
+}
+
 void StudyBuild::put(const std::string& name, const std::string& text) {
   throw_if_interrupted();
   write_file_atomically(dir / name, text);  // a summary is never half-written
@@ -144,14 +180,15 @@ const std::vector<StudyStage>& study_stages() {
        .version = 2,  // the bootstrap intervals of the means (issue 17)
        .reads = {StudyInput::trial_rows, StudyInput::dogs, StudyInput::uncertainty},
        .outputs = fixed({"table1.csv"}),
-       .build = [](StudyBuild& b) { b.put("table1.csv", table1_csv(b.study)); }},
+       .build =
+           [](StudyBuild& b) { b.put("table1.csv", table1_csv(b.study, b.run.uncertainties())); }},
       {.name = "fig4_fits",
        .version = 2,  // the bootstrap intervals of the fits (issue 17)
        .reads = {StudyInput::trial_rows, StudyInput::dogs, StudyInput::uncertainty},
        .outputs = fixed({"fig4_fits.csv", "fig4_data.csv", "fig4_caption.txt"}),
        .build =
            [](StudyBuild& b) {
-             const Fig4Texts t = fig4_texts(b.study);
+             const Fig4Texts& t = b.run.fig4_texts();
              b.put("fig4_fits.csv", t.fits);
              b.put("fig4_data.csv", t.data);
              b.put("fig4_caption.txt", t.caption);
@@ -162,12 +199,12 @@ const std::vector<StudyStage>& study_stages() {
        .after = {"fig4_fits"},
        .figure = true,
        .outputs =
-           [](const StudySummary& s) {
-             return fig4_texts(s).gnuplot_body.empty() ? Names{} : figure_files("fig4");
+           [](const StudyRun& r) {
+             return fig4_draws_a_dog(r.summary) ? figure_files("fig4") : Names{};
            },
        .build =
            [](StudyBuild& b) {
-             const std::string body = fig4_texts(b.study).gnuplot_body;
+             const std::string& body = b.run.fig4_texts().gnuplot_body;
              if (!body.empty()) draw(b, "fig4", body, 900, 560);
            }},
       {.name = "fig3",
@@ -175,9 +212,9 @@ const std::vector<StudyStage>& study_stages() {
        .reads = {StudyInput::fig3_trials, StudyInput::fig3_trial_files},
        .figure = true,
        .outputs =
-           [](const StudySummary& s) {
+           [](const StudyRun& r) {
              Names out;
-             for (const auto& f : fig3_selection(s)) {
+             for (const auto& f : fig3_selection(r.summary)) {
                for (const auto& n : figure_files(f.stem)) out.push_back(n);
              }
              return out;
@@ -198,12 +235,14 @@ const std::vector<StudyStage>& study_stages() {
        .version = 1,
        .reads = {StudyInput::uncertainty},
        .outputs =
-           [](const StudySummary& s) {
-             return any_uncertainty(s) ? Names{"uncertainty.csv"} : Names{};
+           [](const StudyRun& r) {
+             return r.any_uncertainty() ? Names{"uncertainty.csv"} : Names{};
            },
        .build =
            [](StudyBuild& b) {
-             if (any_uncertainty(b.study)) b.put("uncertainty.csv", uncertainty_csv(b.study));
+             if (b.run.any_uncertainty()) {
+               b.put("uncertainty.csv", uncertainty_csv(b.study, b.run.uncertainties()));
+             }
            }},
       // Embeds Table 1 and Fig. 4's caption, and links to every figure drawn (a placeholder
       // for each one that is not).
@@ -215,16 +254,19 @@ const std::vector<StudyStage>& study_stages() {
        .outputs = fixed({"report.html"}),
        .build =
            [](StudyBuild& b) {
-             b.put("report.html", report_html(b.study, b.figures, figures_drawn(b.study, b.dir)));
+             b.put("report.html",
+                   report_html(b.study, b.run.fig4_texts(),
+                               {.figures = b.figures, .drawn = figures_drawn(b.study, b.dir)}));
            }},
   };
   return stages;
 }
 
-std::string study_stage_input_text(const StudyStage& stage, const StudySummary& s,
+std::string study_stage_input_text(const StudyStage& stage, const StudyRun& run,
                                    const StudyStageOptions& options,
                                    const std::vector<std::string>& after_hashes,
                                    const fs::path& summary_dir) {
+  const StudySummary& s = run.summary;
   std::string text =
       section("stage", stage.name) + section("version", std::to_string(stage.version)) +
       section("quadwalk_version", kQuadwalkVersion) + section("build_commit", kBuildCommit);
@@ -268,7 +310,7 @@ std::string study_stage_input_text(const StudyStage& stage, const StudySummary& 
         // which rows the file gets.
         for (std::size_t i = 0; i < s.trials.size() && i < s.trial_files.size(); ++i) {
           v += section(s.trials[i].dog + "/" + s.trials[i].trial + (s.trials[i].ok() ? " ok" : ""),
-                       trial_uncertainty_hash(s, i));
+                       run.uncertainty_stamp(i).input_hash);
         }
         break;
     }
@@ -283,10 +325,7 @@ std::string study_stage_input_text(const StudyStage& stage, const StudySummary& 
 StudyStagesResult run_study_stages(const StudySummary& s, const fs::path& out_dir,
                                    const StudyStageOptions& options,
                                    const std::vector<StudyStage>& stages) {
-  // What the summary worked out for an earlier build is worked out again for this one (a caller
-  // may have changed it since).
-  s.uncertainty_hashes.reset();
-  s.fig4_texts_made.reset();
+  StudyRun run(s);
   const fs::path dir = output_folder(out_dir, "summary");
   remove_stale_temporaries(dir);
   const fs::path record_file = dir / kStudyProvenanceFile;
@@ -337,9 +376,9 @@ StudyStagesResult run_study_stages(const StudySummary& s, const fs::path& out_di
       continue;
     }
     const std::string hash =
-        sha256_hex(study_stage_input_text(stage, s, options, after_hashes, dir));
+        sha256_hex(study_stage_input_text(stage, run, options, after_hashes, dir));
     hashes[stage.name] = hash;
-    const std::vector<std::string> outputs = stage.outputs(s);
+    const std::vector<std::string> outputs = stage.outputs(run);
     bool fresh = !options.force && old && recorded_as(*old, stage.version, hash);
     for (const auto& o : outputs) fresh = fresh && fs::exists(dir / o);
     if (fresh) {
@@ -349,7 +388,7 @@ StudyStagesResult run_study_stages(const StudySummary& s, const fs::path& out_di
     }
 
     result.rebuilt.push_back(stage.name);
-    StudyBuild b(s, dir, options.figures);
+    StudyBuild b(run, dir, options.figures);
     bool ok = true;
     try {
       stage.build(b);

@@ -11,10 +11,12 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "pipeline/lib/summaries.hpp"
+#include "pipeline/lib/uncertainty_summary.hpp"
 
 namespace quadwalk {
 
@@ -31,12 +33,42 @@ enum class StudyInput {
 };
 const char* study_input_name(StudyInput in);
 
+// One run of the study stages over a study: the summary, and what the stages use of the trial
+// files, each read at most once per run. The /uncertainty groups' stamps (input_hash, whether
+// they hold processing variations: two attributes per file) are read on construction, as every
+// run's up-to-date check hashes them; the groups' draws only when a build first asks for them,
+// so an up-to-date re-run never reads them. The Fig. 4 texts (bootstraps over those draws) are
+// computed once, for the first build that needs them. run_study_stages owns one per run, so
+// nothing computed for one run is seen by the next.
+class StudyRun {
+ public:
+  explicit StudyRun(const StudySummary& study_summary);
+  const StudySummary& summary;
+
+  // Trial i's stamp (empty past the end of trial_files).
+  const UncertaintyStamp& uncertainty_stamp(std::size_t i) const;
+  // Whether a trial that passed has an /uncertainty group.
+  bool any_uncertainty() const;
+  // The passed trials' groups (nullptr: none), read from the files on the first call.
+  const TrialUncertainties& uncertainties();
+  const Fig4Texts& fig4_texts();
+
+ private:
+  std::vector<UncertaintyStamp> stamps_;
+  std::vector<std::optional<uncertainty::UncertaintyOutput>> groups_;
+  std::optional<TrialUncertainties> uncertainties_;
+  std::optional<Fig4Texts> fig4_texts_;
+};
+
 // What a build function gets: the study, the summary folder, and where it records what it did.
 class StudyBuild {
  public:
-  StudyBuild(const StudySummary& study_summary, std::filesystem::path summary_dir,
-             bool draw_figures)
-      : study(study_summary), dir(std::move(summary_dir)), figures(draw_figures) {}
+  StudyBuild(StudyRun& study_run, std::filesystem::path summary_dir, bool draw_figures)
+      : run(study_run),
+        study(study_run.summary),
+        dir(std::move(summary_dir)),
+        figures(draw_figures) {}
+  StudyRun& run;  // the trials' uncertainty groups and the Fig. 4 texts, shared by the builds
   const StudySummary& study;
   const std::filesystem::path dir;  // OUT/summary
   const bool figures;               // figures drawn in this run (StudyInput::figures)
@@ -62,8 +94,9 @@ struct StudyStage {
   std::vector<StudyInput> reads = {};   // hashed into its input hash
   std::vector<std::string> after = {};  // earlier study stages whose results it uses (their hashes)
   bool figure = false;                  // drawn through gnuplot: skipped when figures are off
-  // The files it writes (names under OUT/summary/), which may depend on the study.
-  std::function<std::vector<std::string>(const StudySummary&)> outputs = {};
+  // The files it writes (names under OUT/summary/), which may depend on the study. Asked on
+  // every run, up to date or not: it may use the run's stamps, never its groups' draws.
+  std::function<std::vector<std::string>(const StudyRun&)> outputs = {};
   // Writes every file of outputs() through StudyBuild::put/made; a file not written (gnuplot
   // missing or failing) or an exception makes the build a failure: no hash is recorded, so the
   // stage is built again by the next run, and the files of an earlier build it did not replace
@@ -105,7 +138,7 @@ std::string study_stages_line(const StudyStagesResult& r);
 
 // The text a stage's input hash is taken over; `after_hashes` are the input hashes of the
 // stages in stage.after, in that order; `summary_dir` is OUT/summary (for figures_drawn).
-std::string study_stage_input_text(const StudyStage& stage, const StudySummary& s,
+std::string study_stage_input_text(const StudyStage& stage, const StudyRun& run,
                                    const StudyStageOptions& options,
                                    const std::vector<std::string>& after_hashes,
                                    const std::filesystem::path& summary_dir);

@@ -193,13 +193,17 @@ std::string trials_csv(const StudySummary& s) {
   return trials;
 }
 
-std::string table1_csv(const StudySummary& s) {
+const uncertainty::UncertaintyOutput* group_of(const TrialUncertainties& u, std::size_t i) {
+  return i < u.size() ? u[i] : nullptr;
+}
+
+std::string table1_csv(const StudySummary& s, const TrialUncertainties& u) {
   std::string t1 =
       "dog,breed,sex,mass_kg,hindlimb_m,back_m,forelimb_m,n_trials,theta_hind_mean_deg,"
       "theta_hind_sd_deg,phase_mean_pct,phase_sd_pct,theta_hind_lo95_deg,theta_hind_hi95_deg,"
       "phase_lo95_pct,phase_hi95_pct\n";
   for (const auto& r : table1(s)) {
-    const Table1Bootstrap b = table1_bootstrap(s, r.dog.id);
+    const Table1Bootstrap b = table1_bootstrap(s, u, r.dog.id);
     t1 += csv_text(r.dog.id) + "," + csv_text(r.dog.breed) + "," + csv_text(r.dog.sex) + "," +
           exact(r.dog.mass_kg) + "," + exact(r.dog.hindlimb_m) + "," + exact(r.dog.back_m) + "," +
           exact(r.dog.forelimb_m) + "," + std::to_string(r.n_trials) + "," +
@@ -211,8 +215,13 @@ std::string table1_csv(const StudySummary& s) {
   return t1;
 }
 
-Fig4Texts fig4_texts(const StudySummary& s) {
-  if (s.fig4_texts_made) return *s.fig4_texts_made;
+bool fig4_draws_a_dog(const StudySummary& s) {
+  // An included dog has an ER point (fig4), which fig4_texts always plots.
+  const auto f4 = fig4(s);
+  return std::any_of(f4.begin(), f4.end(), [](const Fig4Dog& f) { return f.included; });
+}
+
+Fig4Texts fig4_texts(const StudySummary& s, const TrialUncertainties& u) {
   Fig4Texts out;
   const auto f4 = fig4(s);
   std::string& fits = out.fits;
@@ -244,7 +253,7 @@ Fig4Texts fig4_texts(const StudySummary& s) {
           "," + (x.empty() ? std::string() : g6(*lo)) + "," + (x.empty() ? std::string() : g6(*hi));
       // The bootstrap intervals (trials resampled with their own draws; uncertainty_summary.hpp).
       const double mid = x.empty() ? 0.0 : 0.5 * (*lo + *hi);
-      const FitBootstrap b = fig4_bootstrap(s, f.dog, q, mid);
+      const FitBootstrap b = fig4_bootstrap(s, u, f.dog, q, mid);
       for (const auto& [clo, chi] : b.coeffs) fits += "," + g6(clo) + "," + g6(chi);
       const bool er = std::string(q) == "ER";
       const bool has_max = er && fit && fit->coeffs[2] < 0;
@@ -307,7 +316,6 @@ Fig4Texts fig4_texts(const StudySummary& s) {
                        "plot " +
                        plot_cmds + "\n";
   }
-  s.fig4_texts_made = std::make_shared<const Fig4Texts>(out);
   return out;
 }
 
@@ -322,7 +330,8 @@ std::vector<Fig3Trial> fig3_selection(const StudySummary& s) {
   return out;
 }
 
-std::string report_html(const StudySummary& s, bool figures, const std::set<std::string>& drawn) {
+std::string report_html(const StudySummary& s, const Fig4Texts& f4, const ReportFigures& shown) {
+  const std::set<std::string>& drawn = shown.drawn;
   // One page, relative links, no server needed.
   std::string html =
       "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>quadwalk: " +
@@ -350,10 +359,9 @@ std::string report_html(const StudySummary& s, bool figures, const std::set<std:
       "</table>\n<p>Mean &plusmn; 1 s.d. over the trials that passed (one decimal, as in the "
       "paper; full precision in <a href=\"table1.csv\">table1.csv</a>), "
       "<a href=\"trials.csv\">trials.csv</a></p>\n";
-  const Fig4Texts f4 = fig4_texts(s);
   html += "<h2>Fig. 4</h2>\n" + figure_html("fig4", "Fig. 4", drawn, !f4.gnuplot_body.empty()) +
           "<pre>" + html_escape(f4.caption) + "</pre>\n";
-  if (figures) {
+  if (shown.figures) {
     for (const auto& f : fig3_selection(s)) {
       const std::string name = s.trials[f.trial].dog + "/" + s.trials[f.trial].trial;
       html += "<h2>Fig. 3: " + html_escape(name) + "</h2>\n" +

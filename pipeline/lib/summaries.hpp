@@ -5,7 +5,6 @@
 // study's example trials, and report.html tying them together.
 
 #include <filesystem>
-#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -30,22 +29,24 @@ DogInfo dog_info(const DogConfig& dog);
 // The dog's facts as one JSON object (the study record, the summaries' input hash).
 nlohmann::ordered_json dog_info_json(const DogInfo& d);
 
-struct Fig4Texts;
-
 struct StudySummary {
   std::string study;
   std::vector<DogInfo> dogs;                       // in the study's order
   std::vector<TrialSummary> trials;                // in batch order
   std::vector<std::filesystem::path> trial_files;  // OUT/<dog>/<trial>.h5, same order
   std::vector<std::string> fig3_trials;            // "dog/trial"
-
-  // Worked out once, on first use, by the functions that own them (the study stages ask for
-  // them many times, and each costs a pass over every trial file or a bootstrap): each trial
-  // file's /uncertainty input hash ("" without one; trial_uncertainty_hash) and the Fig. 4
-  // texts (fig4_texts). run_study_stages starts each build without them.
-  mutable std::optional<std::vector<std::string>> uncertainty_hashes;
-  mutable std::shared_ptr<const Fig4Texts> fig4_texts_made;
 };
+
+namespace uncertainty {
+struct UncertaintyOutput;
+}
+// What the summaries use of the trials' /uncertainty groups: per trial of a StudySummary, in
+// its order, the group read back from its file; nullptr (or past the end: an empty list) for a
+// trial without one. Given explicitly, so the summaries are pure functions of in-memory data;
+// a run of the study stages reads the files once (StudyRun, pipeline/lib/study_stages.hpp).
+using TrialUncertainties = std::vector<const uncertainty::UncertaintyOutput*>;
+// Trial i's group, nullptr when it has none.
+const uncertainty::UncertaintyOutput* group_of(const TrialUncertainties& u, std::size_t i);
 
 // One row of table1.csv.
 struct Table1Row {
@@ -70,13 +71,15 @@ std::vector<Fig4Dog> fig4(const StudySummary& s);
 // stages (pipeline/lib/study_stages.hpp) write them, and rebuild them only when what they read
 // changed.
 std::string trials_csv(const StudySummary& s);  // trials.csv: header, one row per trial
-std::string table1_csv(const StudySummary& s);  // table1.csv
+std::string table1_csv(const StudySummary& s, const TrialUncertainties& u);  // table1.csv
 
 struct Fig4Texts {
   std::string fits, data, caption;  // fig4_fits.csv, fig4_data.csv, fig4_caption.txt
   std::string gnuplot_body;         // Fig. 4's script after the terminal lines; empty: no dog drawn
 };
-Fig4Texts fig4_texts(const StudySummary& s);
+Fig4Texts fig4_texts(const StudySummary& s, const TrialUncertainties& u);
+// Whether Fig. 4 draws any dog (fig4_texts' gnuplot_body is not empty), without its bootstraps.
+bool fig4_draws_a_dog(const StudySummary& s);
 
 // The trials drawn as Fig. 3: those fig3_trials names that passed, in fig3_trials' order.
 struct Fig3Trial {
@@ -85,9 +88,13 @@ struct Fig3Trial {
 };
 std::vector<Fig3Trial> fig3_selection(const StudySummary& s);
 
-// report.html; `figures` = false leaves out the Fig. 3 sections (no figure is drawn). `drawn`:
-// the figure stems ("fig4", "fig3_<dog>_<trial>") whose .svg exists; the others get a
-// placeholder. Every text and attribute value is HTML-escaped, every link URL-encoded.
-std::string report_html(const StudySummary& s, bool figures, const std::set<std::string>& drawn);
+// What report.html shows of the figures.
+struct ReportFigures {
+  bool figures = true;          // false leaves out the Fig. 3 sections (no figure is drawn)
+  std::set<std::string> drawn;  // the figure stems whose .svg exists; the others: a placeholder
+};
+// report.html: Table 1, Fig. 4 (with `f4`'s caption) and Fig. 3. Every text and attribute
+// value is HTML-escaped, every link URL-encoded.
+std::string report_html(const StudySummary& s, const Fig4Texts& f4, const ReportFigures& shown);
 
 }  // namespace quadwalk

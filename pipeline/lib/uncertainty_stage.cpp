@@ -165,65 +165,63 @@ h5::Layout<U> layout() {
   return l;
 }
 
+// Both ends of every processing range, in kProcessingRanges' order (low, then high).
+std::vector<ParamField> range_params() {
+  std::vector<ParamField> out;
+  for (const ProcessingRange& r : kProcessingRanges) {
+    for (const bool low : {true, false}) {
+      out.push_back(number_param<P>(
+          std::string(r.name) + (low ? "_lo_" : "_hi_") + r.suffix, low ? r.lo : r.hi, r.unit,
+          std::string(r.what) + " range, " + (low ? "low" : "high") + " end", Range::above(0)));
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 const StageDecl& uncertainty_stage() {
-  static const StageDecl decl =
-      StageBuilder<P, U>("uncertainty", 1,
-                         "Monte Carlo measurement uncertainty and processing sensitivity")
-          .reads({"raw", "filter", "events", "com", "energetics", "model"})
-          .reads_dog({"mass_kg", "hindlimb_m", "back_m", "forelimb_m", "markers"})
-          .enabled_when([](const P& p) { return p.enabled(); })
-          .on_section([](P& p) { p.requested = true; })
-          .param(integer_param<P>("draws", &P::draws, "1",
-                                  "Monte Carlo draws per trial (0: off; only run when the "
-                                  "uncertainty section is present)",
-                                  Range::between(0, 100000)))
-          .param(
-              integer_param<P>("seed", &P::seed, "1", "base seed of the draws", Range::at_least(0)))
-          .param(boolean_param<P>("estimate_noise", &P::estimate_noise,
-                                  "estimate force and marker noise from the trial's residuals"))
-          .param(number_param<P>("force_noise_N", &P::force_noise_N, "N",
-                                 "force noise per channel (RMS) when not estimated",
-                                 Range::at_least(0)))
-          .param(number_param<P>("marker_noise_m", &P::marker_noise_m, "m",
-                                 "marker noise per coordinate (RMS) when not estimated",
-                                 Range::at_least(0)))
-          .param(number_param<P>("plate_drift_N", &P::plate_drift_N, "N",
-                                 "s.d. of each force channel's zero drift over the record",
-                                 Range::at_least(0)))
-          .param(number_param<P>("mass_rel", &P::mass_rel, "1", "relative s.d. of the mass",
-                                 Range::between(0, 0.5)))
-          .param(number_param<P>("length_m", &P::length_m, "m", "s.d. of each morphology length",
-                                 Range::between(0, 0.1)))
-          .param(boolean_param<P>("processing", &P::processing,
-                                  "vary each processing choice one at a time"))
-          .param(number_param<P>("grf_cutoff_lo_hz", &P::grf_cutoff_lo_hz, "Hz",
-                                 "GRF cutoff range, low end", Range::above(0)))
-          .param(number_param<P>("grf_cutoff_hi_hz", &P::grf_cutoff_hi_hz, "Hz",
-                                 "GRF cutoff range, high end", Range::above(0)))
-          .param(number_param<P>("marker_cutoff_lo_hz", &P::marker_cutoff_lo_hz, "Hz",
-                                 "marker cutoff range, low end", Range::above(0)))
-          .param(number_param<P>("marker_cutoff_hi_hz", &P::marker_cutoff_hi_hz, "Hz",
-                                 "marker cutoff range, high end", Range::above(0)))
-          .param(number_param<P>("contact_speed_lo_mps", &P::contact_speed_lo_mps, "m/s",
-                                 "contact speed threshold range, low end", Range::above(0)))
-          .param(number_param<P>("contact_speed_hi_mps", &P::contact_speed_hi_mps, "m/s",
-                                 "contact speed threshold range, high end", Range::above(0)))
-          .param(number_param<P>("contact_height_lo_m", &P::contact_height_lo_m, "m",
-                                 "contact height band range, low end", Range::above(0)))
-          .param(number_param<P>("contact_height_hi_m", &P::contact_height_hi_m, "m",
-                                 "contact height band range, high end", Range::above(0)))
-          .compute(compute)
-          .layout(layout())
-          .warnings([](const U& u) {
-            if (u.failed_draws == 0) return std::vector<std::string>{};
-            return std::vector<std::string>{
-                "uncertainty: " + std::to_string(u.failed_draws) + " of " +
-                std::to_string(u.draws) +
-                " draws failed the trial (left out of the intervals; docs/stages/uncertainty.md)"};
-          })
-          .build();
+  static const StageDecl decl = [] {
+    StageBuilder<P, U> b("uncertainty", 1,
+                         "Monte Carlo measurement uncertainty and processing sensitivity");
+    b.reads({"raw", "filter", "events", "com", "energetics", "model"})
+        .reads_dog({"mass_kg", "hindlimb_m", "back_m", "forelimb_m", "markers"})
+        .enabled_when([](const P& p) { return p.enabled(); })
+        .on_section([](P& p) { p.requested = true; })
+        .param(integer_param<P>("draws", &P::draws, "1",
+                                "Monte Carlo draws per trial (0: off; only run when the "
+                                "uncertainty section is present)",
+                                Range::between(0, 100000)))
+        .param(
+            integer_param<P>("seed", &P::seed, "1", "base seed of the draws", Range::at_least(0)))
+        .param(boolean_param<P>("estimate_noise", &P::estimate_noise,
+                                "estimate force and marker noise from the trial's residuals"))
+        .param(number_param<P>("force_noise_N", &P::force_noise_N, "N",
+                               "force noise per channel (RMS) when not estimated",
+                               Range::at_least(0)))
+        .param(number_param<P>("marker_noise_m", &P::marker_noise_m, "m",
+                               "marker noise per coordinate (RMS) when not estimated",
+                               Range::at_least(0)))
+        .param(number_param<P>("plate_drift_N", &P::plate_drift_N, "N",
+                               "s.d. of each force channel's zero drift over the record",
+                               Range::at_least(0)))
+        .param(number_param<P>("mass_rel", &P::mass_rel, "1", "relative s.d. of the mass",
+                               Range::between(0, 0.5)))
+        .param(number_param<P>("length_m", &P::length_m, "m", "s.d. of each morphology length",
+                               Range::between(0, 0.1)))
+        .param(boolean_param<P>("processing", &P::processing,
+                                "vary each processing choice one at a time"));
+    for (ParamField& f : range_params()) b.param(std::move(f));
+    return b.compute(compute)
+        .layout(layout())
+        .warnings([](const U& u) {
+          if (u.failed_draws == 0) return std::vector<std::string>{};
+          return std::vector<std::string>{
+              "uncertainty: " + std::to_string(u.failed_draws) + " of " + std::to_string(u.draws) +
+              " draws failed the trial (left out of the intervals; docs/stages/uncertainty.md)"};
+        })
+        .build();
+  }();
   return decl;
 }
 

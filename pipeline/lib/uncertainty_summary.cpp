@@ -32,27 +32,20 @@ std::string row(const TrialSummary& t, const char* quantity, const uncertainty::
 
 }  // namespace
 
-std::string trial_uncertainty_hash(const fs::path& h5_file) {
+UncertaintyStamp read_uncertainty_stamp(const fs::path& h5_file) {
   const std::string name = uncertainty_stage().name;
   try {
     h5::configure_library();
     const H5::H5File f(h5_file.string(), H5F_ACC_RDONLY);
-    if (!f.nameExists(name)) return "";
+    if (!f.nameExists(name)) return {};
     const H5::Group g = f.openGroup(name);
-    return h5::has_attr(g, "input_hash") ? h5::attr_string(g, "input_hash") : "";
+    if (!h5::has_attr(g, "input_hash")) return {};
+    return {
+        h5::attr_string(g, "input_hash"),
+        h5::has_attr(g, "processing_choices") && !h5::attr_string(g, "processing_choices").empty()};
   } catch (const H5::Exception&) {
-    return "";
+    return {};
   }
-}
-
-const std::string& trial_uncertainty_hash(const StudySummary& s, std::size_t i) {
-  if (!s.uncertainty_hashes) {
-    std::vector<std::string> hashes;
-    for (const auto& f : s.trial_files) hashes.push_back(trial_uncertainty_hash(f));
-    s.uncertainty_hashes = std::move(hashes);
-  }
-  static const std::string none;
-  return i < s.uncertainty_hashes->size() ? (*s.uncertainty_hashes)[i] : none;
 }
 
 std::optional<uncertainty::UncertaintyOutput> read_trial_uncertainty(const fs::path& h5_file) {
@@ -63,14 +56,8 @@ std::optional<uncertainty::UncertaintyOutput> read_trial_uncertainty(const fs::p
   return std::any_cast<uncertainty::UncertaintyOutput>(decl.read(f.openGroup(decl.name)));
 }
 
-bool any_uncertainty(const StudySummary& s) {
-  for (std::size_t i = 0; i < s.trials.size() && i < s.trial_files.size(); ++i) {
-    if (s.trials[i].ok() && !trial_uncertainty_hash(s, i).empty()) return true;
-  }
-  return false;
-}
-
-Table1Bootstrap table1_bootstrap(const StudySummary& s, const std::string& dog) {
+Table1Bootstrap table1_bootstrap(const StudySummary& s, const TrialUncertainties& u,
+                                 const std::string& dog) {
   const std::size_t theta_q = 3, phase_q = 2;  // kQuantities: theta_hind_deg, phase_pct
   static_assert(std::string_view(uncertainty::kQuantities[3].name) == "theta_hind_deg");
   static_assert(std::string_view(uncertainty::kQuantities[2].name) == "phase_pct");
@@ -78,13 +65,10 @@ Table1Bootstrap table1_bootstrap(const StudySummary& s, const std::string& dog) 
   for (std::size_t i = 0; i < s.trials.size(); ++i) {
     const TrialSummary& t = s.trials[i];
     if (t.dog != dog || !t.ok() || !t.number("theta_hind_deg")) continue;
-    std::optional<uncertainty::UncertaintyOutput> u;
-    if (i < s.trial_files.size() && !trial_uncertainty_hash(s, i).empty()) {
-      u = read_trial_uncertainty(s.trial_files[i]);
-    }
-    theta.push_back(u ? u->measurement[theta_q] : std::vector<double>{*t.number("theta_hind_deg")});
+    const uncertainty::UncertaintyOutput* g = group_of(u, i);
+    theta.push_back(g ? g->measurement[theta_q] : std::vector<double>{*t.number("theta_hind_deg")});
     const auto ph = t.number("phase_pct");
-    phase.push_back(u ? u->measurement[phase_q] : std::vector<double>{ph ? *ph : std::nan("")});
+    phase.push_back(g ? g->measurement[phase_q] : std::vector<double>{ph ? *ph : std::nan("")});
   }
   // One seed per dog, from its name: the interval does not depend on the other dogs.
   const std::uint64_t seed = uncertainty::draw_seed(1, dog, "table1", 0);
@@ -92,8 +76,9 @@ Table1Bootstrap table1_bootstrap(const StudySummary& s, const std::string& dog) 
           uncertainty::bootstrap_mean_interval(phase, seed + 1)};
 }
 
-FitBootstrap fig4_bootstrap(const StudySummary& s, const std::string& dog,
-                            const std::string& quantity, double froude_mid) {
+FitBootstrap fig4_bootstrap(const StudySummary& s, const TrialUncertainties& u,
+                            const std::string& dog, const std::string& quantity,
+                            double froude_mid) {
   const std::size_t froude_q = 5, value_q = quantity == "ER" ? 0 : 1;
   static_assert(std::string_view(uncertainty::kQuantities[5].name) == "froude");
   static_assert(std::string_view(uncertainty::kQuantities[0].name) == "ER");
@@ -104,10 +89,9 @@ FitBootstrap fig4_bootstrap(const StudySummary& s, const std::string& dog,
     const TrialSummary& t = s.trials[i];
     if (t.dog != dog || !t.ok() || !t.number("froude") || !t.number(quantity)) continue;
     std::vector<std::pair<double, double>> pairs;
-    if (i < s.trial_files.size() && !trial_uncertainty_hash(s, i).empty()) {
-      const auto u = read_trial_uncertainty(s.trial_files[i]);
-      for (std::size_t d = 0; u && d < u->measurement[froude_q].size(); ++d) {
-        const double x = u->measurement[froude_q][d], y = u->measurement[value_q][d];
+    if (const uncertainty::UncertaintyOutput* g = group_of(u, i)) {
+      for (std::size_t d = 0; d < g->measurement[froude_q].size(); ++d) {
+        const double x = g->measurement[froude_q][d], y = g->measurement[value_q][d];
         if (std::isfinite(x) && std::isfinite(y)) pairs.emplace_back(x, y);
       }
     }
@@ -158,16 +142,15 @@ std::string uncertainty_csv_header() {
   return "dog,trial,quantity,estimate,mean,sd,lo95,hi95,source";
 }
 
-std::string uncertainty_csv(const StudySummary& s) {
+std::string uncertainty_csv(const StudySummary& s, const TrialUncertainties& u) {
   std::string out = uncertainty_csv_header() + "\n";
-  for (std::size_t i = 0; i < s.trials.size() && i < s.trial_files.size(); ++i) {
-    if (!s.trials[i].ok()) continue;
-    const auto u = read_trial_uncertainty(s.trial_files[i]);
-    if (!u) continue;
-    const bool processing = !u->processing_choices.empty();
+  for (std::size_t i = 0; i < s.trials.size(); ++i) {
+    const uncertainty::UncertaintyOutput* g = group_of(u, i);
+    if (!s.trials[i].ok() || !g) continue;
+    const bool processing = !g->processing_choices.empty();
     for (std::size_t q = 0; q < uncertainty::kQuantityCount; ++q) {
       const char* name = uncertainty::kQuantities[q].name;
-      const uncertainty::QuantityIntervals iv = uncertainty::intervals(*u, q);
+      const uncertainty::QuantityIntervals iv = uncertainty::intervals(*g, q);
       out += row(s.trials[i], name, iv.measurement, "measurement");
       if (processing) out += row(s.trials[i], name, iv.processing, "processing");
       out += row(s.trials[i], name, iv.total, "total");

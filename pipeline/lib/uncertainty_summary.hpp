@@ -12,17 +12,18 @@
 
 namespace quadwalk {
 
-// The input_hash of a trial file's /uncertainty group; "" when it has none (the analysis was
-// off, the trial failed) or the file cannot be read.
-std::string trial_uncertainty_hash(const std::filesystem::path& h5_file);
-// The same for the study's trial `i` (s.trial_files[i]; "" past its end), every file read once
-// per summary (StudySummary::uncertainty_hashes).
-const std::string& trial_uncertainty_hash(const StudySummary& s, std::size_t i);
+// What the study stages' up-to-date check needs of a trial file's /uncertainty group, from two
+// of its attributes (the draws are not read): its input_hash, "" when the file has no group
+// (the analysis was off, the trial failed) or cannot be read; and whether it holds processing
+// variations (processing_choices is not empty).
+struct UncertaintyStamp {
+  std::string input_hash;
+  bool processing = false;
+};
+UncertaintyStamp read_uncertainty_stamp(const std::filesystem::path& h5_file);
 // The group read back through the stage's layout; nullopt when the file has none.
 std::optional<uncertainty::UncertaintyOutput> read_trial_uncertainty(
     const std::filesystem::path& h5_file);
-// Whether any trial of the study has the group.
-bool any_uncertainty(const StudySummary& s);
 
 // Table 1's bootstrap columns of one dog: the 95 % intervals of its mean theta_hind and phase
 // (uncertainty::bootstrap_mean_interval over its passed trials, each with its own draws when
@@ -30,7 +31,8 @@ bool any_uncertainty(const StudySummary& s);
 struct Table1Bootstrap {
   std::pair<double, double> theta_hind_deg, phase_pct;
 };
-Table1Bootstrap table1_bootstrap(const StudySummary& s, const std::string& dog);
+Table1Bootstrap table1_bootstrap(const StudySummary& s, const TrialUncertainties& u,
+                                 const std::string& dog);
 
 // Fig. 4's bootstrap of one dog's quadratic fit of `quantity` (ER or CR) against Froude: 1,000
 // resamples of its trials with replacement, each resampled trial giving one of its own draws
@@ -45,14 +47,14 @@ struct FitBootstrap {
   std::pair<double, double> froude_at_max, slope_mid;
   int resamples = 0;  // fitted
 };
-FitBootstrap fig4_bootstrap(const StudySummary& s, const std::string& dog,
-                            const std::string& quantity, double froude_mid);
+FitBootstrap fig4_bootstrap(const StudySummary& s, const TrialUncertainties& u,
+                            const std::string& dog, const std::string& quantity, double froude_mid);
 
 // The header: dog,trial,quantity,estimate,mean,sd,lo95,hi95,source.
 std::string uncertainty_csv_header();
 // Every passed trial with the group: per quantity a `measurement` row, a `processing` row when
 // processing choices were varied, and a `total` row (the two combined; the measurement
 // interval alone when processing was not varied).
-std::string uncertainty_csv(const StudySummary& s);
+std::string uncertainty_csv(const StudySummary& s, const TrialUncertainties& u);
 
 }  // namespace quadwalk

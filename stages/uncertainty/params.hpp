@@ -5,6 +5,7 @@
 // section (or `quadwalk run --uncertainty DRAWS` asks for it), so a run without it costs what
 // it did before.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -41,5 +42,27 @@ struct UncertaintyParams {
   bool enabled() const { return requested && draws > 0; }
   std::vector<std::string> validate() const;
 };
+
+// A processing choice's numeric range, its two ends declared once for every use: the YAML keys
+// `<name>_lo_<suffix>` and `<name>_hi_<suffix>` (pipeline/lib/uncertainty_stage.cpp) and the
+// rule lo < hi (validate).
+struct ProcessingRange {
+  const char* name;    // "grf_cutoff"
+  const char* suffix;  // the keys' unit suffix: "hz"
+  const char* unit;    // "Hz"
+  const char* what;    // for the keys' docs: "GRF cutoff"
+  double UncertaintyParams::*lo;
+  double UncertaintyParams::*hi;
+};
+inline constexpr std::array<ProcessingRange, 4> kProcessingRanges = {{
+    {"grf_cutoff", "hz", "Hz", "GRF cutoff", &UncertaintyParams::grf_cutoff_lo_hz,
+     &UncertaintyParams::grf_cutoff_hi_hz},
+    {"marker_cutoff", "hz", "Hz", "marker cutoff", &UncertaintyParams::marker_cutoff_lo_hz,
+     &UncertaintyParams::marker_cutoff_hi_hz},
+    {"contact_speed", "mps", "m/s", "contact speed threshold",
+     &UncertaintyParams::contact_speed_lo_mps, &UncertaintyParams::contact_speed_hi_mps},
+    {"contact_height", "m", "m", "contact height band", &UncertaintyParams::contact_height_lo_m,
+     &UncertaintyParams::contact_height_hi_m},
+}};
 
 }  // namespace quadwalk

@@ -83,7 +83,7 @@ const StudyStage& stage_named(const std::vector<StudyStage>& stages, const std::
 StudyStage flaky_stage(const std::string& name, const std::string& file, const bool* fail) {
   return {.name = name,
           .reads = {StudyInput::trial_rows},
-          .outputs = [file](const StudySummary&) { return Names{file}; },
+          .outputs = [file](const StudyRun&) { return Names{file}; },
           .build =
               [file, fail](StudyBuild& b) {
                 if (*fail) throw std::runtime_error("made to fail");
@@ -99,11 +99,12 @@ TEST(StudyStages, RegistryDeclaresEveryStudyOutput) {
   EXPECT_EQ(names,
             (Names{"trials", "table1", "fig4_fits", "fig4", "fig3", "uncertainty", "report"}));
   const StudySummary s = synthetic_study("unused");
-  EXPECT_EQ(stage_named(study_stages(), "fig4_fits").outputs(s),
+  const StudyRun run(s);
+  EXPECT_EQ(stage_named(study_stages(), "fig4_fits").outputs(run),
             (Names{"fig4_fits.csv", "fig4_data.csv", "fig4_caption.txt"}));
-  EXPECT_EQ(stage_named(study_stages(), "fig4").outputs(s),
+  EXPECT_EQ(stage_named(study_stages(), "fig4").outputs(run),
             (Names{"fig4.gp", "fig4.png", "fig4.svg"}));
-  EXPECT_TRUE(stage_named(study_stages(), "fig3").outputs(s).empty());  // fig3_trials is empty
+  EXPECT_TRUE(stage_named(study_stages(), "fig3").outputs(run).empty());  // fig3_trials is empty
 }
 
 TEST(StudyStages, SecondRunRebuildsNothingAndLeavesEveryFileAlone) {
@@ -229,7 +230,7 @@ TEST(StudyStages, FailedStageRecordsNoHashAndIsRetried) {
   stages.push_back(flaky_stage("flaky", "flaky.txt", &fail));
   // A stage that does not write a file it declares (as a figure without gnuplot) failed too.
   stages.push_back({.name = "lazy",
-                    .outputs = [](const StudySummary&) { return Names{"lazy.txt"}; },
+                    .outputs = [](const StudyRun&) { return Names{"lazy.txt"}; },
                     .build = [](StudyBuild&) {}});
 
   const StudyStagesResult first = run_study_stages(s, out.path(), tables_only(), stages);

@@ -71,7 +71,7 @@ TEST(UncertaintyStage, OffUnlessAskedFor) {
   ASSERT_EQ(run.summary.status, "ok");
   EXPECT_EQ(run.recomputed, (Names{"raw", "filter", "events", "com", "energetics", "model"}));
   EXPECT_FALSE(read_trial_uncertainty(run.h5_file).has_value());
-  EXPECT_EQ(trial_uncertainty_hash(run.h5_file), "");
+  EXPECT_EQ(read_uncertainty_stamp(run.h5_file).input_hash, "");
   // draws: 0 in a file turns it off too.
   DogConfig zero = dog3_with(0, true);
   FileCache files;
@@ -209,7 +209,6 @@ TEST(UncertaintyStage, ProcessingVariationEqualsRunningWithTheSetting) {
 // Trials exactly on a quadratic, no draws: every resample with three distinct Froude numbers
 // fits it exactly, so each interval closes on the true coefficient, maximum and slope.
 TEST(UncertaintySummary, Fig4BootstrapOfExactQuadraticClosesOnIt) {
-  const TempDir tmp = TempDir::for_current_test();
   StudySummary s;
   s.dogs.push_back(DogInfo{"dogA", "", "", 20, 0.5, 0.5, 0.5, false});
   const double c0 = 0.1, c1 = 4.0, c2 = -8.0;  // maximum at Fr 0.25
@@ -222,9 +221,9 @@ TEST(UncertaintySummary, Fig4BootstrapOfExactQuadraticClosesOnIt) {
     t.set_number("froude", fr);
     t.set_number("ER", c0 + c1 * fr + c2 * fr * fr);
     s.trials.push_back(t);
-    s.trial_files.push_back(tmp / (t.trial + ".h5"));  // none: the trials' own values
   }
-  const FitBootstrap b = fig4_bootstrap(s, "dogA", "ER", 0.225);
+  // No trial has draws: each gives its own value.
+  const FitBootstrap b = fig4_bootstrap(s, {}, "dogA", "ER", 0.225);
   EXPECT_GT(b.resamples, 900);  // 1000 less those with < 3 distinct points
   const std::array<double, 3> c = {c0, c1, c2};
   for (std::size_t j = 0; j < 3; ++j) {
@@ -235,5 +234,5 @@ TEST(UncertaintySummary, Fig4BootstrapOfExactQuadraticClosesOnIt) {
   EXPECT_NEAR(b.froude_at_max.second, 0.25, 1e-9);
   EXPECT_NEAR(b.slope_mid.first, c1 + 2 * c2 * 0.225, 1e-9);
   // A dog with two trials cannot be fitted.
-  EXPECT_TRUE(std::isnan(fig4_bootstrap(s, "nobody", "ER", 0.2).coeffs[0].first));
+  EXPECT_TRUE(std::isnan(fig4_bootstrap(s, {}, "nobody", "ER", 0.2).coeffs[0].first));
 }

@@ -62,7 +62,8 @@ TEST(SafetyReport, HostileNamesAreEscapedInTextAndAttributesAndLinksAreEncoded) 
   s.trial_files = {"a.h5", "b.h5"};
   s.fig3_trials = {"d'1/" + evil};
   const std::string stem = "fig3_d'1_" + evil;
-  const std::string html = report_html(s, true, {"fig4", stem});
+  const std::string html =
+      report_html(s, fig4_texts(s, {}), {.figures = true, .drawn = {"fig4", stem}});
   EXPECT_EQ(html.find("<script"), std::string::npos);
   EXPECT_EQ(html.find("<b>study"), std::string::npos);
   EXPECT_NE(html.find("&lt;b&gt;study&lt;/b&gt;"), std::string::npos);
@@ -85,14 +86,15 @@ TEST(SafetyReport, FiguresNotDrawnGetAPlaceholderNotABrokenImage) {
   s.trials = {trial("dogA", "t1", 24, 12), trial("dogA", "t2", 26, 14)};
   s.trial_files = {"a.h5", "b.h5"};
   s.fig3_trials = {"dogA/t1"};
-  const std::string html = report_html(s, true, {});
+  const std::string html = report_html(s, fig4_texts(s, {}), {.figures = true, .drawn = {}});
   EXPECT_EQ(html.find("<img"), std::string::npos);
   EXPECT_NE(html.find("Fig. 4 was not drawn"), std::string::npos);
   EXPECT_NE(html.find("<a href=\"fig4.gp\">fig4.gp</a>"), std::string::npos);
   EXPECT_NE(html.find("Fig. 3 of dogA/t1 was not drawn"), std::string::npos);
   EXPECT_NE(html.find("<a href=\"fig3_dogA_t1.gp\">"), std::string::npos);
   // Drawn: the image, no placeholder.
-  const std::string drawn = report_html(s, true, {"fig4", "fig3_dogA_t1"});
+  const std::string drawn =
+      report_html(s, fig4_texts(s, {}), {.figures = true, .drawn = {"fig4", "fig3_dogA_t1"}});
   EXPECT_NE(drawn.find("<img src=\"fig4.svg\""), std::string::npos);
   EXPECT_NE(drawn.find("<img src=\"fig3_dogA_t1.svg\""), std::string::npos);
   EXPECT_EQ(drawn.find("was not drawn"), std::string::npos);
@@ -114,7 +116,7 @@ TEST(SafetyReport, TableOneHasMeansAndSdToOneDecimalAndNoSdForOneTrial) {
   failed.trial = "x";
   failed.status = "failed: no markers";
   s.trials.push_back(failed);
-  const std::string html = report_html(s, false, {});
+  const std::string html = report_html(s, fig4_texts(s, {}), {.figures = false, .drawn = {}});
   EXPECT_NE(html.find("<td>3</td><td>23.0&plusmn;3.6</td><td>12.0&plusmn;2.6</td>"),
             std::string::npos)
       << html;
@@ -146,9 +148,9 @@ TEST(SafetyReport, CsvTextThatASpreadsheetWouldRunIsNeutralisedNumbersAreNot) {
   const std::string row = rows.substr(rows.find('\n') + 1);
   EXPECT_EQ(row.rfind("'=cmd|' /C calc'!A0,'-1,ok,-x,", 0), 0u) << row;
   EXPECT_NE(row.find(",-0.0125,"), std::string::npos) << row;
-  const std::string t1 = table1_csv(s);
+  const std::string t1 = table1_csv(s, {});
   EXPECT_NE(t1.find("\n'=cmd|' /C calc'!A0,'@breed,male,21.7,"), std::string::npos) << t1;
-  const Fig4Texts f4 = fig4_texts(s);
+  const Fig4Texts f4 = fig4_texts(s, {});
   EXPECT_NE(f4.fits.find("\n'=cmd|' /C calc'!A0,CR,"), std::string::npos) << f4.fits;
   EXPECT_NE(f4.data.find("\n'=cmd|' /C calc'!A0,0.2,0.6,"), std::string::npos) << f4.data;
 }
