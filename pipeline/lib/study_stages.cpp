@@ -13,6 +13,7 @@
 #include "pipeline/lib/interrupt.hpp"
 #include "pipeline/lib/output_file.hpp"
 #include "pipeline/lib/plots.hpp"
+#include "pipeline/lib/tornado.hpp"
 #include "pipeline/lib/uncertainty_summary.hpp"
 #include "stages/common/h5store.hpp"
 #include "stages/common/sha256.hpp"
@@ -58,11 +59,12 @@ std::string trial_run_hash(const fs::path& file) {
   }
 }
 
-// The figures the report can show: fig4 and the Fig. 3 stems whose .svg is in `dir`.
-std::set<std::string> figures_drawn(const StudySummary& s, const fs::path& dir) {
+// The figures the report can show: fig4, the Fig. 3 and the tornado stems whose .svg is in `dir`.
+std::set<std::string> figures_drawn(const StudyRun& run, const fs::path& dir) {
   std::set<std::string> drawn;
   std::vector<std::string> stems = {"fig4"};
-  for (const auto& f : fig3_selection(s)) stems.push_back(f.stem);
+  for (const auto& f : fig3_selection(run.summary)) stems.push_back(f.stem);
+  for (const auto& dog : run.tornado_dogs()) stems.push_back(tornado_stem(dog));
   std::error_code ec;
   for (const auto& stem : stems) {
     if (fs::is_regular_file(dir / (stem + ".svg"), ec)) drawn.insert(stem);
@@ -135,6 +137,14 @@ bool StudyRun::any_uncertainty() const {
   return false;
 }
 
+std::vector<std::string> StudyRun::tornado_dogs() const {
+  std::vector<bool> processing;
+  for (std::size_t i = 0; i < summary.trials.size(); ++i) {
+    processing.push_back(uncertainty_stamp(i).processing);
+  }
+  return quadwalk::tornado_dogs(summary, processing);
+}
+
 const TrialUncertainties& StudyRun::uncertainties() {
   if (!uncertainties_) {
     // Only the trials that passed: no summary uses another's draws.
@@ -182,20 +192,27 @@ const std::vector<StudyStage>& study_stages() {
        .outputs = fixed({"table1.csv"}),
        .build =
            [](StudyBuild& b) { b.put("table1.csv", table1_csv(b.study, b.run.uncertainties())); }},
+      // fig4_bands.csv only when some trial has draws (docs/stages/uncertainty.md).
       {.name = "fig4_fits",
-       .version = 2,  // the bootstrap intervals of the fits (issue 17)
+       .version = 3,  // 2: the bootstrap intervals of the fits; 3: their bands (issue 17)
        .reads = {StudyInput::trial_rows, StudyInput::dogs, StudyInput::uncertainty},
-       .outputs = fixed({"fig4_fits.csv", "fig4_data.csv", "fig4_caption.txt"}),
+       .outputs =
+           [](const StudyRun& r) {
+             Names out = {"fig4_fits.csv", "fig4_data.csv", "fig4_caption.txt"};
+             if (r.any_uncertainty()) out.push_back("fig4_bands.csv");
+             return out;
+           },
        .build =
            [](StudyBuild& b) {
              const Fig4Texts& t = b.run.fig4_texts();
              b.put("fig4_fits.csv", t.fits);
              b.put("fig4_data.csv", t.data);
              b.put("fig4_caption.txt", t.caption);
+             if (!t.bands.empty()) b.put("fig4_bands.csv", t.bands);
            }},
       // Drawn from what fig4_fits computes: fig4_fits' hash covers the rows and dogs.
       {.name = "fig4",
-       .version = 1,
+       .version = 2,  // the fits' confidence bands (issue 17)
        .after = {"fig4_fits"},
        .figure = true,
        .outputs =
@@ -244,19 +261,48 @@ const std::vector<StudyStage>& study_stages() {
                b.put("uncertainty.csv", uncertainty_csv(b.study, b.run.uncertainties()));
              }
            }},
+      // Per dog with processing variations, its tornado chart and tornado.csv (the numbers);
+      // nothing when no dog has them. The groups' hashes cover their settings and variations,
+      // and the trials' names which dog each belongs to.
+      {.name = "tornado",
+       .version = 1,
+       .reads = {StudyInput::uncertainty},
+       .figure = true,
+       .outputs =
+           [](const StudyRun& r) {
+             const Names dogs = r.tornado_dogs();
+             if (dogs.empty()) return Names{};
+             Names out = {"tornado.csv"};
+             for (const auto& dog : dogs) {
+               for (const auto& n : figure_files(tornado_stem(dog))) out.push_back(n);
+             }
+             return out;
+           },
+       .build =
+           [](StudyBuild& b) {
+             const Names dogs = b.run.tornado_dogs();
+             if (dogs.empty()) return;
+             const TrialUncertainties& u = b.run.uncertainties();
+             b.put("tornado.csv", tornado_csv(b.study, u, dogs));
+             for (const auto& dog : dogs) {
+               draw(b, tornado_stem(dog), tornado_gnuplot_body(b.study, u, dog), 1000, 480);
+             }
+           }},
       // Embeds Table 1 and Fig. 4's caption, and links to every figure drawn (a placeholder
-      // for each one that is not).
+      // for each one that is not); a tornado section for each dog with processing variations.
       {.name = "report",
-       .version = 2,
+       .version = 3,  // 3: the tornado charts (issue 17)
        .reads = {StudyInput::study_name, StudyInput::trial_rows, StudyInput::dogs,
-                 StudyInput::fig3_trials, StudyInput::figures, StudyInput::figures_drawn},
-       .after = {"table1", "fig4_fits"},
+                 StudyInput::fig3_trials, StudyInput::figures, StudyInput::figures_drawn,
+                 StudyInput::uncertainty},
+       .after = {"table1", "fig4_fits", "tornado"},
        .outputs = fixed({"report.html"}),
        .build =
            [](StudyBuild& b) {
-             b.put("report.html",
-                   report_html(b.study, b.run.fig4_texts(),
-                               {.figures = b.figures, .drawn = figures_drawn(b.study, b.dir)}));
+             b.put("report.html", report_html(b.study, b.run.fig4_texts(),
+                                              {.figures = b.figures,
+                                               .drawn = figures_drawn(b.run, b.dir),
+                                               .tornado_dogs = b.run.tornado_dogs()}));
            }},
   };
   return stages;
@@ -303,7 +349,7 @@ std::string study_stage_input_text(const StudyStage& stage, const StudyRun& run,
         v = options.figures ? "true" : "false";
         break;
       case StudyInput::figures_drawn:
-        for (const auto& stem : figures_drawn(s, summary_dir)) v += stem + "\n";
+        for (const auto& stem : figures_drawn(run, summary_dir)) v += stem + "\n";
         break;
       case StudyInput::uncertainty:
         // The group's hash chains every result it was computed from; the name and status say

@@ -49,6 +49,8 @@ class StudyRun {
   const UncertaintyStamp& uncertainty_stamp(std::size_t i) const;
   // Whether a trial that passed has an /uncertainty group.
   bool any_uncertainty() const;
+  // The dogs with processing variations in a passed trial's group (tornado_dogs).
+  std::vector<std::string> tornado_dogs() const;
   // The passed trials' groups (nullptr: none), read from the files on the first call.
   const TrialUncertainties& uncertainties();
   const Fig4Texts& fig4_texts();

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "pipeline/lib/plots.hpp"
+#include "pipeline/lib/tornado.hpp"
 #include "pipeline/lib/trial_runner.hpp"
 
 namespace fs = std::filesystem;
@@ -23,13 +24,6 @@ std::string exact(double v) {
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
-}
-
-std::string g6(double v) {
-  if (!std::isfinite(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
 }
 
 // Text and attribute values alike: nothing in a name can end an attribute or open a tag.
@@ -193,6 +187,13 @@ std::string trials_csv(const StudySummary& s) {
   return trials;
 }
 
+std::string csv_number(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
 const uncertainty::UncertaintyOutput* group_of(const TrialUncertainties& u, std::size_t i) {
   return i < u.size() ? u[i] : nullptr;
 }
@@ -207,10 +208,10 @@ std::string table1_csv(const StudySummary& s, const TrialUncertainties& u) {
     t1 += csv_text(r.dog.id) + "," + csv_text(r.dog.breed) + "," + csv_text(r.dog.sex) + "," +
           exact(r.dog.mass_kg) + "," + exact(r.dog.hindlimb_m) + "," + exact(r.dog.back_m) + "," +
           exact(r.dog.forelimb_m) + "," + std::to_string(r.n_trials) + "," +
-          g6(r.theta_hind_mean_deg) + "," + g6(r.theta_hind_sd_deg) + "," + g6(r.phase_mean_pct) +
-          "," + g6(r.phase_sd_pct) + "," + g6(b.theta_hind_deg.first) + "," +
-          g6(b.theta_hind_deg.second) + "," + g6(b.phase_pct.first) + "," + g6(b.phase_pct.second) +
-          "\n";
+          csv_number(r.theta_hind_mean_deg) + "," + csv_number(r.theta_hind_sd_deg) + "," +
+          csv_number(r.phase_mean_pct) + "," + csv_number(r.phase_sd_pct) + "," +
+          csv_number(b.theta_hind_deg.first) + "," + csv_number(b.theta_hind_deg.second) + "," +
+          csv_number(b.phase_pct.first) + "," + csv_number(b.phase_pct.second) + "\n";
   }
   return t1;
 }
@@ -219,6 +220,12 @@ bool fig4_draws_a_dog(const StudySummary& s) {
   // An included dog has an ER point (fig4), which fig4_texts always plots.
   const auto f4 = fig4(s);
   return std::any_of(f4.begin(), f4.end(), [](const Fig4Dog& f) { return f.included; });
+}
+
+std::vector<double> fig4_grid(double froude_min, double froude_max) {
+  std::vector<double> x;
+  for (int i = 0; i <= 50; ++i) x.push_back(froude_min + (froude_max - froude_min) * i / 50.0);
+  return x;
 }
 
 Fig4Texts fig4_texts(const StudySummary& s, const TrialUncertainties& u) {
@@ -232,44 +239,59 @@ Fig4Texts fig4_texts(const StudySummary& s, const TrialUncertainties& u) {
       "c1_hi95,c2_lo95,c2_hi95,froude_at_max,froude_at_max_lo95,froude_at_max_hi95,slope_mid,"
       "slope_mid_lo95,slope_mid_hi95\n";
   data = "dog,froude,ER,CR\n";
+  const bool any_draws =
+      std::any_of(u.begin(), u.end(), [](const uncertainty::UncertaintyOutput* g) { return g; });
+  if (any_draws) out.bands = "dog,quantity,froude,lo95,hi95\n";
   caption =
       "Fig. 4. Compression ratio CR (left axis, filled symbols) and energy recovery ER (right "
       "axis, open symbols) against Froude number, with quadratic least-squares fits per dog.\n";
-  std::string plot_data, plot_cmds;
+  std::string plot_data, plot_cmds, band_cmds;
   std::size_t colour = 0;
   for (const auto& f : f4) {
+    // The fit's row, and its band's rows when the dog's trials have draws; returns the band.
     auto fit_row = [&](const char* q, const std::optional<PolyFit>& fit,
                        const std::vector<double>& x) {
       fits += csv_text(f.dog) + "," + q + "," + (f.included ? "true" : "false") + "," +
               std::to_string(x.size()) + ",";
       if (fit) {
-        fits += g6(fit->coeffs[0]) + "," + g6(fit->coeffs[1]) + "," + g6(fit->coeffs[2]) + "," +
-                g6(fit->r2);
+        fits += csv_number(fit->coeffs[0]) + "," + csv_number(fit->coeffs[1]) + "," +
+                csv_number(fit->coeffs[2]) + "," + csv_number(fit->r2);
       } else {
         fits += ",,,";
       }
       const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
-      fits +=
-          "," + (x.empty() ? std::string() : g6(*lo)) + "," + (x.empty() ? std::string() : g6(*hi));
+      fits += "," + (x.empty() ? std::string() : csv_number(*lo)) + "," +
+              (x.empty() ? std::string() : csv_number(*hi));
       // The bootstrap intervals (trials resampled with their own draws; uncertainty_summary.hpp).
-      const double mid = x.empty() ? 0.0 : 0.5 * (*lo + *hi);
-      const FitBootstrap b = fig4_bootstrap(s, u, f.dog, q, mid);
-      for (const auto& [clo, chi] : b.coeffs) fits += "," + g6(clo) + "," + g6(chi);
+      const double x_min = x.empty() ? 0.0 : *lo, x_max = x.empty() ? 0.0 : *hi;
+      const double mid = 0.5 * (x_min + x_max);
+      FitBootstrap b = fig4_bootstrap(s, u, f.dog, q, x_min, x_max);
+      for (const auto& [clo, chi] : b.coeffs) fits += "," + csv_number(clo) + "," + csv_number(chi);
       const bool er = std::string(q) == "ER";
       const bool has_max = er && fit && fit->coeffs[2] < 0;
-      fits += "," + (has_max ? g6(-fit->coeffs[1] / (2.0 * fit->coeffs[2])) : std::string()) + "," +
-              (er ? g6(b.froude_at_max.first) : "") + "," + (er ? g6(b.froude_at_max.second) : "");
+      fits += "," +
+              (has_max ? csv_number(-fit->coeffs[1] / (2.0 * fit->coeffs[2])) : std::string()) +
+              "," + (er ? csv_number(b.froude_at_max.first) : "") + "," +
+              (er ? csv_number(b.froude_at_max.second) : "");
       const bool cr = !er && fit;
-      fits += "," + (cr ? g6(fit->coeffs[1] + 2.0 * fit->coeffs[2] * mid) : std::string()) + "," +
-              (cr ? g6(b.slope_mid.first) : "") + "," + (cr ? g6(b.slope_mid.second) : "") + "\n";
+      fits += "," + (cr ? csv_number(fit->coeffs[1] + 2.0 * fit->coeffs[2] * mid) : std::string()) +
+              "," + (cr ? csv_number(b.slope_mid.first) : "") + "," +
+              (cr ? csv_number(b.slope_mid.second) : "") + "\n";
+      // Without draws the band is the trials' scatter alone: not drawn, Fig. 4 as it was.
+      if (!b.with_draws || !fit) b.band_froude.clear();
+      for (std::size_t k = 0; k < b.band_froude.size(); ++k) {
+        out.bands += csv_text(f.dog) + "," + q + "," + csv_number(b.band_froude[k]) + "," +
+                     csv_number(b.band_lo95[k]) + "," + csv_number(b.band_hi95[k]) + "\n";
+      }
+      return b;
     };
-    fit_row("CR", f.cr_fit, f.froude_cr);
-    fit_row("ER", f.er_fit, f.froude);
+    const FitBootstrap cr_boot = fit_row("CR", f.cr_fit, f.froude_cr);
+    const FitBootstrap er_boot = fit_row("ER", f.er_fit, f.froude);
     for (const auto& t : s.trials) {
       if (t.dog == f.dog && t.ok() && t.number("froude")) {
-        data += csv_text(f.dog) + "," + g6(*t.number("froude")) + "," +
-                (t.number("ER") ? g6(*t.number("ER")) : "") + "," +
-                (t.number("CR") ? g6(*t.number("CR")) : "") + "\n";
+        data += csv_text(f.dog) + "," + csv_number(*t.number("froude")) + "," +
+                (t.number("ER") ? csv_number(*t.number("ER")) : "") + "," +
+                (t.number("CR") ? csv_number(*t.number("CR")) : "") + "\n";
       }
     }
     if (!f.included) {
@@ -286,16 +308,23 @@ Fig4Texts fig4_texts(const StudySummary& s, const TrialUncertainties& u) {
       plot_cmds += "$" + id + "cr using 1:2 axes x1y1 with points pt 7 ps 1.3 lc rgb '" + c +
                    "' title " + gnuplot_quoted(f.dog + " CR") + ", ";
     }
+    // The bands first, so that every point and line is drawn over them.
+    auto band = [&](const FitBootstrap& b, const std::string& name, const char* axes) {
+      if (b.band_froude.empty()) return;
+      plot_data += data_block(name, {b.band_froude, b.band_lo95, b.band_hi95});
+      band_cmds += "$" + name + " using 1:2:3 axes " + axes +
+                   " with filledcurves fs transparent solid 0.2 noborder lc rgb '" + c +
+                   "' notitle, ";
+    };
+    band(er_boot, id + "erband", "x1y2");
+    band(cr_boot, id + "crband", "x1y1");
     auto curve = [&](const std::optional<PolyFit>& fit, const std::vector<double>& x,
                      const std::string& name, const char* axes, const char* dash) {
       if (!fit || x.empty()) return;
       const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
-      std::vector<double> cx, cy;
-      for (int i = 0; i <= 50; ++i) {
-        const double v = *lo + (*hi - *lo) * i / 50.0;
-        cx.push_back(v);
-        cy.push_back((*fit)(v));
-      }
+      const std::vector<double> cx = fig4_grid(*lo, *hi);
+      std::vector<double> cy;
+      for (const double v : cx) cy.push_back((*fit)(v));
       plot_data += data_block(name, {cx, cy});
       plot_cmds += "$" + name + " using 1:2 axes " + axes + " with lines lw 2 dt " + dash +
                    " lc rgb '" + c + "' notitle, ";
@@ -303,7 +332,13 @@ Fig4Texts fig4_texts(const StudySummary& s, const TrialUncertainties& u) {
     curve(f.er_fit, f.froude, id + "erfit", "x1y2", "2");
     curve(f.cr_fit, f.froude_cr, id + "crfit", "x1y1", "1");
   }
+  if (!band_cmds.empty()) {
+    caption +=
+        "Shaded: the 95 % pointwise confidence band of each fit (bootstrap over the dog's trials, "
+        "each with its own Monte Carlo draws); the numbers in fig4_bands.csv.\n";
+  }
   caption += "Fits (c0 + c1 Fr + c2 Fr^2) and R^2 in fig4_fits.csv; points in fig4_data.csv.\n";
+  plot_cmds = band_cmds + plot_cmds;
   if (!plot_cmds.empty()) {
     plot_cmds.erase(plot_cmds.size() - 2);
     out.gnuplot_body = plot_data +
@@ -366,6 +401,17 @@ std::string report_html(const StudySummary& s, const Fig4Texts& f4, const Report
       const std::string name = s.trials[f.trial].dog + "/" + s.trials[f.trial].trial;
       html += "<h2>Fig. 3: " + html_escape(name) + "</h2>\n" +
               figure_html(f.stem, "Fig. 3 of " + name, drawn, true);
+    }
+  }
+  if (shown.figures && !shown.tornado_dogs.empty()) {
+    html +=
+        "<h2>Processing sensitivity</h2>\n<p>Per dog, how far each processing choice moves ER "
+        "and CR: each setting's mean change from the default result over the dog's trials, "
+        "largest first (docs/stages/uncertainty.md; the numbers: "
+        "<a href=\"tornado.csv\">tornado.csv</a>).</p>\n";
+    for (const auto& dog : shown.tornado_dogs) {
+      html += "<h3>" + html_escape(dog) + "</h3>\n" +
+              figure_html(tornado_stem(dog), "Tornado chart of " + dog, drawn, true);
     }
   }
   html += "<h2>Failed trials</h2>\n<ul>\n";

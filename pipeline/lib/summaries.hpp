@@ -45,6 +45,9 @@ struct UncertaintyOutput;
 // trial without one. Given explicitly, so the summaries are pure functions of in-memory data;
 // a run of the study stages reads the files once (StudyRun, pipeline/lib/study_stages.hpp).
 using TrialUncertainties = std::vector<const uncertainty::UncertaintyOutput*>;
+// A number in the summaries' CSV files: 6 significant digits (%.6g), "" for NaN or infinity.
+std::string csv_number(double v);
+
 // Trial i's group, nullptr when it has none.
 const uncertainty::UncertaintyOutput* group_of(const TrialUncertainties& u, std::size_t i);
 
@@ -75,8 +78,14 @@ std::string table1_csv(const StudySummary& s, const TrialUncertainties& u);  // 
 
 struct Fig4Texts {
   std::string fits, data, caption;  // fig4_fits.csv, fig4_data.csv, fig4_caption.txt
-  std::string gnuplot_body;         // Fig. 4's script after the terminal lines; empty: no dog drawn
+  // fig4_bands.csv (dog,quantity,froude,lo95,hi95: each fit's 95 % band, fig4_bootstrap); empty
+  // when no trial has an /uncertainty group, and Fig. 4 then has no bands.
+  std::string bands;
+  std::string gnuplot_body;  // Fig. 4's script after the terminal lines; empty: no dog drawn
 };
+// The Froude numbers a dog's fit is drawn at (and its band given at): 51, evenly from the dog's
+// smallest to its largest.
+std::vector<double> fig4_grid(double froude_min, double froude_max);
 Fig4Texts fig4_texts(const StudySummary& s, const TrialUncertainties& u);
 // Whether Fig. 4 draws any dog (fig4_texts' gnuplot_body is not empty), without its bootstraps.
 bool fig4_draws_a_dog(const StudySummary& s);
@@ -88,13 +97,17 @@ struct Fig3Trial {
 };
 std::vector<Fig3Trial> fig3_selection(const StudySummary& s);
 
-// What report.html shows of the figures.
+// What report.html shows of the figures (designated initializers; every field has a default).
 struct ReportFigures {
-  bool figures = true;          // false leaves out the Fig. 3 sections (no figure is drawn)
-  std::set<std::string> drawn;  // the figure stems whose .svg exists; the others: a placeholder
+  // false leaves out the Fig. 3 and tornado sections (no figure is drawn)
+  bool figures = true;
+  // the figure stems whose .svg exists; the others get a placeholder
+  std::set<std::string> drawn = {};
+  // the dogs with a tornado chart (tornado_dogs, pipeline/lib/tornado.hpp)
+  std::vector<std::string> tornado_dogs = {};
 };
-// report.html: Table 1, Fig. 4 (with `f4`'s caption) and Fig. 3. Every text and attribute
-// value is HTML-escaped, every link URL-encoded.
+// report.html: Table 1, Fig. 4 (with `f4`'s caption), Fig. 3 and the tornado charts. Every text and
+// attribute value is HTML-escaped, every link URL-encoded.
 std::string report_html(const StudySummary& s, const Fig4Texts& f4, const ReportFigures& shown);
 
 }  // namespace quadwalk

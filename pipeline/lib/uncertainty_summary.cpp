@@ -17,17 +17,11 @@ namespace fs = std::filesystem;
 namespace quadwalk {
 namespace {
 
-std::string g6(double v) {
-  if (!std::isfinite(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 std::string row(const TrialSummary& t, const char* quantity, const uncertainty::Interval& i,
                 const char* source) {
-  return csv_text(t.dog) + "," + csv_text(t.trial) + "," + quantity + "," + g6(i.estimate) + "," +
-         g6(i.mean) + "," + g6(i.sd) + "," + g6(i.lo95) + "," + g6(i.hi95) + "," + source + "\n";
+  return csv_text(t.dog) + "," + csv_text(t.trial) + "," + quantity + "," + csv_number(i.estimate) +
+         "," + csv_number(i.mean) + "," + csv_number(i.sd) + "," + csv_number(i.lo95) + "," +
+         csv_number(i.hi95) + "," + source + "\n";
 }
 
 }  // namespace
@@ -77,19 +71,22 @@ Table1Bootstrap table1_bootstrap(const StudySummary& s, const TrialUncertainties
 }
 
 FitBootstrap fig4_bootstrap(const StudySummary& s, const TrialUncertainties& u,
-                            const std::string& dog, const std::string& quantity,
-                            double froude_mid) {
+                            const std::string& dog, const std::string& quantity, double froude_min,
+                            double froude_max) {
+  const double froude_mid = 0.5 * (froude_min + froude_max);
   const std::size_t froude_q = 5, value_q = quantity == "ER" ? 0 : 1;
   static_assert(std::string_view(uncertainty::kQuantities[5].name) == "froude");
   static_assert(std::string_view(uncertainty::kQuantities[0].name) == "ER");
   static_assert(std::string_view(uncertainty::kQuantities[1].name) == "CR");
   // Per trial: its (Froude, value) pairs, one per finite draw.
   std::vector<std::vector<std::pair<double, double>>> trials;
+  bool with_draws = false;
   for (std::size_t i = 0; i < s.trials.size(); ++i) {
     const TrialSummary& t = s.trials[i];
     if (t.dog != dog || !t.ok() || !t.number("froude") || !t.number(quantity)) continue;
     std::vector<std::pair<double, double>> pairs;
     if (const uncertainty::UncertaintyOutput* g = group_of(u, i)) {
+      with_draws = true;
       for (std::size_t d = 0; d < g->measurement[froude_q].size(); ++d) {
         const double x = g->measurement[froude_q][d], y = g->measurement[value_q][d];
         if (std::isfinite(x) && std::isfinite(y)) pairs.emplace_back(x, y);
@@ -99,6 +96,7 @@ FitBootstrap fig4_bootstrap(const StudySummary& s, const TrialUncertainties& u,
     trials.push_back(std::move(pairs));
   }
   FitBootstrap out;
+  out.with_draws = with_draws;
   const double nan = std::nan("");
   out.coeffs.fill({nan, nan});
   out.froude_at_max = out.slope_mid = {nan, nan};
@@ -109,6 +107,8 @@ FitBootstrap fig4_bootstrap(const StudySummary& s, const TrialUncertainties& u,
   };
   std::array<std::vector<double>, 3> c;
   std::vector<double> at_max, slope;
+  const std::vector<double> grid = fig4_grid(froude_min, froude_max);
+  std::vector<std::vector<double>> at_grid(grid.size());  // per grid point, each fit's value
   for (int b = 0; b < 1000; ++b) {
     std::vector<double> x, y;
     for (std::size_t k = 0; k < trials.size(); ++k) {
@@ -126,6 +126,7 @@ FitBootstrap fig4_bootstrap(const StudySummary& s, const TrialUncertainties& u,
     for (std::size_t j = 0; j < 3; ++j) c[j].push_back(fit->coeffs[j]);
     if (fit->coeffs[2] < 0) at_max.push_back(-fit->coeffs[1] / (2.0 * fit->coeffs[2]));
     slope.push_back(fit->coeffs[1] + 2.0 * fit->coeffs[2] * froude_mid);
+    for (std::size_t k = 0; k < grid.size(); ++k) at_grid[k].push_back((*fit)(grid[k]));
   }
   auto ci = [](const std::vector<double>& v) {
     return std::pair{uncertainty::quantile(v, 0.025), uncertainty::quantile(v, 0.975)};
@@ -135,6 +136,14 @@ FitBootstrap fig4_bootstrap(const StudySummary& s, const TrialUncertainties& u,
   // the data answer.
   if (static_cast<double>(at_max.size()) >= 0.975 * out.resamples) out.froude_at_max = ci(at_max);
   out.slope_mid = ci(slope);
+  if (out.resamples > 0) {
+    out.band_froude = grid;
+    for (const auto& values : at_grid) {
+      const auto [lo, hi] = ci(values);
+      out.band_lo95.push_back(lo);
+      out.band_hi95.push_back(hi);
+    }
+  }
   return out;
 }
 

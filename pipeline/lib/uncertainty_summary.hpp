@@ -39,16 +39,21 @@ Table1Bootstrap table1_bootstrap(const StudySummary& s, const TrialUncertainties
 // (the same draw for its Froude number and the quantity; its values when it has no draws),
 // each resample fitted again. The 2.5/97.5 % quantiles of each coefficient, of the Froude
 // number of the fit's maximum (over the resamples whose fit has one, c2 < 0; NaN unless at
-// least 97.5 % of them have one) and of the fit's
-// slope at the middle of the dog's Froude range (c1 + 2 c2 x_mid: its mean slope over the
-// range). Resamples with fewer than three distinct Froude numbers are skipped.
+// least 97.5 % of them have one), of the fit's slope at the middle of the dog's Froude range
+// [froude_min, froude_max] (c1 + 2 c2 x_mid: its mean slope over the range), and the fit's 95 %
+// pointwise confidence band: at each Froude number of fig4_grid(froude_min, froude_max), the
+// 2.5/97.5 % quantiles of the resampled fits' values there. Resamples with fewer than three
+// distinct Froude numbers are skipped.
 struct FitBootstrap {
   std::array<std::pair<double, double>, 3> coeffs;
   std::pair<double, double> froude_at_max, slope_mid;
-  int resamples = 0;  // fitted
+  std::vector<double> band_froude, band_lo95, band_hi95;  // empty when no resample was fitted
+  int resamples = 0;                                      // fitted
+  bool with_draws = false;  // some trial gave its own draws (it has an /uncertainty group)
 };
 FitBootstrap fig4_bootstrap(const StudySummary& s, const TrialUncertainties& u,
-                            const std::string& dog, const std::string& quantity, double froude_mid);
+                            const std::string& dog, const std::string& quantity, double froude_min,
+                            double froude_max);
 
 // The header: dog,trial,quantity,estimate,mean,sd,lo95,hi95,source.
 std::string uncertainty_csv_header();

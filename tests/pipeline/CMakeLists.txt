@@ -37,8 +37,10 @@ quadwalk_test(test_real_corpus SOURCES test_real_corpus.cpp DEPS quadwalk_pipeli
 target_compile_definitions(test_real_corpus PRIVATE QUADWALK_BINARY="$<TARGET_FILE:quadwalk>")
 add_dependencies(test_real_corpus quadwalk)
 
-# The uncertainty stage in the trial runner (pipeline/lib/uncertainty_stage.hpp): few draws.
-quadwalk_test(test_uncertainty_stage SOURCES test_uncertainty_stage.cpp trial_fixture.cpp
+# The uncertainty stage in the trial runner (pipeline/lib/uncertainty_stage.hpp): few draws;
+# the study-level uncertainty summaries (bands, tornado charts) from in-memory groups.
+quadwalk_test(test_uncertainty_stage SOURCES test_uncertainty_stage.cpp
+  test_uncertainty_summary.cpp trial_fixture.cpp
   DEPS quadwalk_pipeline)
 add_test(NAME cli_uncertainty COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_uncertainty.sh
          $<TARGET_FILE:quadwalk> ${PROJECT_SOURCE_DIR})

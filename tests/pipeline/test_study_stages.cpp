@@ -18,6 +18,7 @@
 #include "pipeline/lib/trial_runner.hpp"
 #include "stages/common/sha256.hpp"
 #include "stages/common/version.hpp"
+#include "stages/uncertainty/params.hpp"
 #include "tests/pipeline/trial_fixture.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -96,15 +97,16 @@ StudyStage flaky_stage(const std::string& name, const std::string& file, const b
 TEST(StudyStages, RegistryDeclaresEveryStudyOutput) {
   Names names;
   for (const auto& s : study_stages()) names.push_back(s.name);
-  EXPECT_EQ(names,
-            (Names{"trials", "table1", "fig4_fits", "fig4", "fig3", "uncertainty", "report"}));
+  EXPECT_EQ(names, (Names{"trials", "table1", "fig4_fits", "fig4", "fig3", "uncertainty", "tornado",
+                          "report"}));
   const StudySummary s = synthetic_study("unused");
   const StudyRun run(s);
   EXPECT_EQ(stage_named(study_stages(), "fig4_fits").outputs(run),
             (Names{"fig4_fits.csv", "fig4_data.csv", "fig4_caption.txt"}));
   EXPECT_EQ(stage_named(study_stages(), "fig4").outputs(run),
             (Names{"fig4.gp", "fig4.png", "fig4.svg"}));
-  EXPECT_TRUE(stage_named(study_stages(), "fig3").outputs(run).empty());  // fig3_trials is empty
+  EXPECT_TRUE(stage_named(study_stages(), "fig3").outputs(run).empty());     // fig3_trials is empty
+  EXPECT_TRUE(stage_named(study_stages(), "tornado").outputs(run).empty());  // no trial files
 }
 
 TEST(StudyStages, SecondRunRebuildsNothingAndLeavesEveryFileAlone) {
@@ -112,7 +114,7 @@ TEST(StudyStages, SecondRunRebuildsNothingAndLeavesEveryFileAlone) {
   const StudySummary s = synthetic_study(out.path());
   const StudyStagesResult first = run_study_stages(s, out.path(), tables_only());
   EXPECT_EQ(first.rebuilt, (Names{"trials", "table1", "fig4_fits", "uncertainty", "report"}));
-  EXPECT_EQ(first.skipped, (Names{"fig4", "fig3"}));
+  EXPECT_EQ(first.skipped, (Names{"fig4", "fig3", "tornado"}));
   EXPECT_TRUE(first.failed.empty());
 
   // trials.csv: the header, then each row as summary_csv_row gives it.
@@ -300,8 +302,8 @@ TEST(StudyStages, FiguresRebuildOnlyWhenTheirTrialsChange) {
   s.fig3_trials = {"dog3/trial_01"};
 
   const StudyStagesResult first = run_study_stages(s, out.path());
-  EXPECT_EQ(first.rebuilt,
-            (Names{"trials", "table1", "fig4_fits", "fig4", "fig3", "uncertainty", "report"}));
+  EXPECT_EQ(first.rebuilt, (Names{"trials", "table1", "fig4_fits", "fig4", "fig3", "uncertainty",
+                                  "tornado", "report"}));
   EXPECT_TRUE(first.failed.empty());
   for (const char* f : {"fig4.gp", "fig4.png", "fig4.svg", "fig3_dog3_trial_01.gp",
                         "fig3_dog3_trial_01.png", "fig3_dog3_trial_01.svg"}) {
@@ -358,22 +360,23 @@ TEST(StudyStages, RunAndSummarizeShareTheRecords) {
       "run " + (root / "study.yaml").string() + " -o " + out.string() + " -j 1 -v";
 
   std::string log = run(study_run, {"env", "PATH=/nonexistent"});
-  EXPECT_NE(log.find("quadwalk: summaries: rebuilt trials,table1,fig4_fits,fig4,fig3,uncertainty,"
-                     "report; up to date -; failed fig4,fig3 (built again by the next run)"),
-            std::string::npos)
+  EXPECT_NE(
+      log.find("quadwalk: summaries: rebuilt trials,table1,fig4_fits,fig4,fig3,uncertainty,"
+               "tornado,report; up to date -; failed fig4,fig3 (built again by the next run)"),
+      std::string::npos)
       << log;
   // gnuplot is part of the install (scripts/setup.sh installs gnuplot-nox): never skipped.
   ASSERT_TRUE(gnuplot_available()) << "gnuplot not found: scripts/setup.sh --deps-only installs it";
   log = run(study_run);
   // The report too: it now shows the figures where it had placeholders.
   EXPECT_NE(log.find("quadwalk: summaries: rebuilt fig4,fig3,report; up to date trials,table1,"
-                     "fig4_fits,uncertainty\n"),
+                     "fig4_fits,uncertainty,tornado\n"),
             std::string::npos)
       << log;
   const auto before = mtimes(out / "summary");
   log = run(study_run);
   EXPECT_NE(log.find("quadwalk: summaries: rebuilt -; up to date trials,table1,fig4_fits,fig4,"
-                     "fig3,uncertainty,report\n"),
+                     "fig3,uncertainty,tornado,report\n"),
             std::string::npos)
       << log;
   // The same study from the trial files: nothing to rebuild.
@@ -382,7 +385,64 @@ TEST(StudyStages, RunAndSummarizeShareTheRecords) {
   // --force rebuilds the summaries too.
   log = run(study_run + " --force");
   EXPECT_NE(log.find("quadwalk: summaries: rebuilt trials,table1,fig4_fits,fig4,fig3,uncertainty,"
-                     "report; up to date -\n"),
+                     "tornado,report; up to date -\n"),
             std::string::npos)
       << log;
+}
+
+// With the uncertainty stage on (three real trials of dog3, a few draws): fig4_bands.csv and
+// the tornado chart of dog3 are declared, drawn and linked from the report; with draws but no
+// processing variations, the bands stay and the tornado chart goes, with its files and link.
+TEST(StudyStages, BandsAndTornadoFollowTheTrialsUncertaintyGroups) {
+  ASSERT_TRUE(gnuplot_available()) << "gnuplot not found: scripts/setup.sh --deps-only installs it";
+  const TempDir out = TempDir::for_current_test();
+  DogConfig dog = load_dog_file(fixture::source_dir() / "config/dogs/dog3.yaml");
+  auto& u = dog.params.get<UncertaintyParams>("uncertainty");
+  u.requested = true;
+  u.draws = 4;
+  auto study = [&](bool processing) {
+    u.processing = processing;
+    StudySummary s;
+    s.study = "bands";
+    s.dogs.push_back(dog_info(dog));
+    for (const char* t : {"trial_01", "trial_02", "trial_03"}) {
+      const TrialRun r =
+          process_trial(fixture::source_dir() / "sample_trials/dog3" / t, dog, out / "dog3");
+      EXPECT_TRUE(r.summary.ok()) << r.summary.status;
+      s.trials.push_back(r.summary);
+      s.trial_files.push_back(r.h5_file);
+    }
+    return s;
+  };
+  const Names tornado_files = {"tornado.csv", "tornado_dog3.gp", "tornado_dog3.png",
+                               "tornado_dog3.svg"};
+  const StudySummary with = study(true);
+  const StudyRun run(with);
+  EXPECT_EQ(stage_named(study_stages(), "fig4_fits").outputs(run),
+            (Names{"fig4_fits.csv", "fig4_data.csv", "fig4_caption.txt", "fig4_bands.csv"}));
+  EXPECT_EQ(stage_named(study_stages(), "tornado").outputs(run), tornado_files);
+  const StudyStagesResult first = run_study_stages(with, out.path());
+  EXPECT_TRUE(first.errors.empty()) << first.errors.front();
+  for (const auto& f : tornado_files) {
+    EXPECT_GT(fs::file_size(out / "summary" / f), 0u) << f;
+  }
+  EXPECT_NE(fixture::read_text(out / "summary/fig4.gp").find("with filledcurves"),
+            std::string::npos);
+  EXPECT_EQ(fixture::read_text(out / "summary/fig4_bands.csv").rfind("dog,quantity,froude,", 0),
+            0u);
+  const std::string csv = fixture::read_text(out / "summary/tornado.csv");
+  EXPECT_NE(csv.find("\ndog3,ER,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\ndog3,CR,"), std::string::npos) << csv;
+  EXPECT_NE(fixture::read_text(out / "summary/report.html").find("<img src=\"tornado_dog3.svg\""),
+            std::string::npos);
+  EXPECT_TRUE(run_study_stages(with, out.path()).rebuilt.empty());
+
+  const StudySummary without = study(false);  // only /uncertainty recomputed, no variations
+  EXPECT_TRUE(stage_named(study_stages(), "tornado").outputs(StudyRun(without)).empty());
+  const StudyStagesResult second = run_study_stages(without, out.path());
+  EXPECT_EQ(second.rebuilt,
+            (Names{"table1", "fig4_fits", "fig4", "uncertainty", "tornado", "report"}));
+  for (const auto& f : tornado_files) EXPECT_FALSE(fs::exists(out / "summary" / f)) << f;
+  EXPECT_TRUE(fs::exists(out / "summary/fig4_bands.csv"));
+  EXPECT_EQ(fixture::read_text(out / "summary/report.html").find("tornado"), std::string::npos);
 }

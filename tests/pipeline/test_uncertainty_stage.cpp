@@ -223,7 +223,7 @@ TEST(UncertaintySummary, Fig4BootstrapOfExactQuadraticClosesOnIt) {
     s.trials.push_back(t);
   }
   // No trial has draws: each gives its own value.
-  const FitBootstrap b = fig4_bootstrap(s, {}, "dogA", "ER", 0.225);
+  const FitBootstrap b = fig4_bootstrap(s, {}, "dogA", "ER", 0.1, 0.35);
   EXPECT_GT(b.resamples, 900);  // 1000 less those with < 3 distinct points
   const std::array<double, 3> c = {c0, c1, c2};
   for (std::size_t j = 0; j < 3; ++j) {
@@ -234,5 +234,5 @@ TEST(UncertaintySummary, Fig4BootstrapOfExactQuadraticClosesOnIt) {
   EXPECT_NEAR(b.froude_at_max.second, 0.25, 1e-9);
   EXPECT_NEAR(b.slope_mid.first, c1 + 2 * c2 * 0.225, 1e-9);
   // A dog with two trials cannot be fitted.
-  EXPECT_TRUE(std::isnan(fig4_bootstrap(s, {}, "nobody", "ER", 0.2).coeffs[0].first));
+  EXPECT_TRUE(std::isnan(fig4_bootstrap(s, {}, "nobody", "ER", 0.1, 0.3).coeffs[0].first));
 }
