@@ -210,7 +210,7 @@ const std::vector<StudyStage>& study_stages() {
              b.put("fig4_caption.txt", t.caption);
              if (!t.bands.empty()) b.put("fig4_bands.csv", t.bands);
            }},
-      // Drawn from what fig4_fits computes: fig4_fits' hash covers the rows and dogs.
+      // Drawn from what fig4_fits computes: fig4_fits' hash covers the rows, dogs and draws.
       {.name = "fig4",
        .version = 2,  // the fits' confidence bands (issue 17)
        .after = {"fig4_fits"},
