@@ -11,6 +11,19 @@ function(quadwalk_warnings target)
   endif()
 endfunction()
 
+# quadwalk_unity(target): the target's sources compiled a few at a time as one translation unit
+# (CMake's unity build), for the test programs and the command-line front end only. Their files
+# share heavy headers (googletest, CLI11, nlohmann-json, fmt) whose inline code every file would
+# otherwise compile and optimise again; the libraries keep one object per source, so their code
+# and numbers do not depend on it. QUADWALK_UNITY_BUILD=OFF builds file by file (what an IDE or
+# a single failing test file may want).
+option(QUADWALK_UNITY_BUILD "unity-build the test programs and the CLI front end" ON)
+function(quadwalk_unity target)
+  if(QUADWALK_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+  endif()
+endfunction()
+
 # quadwalk_library(name SOURCES ... DEPS ...)
 function(quadwalk_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
@@ -45,6 +58,7 @@ function(quadwalk_test name)
   # build's optimisation (-O3 in Release), while the googletest-heavy test files, which spend
   # their time in those libraries, compile in about half the time (CI's 20-minute budget).
   target_compile_options(${name} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+  quadwalk_unity(${name})
   if(NOT ARG_TEST_FILTER)
     set(ARG_TEST_FILTER "*")
   endif()

@@ -10,5 +10,6 @@ file(GLOB QUADWALK_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli
 add_executable(quadwalk main.cpp ${QUADWALK_CLI_SOURCES})
 target_link_libraries(quadwalk PRIVATE quadwalk_pipeline CLI11::CLI11)
 quadwalk_warnings(quadwalk)
+quadwalk_unity(quadwalk)
 # build/quadwalk, as the README says.
 set_target_properties(quadwalk PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -8,14 +8,15 @@
 # Any ASan report (out-of-bounds, use-after-free, leak, ...) or UBSan report (signed overflow,
 # bad shift, misaligned or null access, float-to-int overflow, ...) aborts the test that hit
 # it, so a clean run means no finding. Needs clang-14, libclang-rt-14-dev and libomp-14-dev
-# (Debian): SUNDIALS' CMake package asks for OpenMP, which clang finds only in libomp.
+# (Debian): SUNDIALS' CMake package asks for OpenMP, which clang finds only in libomp; and
+# lld-14, which links the sanitized test programs in about a third of GNU ld's time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${SANITIZE_BUILD_DIR:-build-asan}
 JOBS=${SANITIZE_JOBS:-$(nproc)}
 
 need=()
-for p in clang-14 libclang-rt-14-dev libomp-14-dev; do
+for p in clang-14 libclang-rt-14-dev libomp-14-dev lld-14; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
 done
 if [ ${#need[@]} -gt 0 ]; then
@@ -33,7 +34,7 @@ mkdir -p "$BUILD"
 CC=clang-14 CXX=clang++-14 cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Debug \
   -DCMAKE_C_FLAGS_DEBUG="-O1 -gline-tables-only" -DCMAKE_CXX_FLAGS_DEBUG="-O1 -gline-tables-only" \
   -DCMAKE_C_FLAGS="$FLAGS" -DCMAKE_CXX_FLAGS="$FLAGS" \
-  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined -fuse-ld=lld" \
   -DQUADWALK_WERROR=OFF -DQUADWALK_BUILD_FUZZ=ON -DQUADWALK_BUILD_PYTHON=OFF -DQUADWALK_CRASH_POINTS=6 \
   "-DQUADWALK_SAFETY_TEST_FILTER=-*SigtermDuringFigures*:*NamesRunNothingAndFiguresAreDrawn*:*ASafeReportWithItsFigure*:*PlantedLinksAreReplaced*" \
   >"$BUILD/configure.log" 2>&1 || { cat "$BUILD/configure.log"; exit 1; }

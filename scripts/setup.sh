@@ -14,8 +14,8 @@ PACKAGES=(build-essential cmake make gcc g++ pkg-config ca-certificates git libe
   pybind11-dev python3-pybind11 python3-dev python3-pandas python3-matplotlib python3-pytest
   slurm-wlm munge
   # scripts/test.sh's sanitizer leg (scripts/sanitize.sh): clang with its sanitizer runtimes
-  # and OpenMP, which SUNDIALS' CMake package asks for.
-  clang-14 libclang-rt-14-dev libomp-14-dev)
+  # and OpenMP, which SUNDIALS' CMake package asks for; lld links its test programs.
+  clang-14 libclang-rt-14-dev libomp-14-dev lld-14)
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -303,4 +303,14 @@ std::string write_raw_as_c3d(const Raw& raw, Processor processor) {
   return write_c3d(s);
 }
 
+void set_param(C3dWriteSpec& spec, const WriteParam& p) {
+  for (auto& q : spec.params) {
+    if (q.group == p.group && q.name == p.name) {
+      q = p;
+      return;
+    }
+  }
+  spec.params.push_back(p);
+}
+
 }  // namespace quadwalk::c3d

@@ -53,6 +53,9 @@ struct C3dWriteSpec {
   std::vector<WriteParam> params;       // POINT:DATA_START is added when absent
 };
 
+// Replaces the spec's parameter of p's group and name, or adds p when there is none.
+void set_param(C3dWriteSpec& spec, const WriteParam& p);
+
 // The usual POINT and ANALOG parameters for the spec's layout (labels,
 // units "mm" and "N", ANALOG SCALE 1, OFFSET 0, GEN_SCALE 1).
 std::vector<WriteParam> standard_parameters(const C3dWriteSpec& spec,

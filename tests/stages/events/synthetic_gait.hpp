@@ -11,6 +11,9 @@
 
 namespace quadwalk::test {
 
+// One frame at the default marker rate (GaitSpec::rate_hz), s.
+inline constexpr double kFrame = 1.0 / 240.0;
+
 enum class SwingProfile {
   // x follows (1 - cos(pi s)) / 2 and z sin(pi s) over the swing, s in [0, 1]:
   // a half-ellipse at uniform angular rate. The foot is lifted and set down

@@ -15,7 +15,7 @@ namespace quadwalk {
 namespace {
 
 constexpr double kRate = 240.0;
-constexpr double kFrame = 1.0 / kRate;
+using test::kFrame;  // 1 / kRate
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kGround = 0.015;
 

@@ -12,7 +12,7 @@
 namespace quadwalk {
 namespace {
 
-constexpr double kFrame = 1.0 / 240.0;
+using test::kFrame;
 
 TEST(EventsDirection, WalkingTowardsMinusX) {
   test::GaitSpec spec;

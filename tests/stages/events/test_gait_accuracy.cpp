@@ -17,7 +17,7 @@ namespace {
 using test::GaitSpec;
 using test::make_gait;
 
-constexpr double kFrame = 1.0 / 240.0;
+using test::kFrame;
 
 // A moderate walk of the paper's Dog 3 (L_hind 0.46 m): V = 1.0 m/s,
 // T = 0.73 s (so theta_hind = 23.4 deg, its Table 1 mean), phase 12 %,

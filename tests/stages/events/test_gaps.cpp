@@ -11,7 +11,7 @@
 namespace quadwalk {
 namespace {
 
-constexpr double kFrame = 1.0 / 240.0;
+using test::kFrame;
 
 TEST(EventsGaps, FiveFrameGapsInStanceAndSwing) {
   const test::GaitSpec spec;  // moderate walk: LH on at 0.20 + k 0.73 s, duty 0.6

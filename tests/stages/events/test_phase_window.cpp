@@ -10,7 +10,7 @@
 namespace quadwalk {
 namespace {
 
-constexpr double kFrame = 1.0 / 240.0;
+using test::kFrame;
 
 Gait run_with(double phase_pct, const char* window) {
   test::GaitSpec spec;

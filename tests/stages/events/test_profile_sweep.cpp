@@ -16,7 +16,7 @@
 namespace quadwalk {
 namespace {
 
-constexpr double kFrame = 1.0 / 240.0;
+using test::kFrame;
 
 struct Walk {
   double V_mps;

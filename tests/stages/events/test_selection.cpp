@@ -13,7 +13,7 @@
 namespace quadwalk {
 namespace {
 
-constexpr double kFrame = 1.0 / 240.0;
+using test::kFrame;
 
 // Hind contacts of the generated walk: LH 0.20, 0.93, 1.66, 2.39 s and
 // RH 0.565, 1.295, 2.025 s.

@@ -13,6 +13,7 @@
 
 #include "stages/common/errors.hpp"
 #include "tests/support/c3d_writer.hpp"
+#include "tests/support/warnings.hpp"
 
 namespace fs = std::filesystem;
 using namespace quadwalk;
@@ -50,25 +51,12 @@ C3dWriteSpec small_spec(long frames = 5, bool float_storage = true) {
   return s;
 }
 
-void set_param(C3dWriteSpec& s, const WriteParam& p) {
-  for (auto& q : s.params) {
-    if (q.group == p.group && q.name == p.name) {
-      q = p;
-      return;
-    }
-  }
-  s.params.push_back(p);
-}
-
 void drop_param(C3dWriteSpec& s, const std::string& g, const std::string& n) {
   std::erase_if(s.params, [&](const WriteParam& p) { return p.group == g && p.name == n; });
 }
 
 bool has_warning(const C3dFile& f, const std::string& part) {
-  for (const auto& w : f.warnings) {
-    if (w.find(part) != std::string::npos) return true;
-  }
-  return false;
+  return quadwalk::testing::has_warning(f.warnings, part);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 
 #include "stages/common/errors.hpp"
 #include "tests/support/c3d_writer.hpp"
+#include "tests/support/warnings.hpp"
 
 namespace fs = std::filesystem;
 using namespace quadwalk;
@@ -23,12 +24,7 @@ using namespace quadwalk::c3d;
 
 namespace {
 
-bool has_warning(const std::vector<std::string>& ws, const std::string& part) {
-  for (const auto& w : ws) {
-    if (w.find(part) != std::string::npos) return true;
-  }
-  return false;
-}
+using quadwalk::testing::has_warning;
 
 // Peak FZ of each plate in plate axes, (raw - OFFSET) x SCALE x GEN_SCALE
 // and no ZERO baseline: the README's definition.
@@ -80,16 +76,6 @@ C3dWriteSpec plate_file(int type, const Eigen::MatrixXd& channels, std::vector<d
                                 ch,
                                 {}});
   return s;
-}
-
-void set_param(C3dWriteSpec& s, const WriteParam& p) {
-  for (auto& q : s.params) {
-    if (q.group == p.group && q.name == p.name) {
-      q = p;
-      return;
-    }
-  }
-  s.params.push_back(p);
 }
 
 }  // namespace

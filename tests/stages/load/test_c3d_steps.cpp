@@ -13,6 +13,7 @@
 #include "stages/load/formats/c3d/c3d.hpp"
 #include "stages/load/formats/c3d/c3d_forceplate.hpp"
 #include "tests/support/c3d_writer.hpp"
+#include "tests/support/warnings.hpp"
 
 using namespace quadwalk;
 using namespace quadwalk::c3d;
@@ -60,12 +61,7 @@ void add_text(C3dFile& f, const std::string& group, const std::string& name,
   f.parameters.push_back(std::move(p));
 }
 
-bool has_warning(const std::vector<std::string>& ws, const std::string& part) {
-  for (const auto& w : ws) {
-    if (w.find(part) != std::string::npos) return true;
-  }
-  return false;
-}
+using quadwalk::testing::has_warning;
 
 }  // namespace
 

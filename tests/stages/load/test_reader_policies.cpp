@@ -24,6 +24,7 @@
 #include "stages/load/load_stage.hpp"
 #include "tests/support/c3d_writer.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/warnings.hpp"
 
 using namespace quadwalk;
 using namespace quadwalk::c3d;
@@ -31,12 +32,7 @@ using quadwalk::testing::TempDir;
 
 namespace {
 
-bool has_warning(const std::vector<std::string>& ws, const std::string& part) {
-  for (const auto& w : ws) {
-    if (w.find(part) != std::string::npos) return true;
-  }
-  return false;
-}
+using quadwalk::testing::has_warning;
 
 // Amplifier noise: deterministic, a fraction of a newton, never constant.
 double noise(Eigen::Index i) {
