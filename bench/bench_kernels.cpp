@@ -252,24 +252,24 @@ BENCHMARK(BM_TrialChain)->Unit(benchmark::kMillisecond);
 
 // One Monte Carlo draw of the uncertainty stage (issue 17): the raw record perturbed by the
 // measurement model, then filter -> events -> com -> energetics -> model (with its energy
-// match) in memory through run_chain, as pipeline/lib/uncertainty_stage.cpp does per draw.
+// match) in memory through run_chain and the draw's quantities read from the summary columns:
+// the stage's own draw loop (uncertainty::MeasurementDraws), as pipeline/lib/uncertainty_stage.cpp
+// runs it per draw.
 void BM_UncertaintyDraw(benchmark::State& state) {
   const Trial& t = sample_trial();
   UncertaintyParams up;
   const uncertainty::NoiseModel noise = uncertainty::estimate_noise(t.raw, t.filter, up);
+  const Registry chain = uncertainty::draw_chain(builtin_registry());
   StageContext context;
   context.dog = &t.dog;
   context.trial_dir = t.dir;
+  context.params = &t.dog.params;
+  uncertainty::MeasurementDraws draws(chain, t.dog.params, context, t.raw, noise, 1, "bench");
+  uncertainty::Values v;
   long d = 0;
   for (auto _ : state) {
-    uncertainty::NormalStream rng(uncertainty::draw_seed(1, t.dog.id, "bench", d++));
-    StageData data;
-    data.put("raw", uncertainty::perturbed_raw(t.raw, noise, rng));
-    const Subject dog = uncertainty::perturbed_subject(t.dog, noise, rng);
-    StageContext c = context;
-    c.dog = &dog;
-    run_chain(builtin_registry(), t.dog.params, c, data);  // uncertainty itself is off here
-    benchmark::DoNotOptimize(data.has("model"));
+    if (!draws.draw(d++, v)) state.SkipWithError("a draw failed the trial");
+    benchmark::DoNotOptimize(v.data());
   }
   state.SetLabel(t.dog.id + "/" + trial_name(t.dir) + ", perturb + 5 stages in memory");
 }

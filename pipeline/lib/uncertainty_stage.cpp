@@ -15,32 +15,12 @@ namespace {
 
 using U = uncertainty::UncertaintyOutput;
 using P = UncertaintyParams;
-using Values = std::array<double, uncertainty::kQuantityCount>;
+using uncertainty::Values;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// The quantities from the chain's outputs, through the stages' declared summary columns (one
-// fact, one place): the same numbers trials.csv shows.
-Values quantities_of(const Registry& chain, const StageData& data) {
-  TrialSummary s;
-  fill_summary(s, chain, data);
-  Values v;
-  for (std::size_t q = 0; q < v.size(); ++q) {
-    const std::string name = uncertainty::kQuantities[q].name;
-    std::optional<double> x;
-    if (name == "dE_step_mod_J") {
-      const auto h = s.number("dE_hind_mod_J"), f = s.number("dE_fore_mod_J");
-      if (h && f) x = *h + *f;
-    } else {
-      x = s.number(name);
-    }
-    v[q] = x ? *x : kNaN;
-  }
-  return v;
-}
 
 // The chain re-run from `data` on; a fault in the data (the draw's trial would fail) is NaN.
 bool run_draw(const Registry& chain, const ParamSet& params, const StageContext& context,
-              StageData& data, Values& out) {
+              const uncertainty::QuantityColumns& columns, StageData& data, Values& out) {
   try {
     run_chain(chain, params, context, data);
   } catch (const InputError&) {
@@ -53,7 +33,7 @@ bool run_draw(const Registry& chain, const ParamSet& params, const StageContext&
     out.fill(kNaN);
     return false;
   }
-  out = quantities_of(chain, data);
+  out = columns.of(data);
   return true;
 }
 
@@ -70,35 +50,27 @@ std::string trial_of(const StageContext& c) {
 U compute(const StageContext& c, const StageData& in, const P& p) {
   if (!c.params || !c.dog) throw std::logic_error("uncertainty: computed outside run_chain");
   const ParamSet& params = *c.params;
-  // The stages a draw re-runs: every stage before this one.
-  std::vector<const StageDecl*> before;
-  for (const StageDecl* s : params.registry().stages()) {
-    if (s->name == "uncertainty") break;
-    before.push_back(s);
-  }
-  const Registry chain(before);
+  const Registry chain = uncertainty::draw_chain(params.registry());
+  const uncertainty::QuantityColumns columns(chain);
 
   U out;
-  out.estimate = quantities_of(chain, in);
+  out.estimate = columns.of(in);
   out.draws = p.draws;
   out.seed = p.seed;
   const Raw& raw = in.get<Raw>("raw");
   out.noise = uncertainty::estimate_noise(raw, in.get<FilterOutput>("filter"), p);
-  const std::string trial = trial_of(c);
 
+  uncertainty::MeasurementDraws draws(chain, params, c, raw, out.noise, p.seed, trial_of(c));
+  for (auto& q : out.measurement) q.reserve(static_cast<std::size_t>(p.draws));
   Values v;
   for (long d = 0; d < p.draws; ++d) {
-    uncertainty::NormalStream rng(uncertainty::draw_seed(p.seed, c.dog->id, trial, d));
-    StageData data;
-    data.put("raw", uncertainty::perturbed_raw(raw, out.noise, rng));
-    const Subject dog = uncertainty::perturbed_subject(*c.dog, out.noise, rng);
-    StageContext context = c;
-    context.dog = &dog;
-    if (!run_draw(chain, params, context, data, v)) ++out.failed_draws;
+    if (!draws.draw(d, v)) ++out.failed_draws;
     append(out.measurement, v);
   }
 
   if (p.processing) {
+    StageContext context = c;
+    context.summary_only = true;  // only the quantities are kept
     std::string labels, choices;
     for (const auto& choice : uncertainty::processing_choices(p)) {
       const StageDecl* stage = chain.find(choice.section);
@@ -116,7 +88,7 @@ U compute(const StageContext& c, const StageData& in, const P& p) {
           if (s->name == choice.section) break;
           data.put(s->name, in.at(s->name));
         }
-        run_draw(chain, varied, c, data, v);
+        run_draw(chain, varied, context, columns, data, v);
         append(out.processing, v);
         const std::string label = choice.section + "." + choice.key + "=" + value;
         labels += (labels.empty() ? "" : ";") + label;
@@ -166,6 +138,81 @@ h5::Layout<U> layout() {
 }
 
 }  // namespace
+
+namespace uncertainty {
+
+Registry draw_chain(const Registry& registry) {
+  std::vector<const StageDecl*> before;
+  for (const StageDecl* s : registry.stages()) {
+    if (s->name == "uncertainty") break;
+    before.push_back(s);
+  }
+  return Registry(before);
+}
+
+QuantityColumns::QuantityColumns(const Registry& chain) {
+  for (std::size_t q = 0; q < kQuantityCount; ++q) {
+    const std::string name = kQuantities[q].name;
+    std::vector<std::string> wanted{name};
+    if (name == "dE_step_mod_J") wanted = {"dE_hind_mod_J", "dE_fore_mod_J"};
+    for (const std::string& w : wanted) {
+      for (const StageDecl* st : chain.stages()) {
+        for (const SummaryColumn& col : st->columns) {
+          if (!col.text && col.name == w) sources_[q].emplace_back(st, &col);
+        }
+      }
+    }
+    // A quantity with a missing column stays NaN, as an empty trials.csv field would.
+    if (sources_[q].size() != wanted.size()) sources_[q].clear();
+  }
+}
+
+Values QuantityColumns::of(const StageData& data) const {
+  Values v;
+  for (std::size_t q = 0; q < kQuantityCount; ++q) {
+    double sum = kNaN;
+    for (std::size_t i = 0; i < sources_[q].size(); ++i) {
+      const auto& [stage, column] = sources_[q][i];
+      const std::optional<double> x =
+          data.has(stage->name) ? column->number(data.at(stage->name)) : std::nullopt;
+      const double value = x && std::isfinite(*x) ? *x : kNaN;
+      sum = i == 0 ? value : sum + value;
+    }
+    v[q] = sum;
+  }
+  return v;
+}
+
+MeasurementDraws::MeasurementDraws(const Registry& chain, const ParamSet& params,
+                                   const StageContext& context, const Raw& raw,
+                                   const NoiseModel& noise, long seed, std::string trial)
+    : chain_(chain),
+      params_(params),
+      context_(context),
+      raw_(raw),
+      noise_(noise),
+      seed_(seed),
+      trial_(std::move(trial)),
+      columns_(chain),
+      dog_(context.dog ? *context.dog : throw std::logic_error("uncertainty: draws need the dog")) {
+  context_.summary_only = true;  // only the quantities are kept
+}
+
+bool MeasurementDraws::draw(long d, Values& out) {
+  NormalStream rng(draw_seed(seed_, dog_.id, trial_, d));
+  perturb_raw_into(raw_, noise_, rng, perturbed_);
+  // The dog is perturbed after the record, from the same stream.
+  const Subject perturbed_dog = perturbed_subject(dog_, noise_, rng);
+  context_.dog = &perturbed_dog;
+  StageData data;
+  data.put("raw", std::move(perturbed_));
+  const bool ok = run_draw(chain_, params_, context_, columns_, data, out);
+  context_.dog = &dog_;
+  perturbed_ = data.take<Raw>("raw");  // its buffers serve the next draw
+  return ok;
+}
+
+}  // namespace uncertainty
 
 const StageDecl& uncertainty_stage() {
   static const StageDecl decl =

@@ -13,6 +13,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,10 @@ struct StageContext {
   // stages/: only a stage declared in pipeline/lib that re-runs the chain (the uncertainty
   // draws, pipeline/lib/uncertainty_stage.cpp) uses it.
   const ParamSet* params = nullptr;
+  // Only the summary row's values are wanted (the uncertainty draws, which keep nothing else):
+  // a stage may then leave out outputs that none of its summary columns, flags or warnings nor
+  // any later stage reads (the model stage skips its series). Off for every stored result.
+  bool summary_only = false;
 };
 
 // The outputs of the stages computed (or read back) so far, by stage name.
@@ -55,6 +60,18 @@ class StageData {
   bool has(const std::string& stage) const { return outputs_.count(stage) != 0; }
   const std::any& at(const std::string& stage) const { return outputs_.at(stage); }
   void put(const std::string& stage, std::any output) { outputs_[stage] = std::move(output); }
+  // Moves a stage's output out (the uncertainty draws hand their perturbed Raw back to the
+  // draw loop, which refills the same buffers for the next draw).
+  template <class T>
+  T take(const std::string& stage) {
+    const auto it = outputs_.find(stage);
+    if (it == outputs_.end()) throw std::logic_error("stage '" + stage + "' has no output yet");
+    T* p = std::any_cast<T>(&it->second);
+    if (!p) throw std::logic_error("stage '" + stage + "' has an output of another type");
+    T out = std::move(*p);
+    outputs_.erase(it);
+    return out;
+  }
 
  private:
   std::map<std::string, std::any> outputs_;

@@ -219,7 +219,10 @@ const StageDecl& model_stage() {
             min.phase_pct = gait.phase_pct;
             min.sample_own_series = false;  // sampled on the observed time base below
             const model::ModelOutput run = model::run_model(min, p.model);
-            MatchedModel m = matched_model(run, model::sample_stride(run, com.t_s));
+            // The series feed no summary column, flag or later stage: a draw that wants only
+            // the summary (StageContext::summary_only) does not sample them.
+            MatchedModel m = matched_model(
+                run, c.summary_only ? model::StrideSeries{} : model::sample_stride(run, com.t_s));
             m.compression_ratio =
                 model::compression_ratio(energetics.Ep_amp_J, run.Ep_amp_mod_J);  // Eq. 9
             m.compression_ratio_biped = model::compression_ratio_biped(

@@ -134,7 +134,13 @@ NoiseModel estimate_noise(const Raw& raw, const FilterOutput& filtered,
 }
 
 Raw perturbed_raw(const Raw& raw, const NoiseModel& model, NormalStream& rng) {
-  Raw out = raw;
+  Raw out;
+  perturb_raw_into(raw, model, rng, out);
+  return out;
+}
+
+void perturb_raw_into(const Raw& raw, const NoiseModel& model, NormalStream& rng, Raw& out) {
+  out = raw;  // copy-assignment: same-sized matrices and strings keep their storage
   Eigen::MatrixXd& f = out.force_N;
   const Eigen::Index n = f.rows();
   for (Eigen::Index c = 0; c < f.cols() && c < 3; ++c) {
@@ -154,7 +160,6 @@ Raw perturbed_raw(const Raw& raw, const NoiseModel& model, NormalStream& rng) {
       }
     }
   }
-  return out;
 }
 
 Subject perturbed_subject(const Subject& dog, const NoiseModel& model, NormalStream& rng) {

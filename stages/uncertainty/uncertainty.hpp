@@ -86,6 +86,9 @@ NoiseModel configured_noise(const UncertaintyParams& params);
 // A copy of `raw` with the model's noise and drift added to the force record and its noise to
 // every present marker coordinate (missing samples stay missing).
 Raw perturbed_raw(const Raw& raw, const NoiseModel& model, NormalStream& rng);
+// The same into `out`, whose buffers are reused when their sizes match (the draw loop keeps one
+// Raw for all of a trial's draws instead of allocating and faulting in a fresh copy per draw).
+void perturb_raw_into(const Raw& raw, const NoiseModel& model, NormalStream& rng, Raw& out);
 // A copy of the dog with its mass scaled by (1 + mass_rel N) and each length moved by
 // length_m N.
 Subject perturbed_subject(const Subject& dog, const NoiseModel& model, NormalStream& rng);
