@@ -76,29 +76,25 @@ ComOutput run_com(const ComInput& in, const ComParams& params) {
                                    " s");
   }
 
-  // Forces on a grid starting exactly at H1; x turned into the direction of
-  // travel so that forward is positive whichever way the dog walked.
-  std::vector<double> fx(static_cast<std::size_t>(n)), fz(static_cast<std::size_t>(n));
+  // Forces on a grid starting exactly at H1, one sample per dt over the periodic step (the
+  // sums below close it with sample 0); x turned into the direction of travel so that forward
+  // is positive whichever way the dog walked.
+  std::vector<double> fx_step(static_cast<std::size_t>(n)), fz_step(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
     const double t = in.H1_s + k * dt;
-    fx[static_cast<std::size_t>(k)] = in.direction * force_at(in, 0, t);
-    fz[static_cast<std::size_t>(k)] = force_at(in, 2, t);
-    if (std::isnan(fx[static_cast<std::size_t>(k)]) ||
-        std::isnan(fz[static_cast<std::size_t>(k)])) {
+    fx_step[static_cast<std::size_t>(k)] = in.direction * force_at(in, 0, t);
+    fz_step[static_cast<std::size_t>(k)] = force_at(in, 2, t);
+    if (std::isnan(fx_step[static_cast<std::size_t>(k)]) ||
+        std::isnan(fz_step[static_cast<std::size_t>(k)])) {
       throw NumericsError(
           "com", "force sample missing (NaN) inside the step at t = " + std::to_string(t) + " s");
     }
   }
-  // Sample 0 is repeated at k = n to close the periodic step in the
-  // trapezoid sums below.
-  fx.push_back(fx.front());
-  fz.push_back(fz.front());
 
   ComOutput out;
   out.mass_kg = m;
   out.dt_s = dt;
   out.step_samples = n;
-  const std::vector<double> fx_step(fx.begin(), fx.end() - 1), fz_step(fz.begin(), fz.end() - 1);
   out.plate_mass_kg = mean(fz_step) / g_mps2;
   if (std::abs(out.plate_mass_kg - m) > params.mass_tolerance * m) {
     // std::to_string prints every digit of an absurd value (300 of them for Fz = 1e300 N).
@@ -153,9 +149,11 @@ ComOutput run_com(const ComInput& in, const ComParams& params) {
   const double z_mean = mean(z);
   for (auto& v : z) v -= z_mean;
 
-  // Duplicate the step to a stride (left-right symmetry).
+  // Duplicate the step to a stride (left-right symmetry), in one allocation.
   auto twice = [](const std::vector<double>& s) {
-    std::vector<double> d(s);
+    std::vector<double> d;
+    d.reserve(2 * s.size());
+    d.insert(d.end(), s.begin(), s.end());
     d.insert(d.end(), s.begin(), s.end());
     return d;
   };

@@ -9,14 +9,20 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Linear-interpolated percentile (0-100) of a non-empty sample.
+// Linear-interpolated percentile (0-100) of a non-empty sample. Only the two order statistics
+// either side of the position are needed, so they are selected rather than the whole sample
+// sorted: the same two values, in linear rather than n log n time.
 double percentile(std::vector<double> v, double pct) {
-  std::sort(v.begin(), v.end());
   const double pos = pct / 100.0 * static_cast<double>(v.size() - 1);
   const auto lo = static_cast<std::size_t>(std::floor(pos));
   const std::size_t hi = std::min(lo + 1, v.size() - 1);
   const double w = pos - static_cast<double>(lo);
-  return v[lo] + w * (v[hi] - v[lo]);
+  const auto at_lo = v.begin() + static_cast<std::ptrdiff_t>(lo);
+  std::nth_element(v.begin(), at_lo, v.end());
+  const double v_lo = *at_lo;
+  // The next order statistic is the smallest of the values after the lo-th.
+  const double v_hi = hi == lo ? v_lo : *std::min_element(at_lo + 1, v.end());
+  return v_lo + w * (v_hi - v_lo);
 }
 
 // A maximal stretch of one state (stance or swing). An edge is the start of

@@ -64,9 +64,15 @@ StepModel::StepModel(const Morphology& m, double theta_hind_rad, double phase_pc
         nodes.push_back(b[k]);
       }
       LinkageState prev = state(k, nodes[0]);
+      node_z_[k].reserve(nodes.size());
+      node_M_[k].reserve(nodes.size());
+      node_z_[k].push_back(prev.com_m.y());
+      node_M_[k].push_back(M(prev));
       double zmax = -kInf;
       for (std::size_t j = 1; j < nodes.size(); ++j) {
         const LinkageState cur = state(k, nodes[j]);
+        node_z_[k].push_back(cur.com_m.y());
+        node_M_[k].push_back(M(cur));
         const double dbeta = cur.beta_rad - prev.beta_rad;
         inc_num_[k].push_back(m.mass_kg * (cur.com_m - prev.com_m).squaredNorm() +
                               I_ * dbeta * dbeta);
@@ -243,8 +249,17 @@ SegmentTable StepModel::segment_table(int k, double E) const {
   }
   T.duration_s = T.t_s.back();
   T.thetadot_rad_s.reserve(T.theta_rad.size());
-  for (double th : T.theta_rad) {
-    T.thetadot_rad_s.push_back(std::sqrt(std::max(0.0, thetadot2(state(k, th), E))));
+  if (!empty_[k] && p_.integrator == Integrator::increments) {
+    // The nodes' states are the constructor's: thetadot2 of each from its z and M.
+    const double mg = m_.mass_kg * g_mps2;
+    for (std::size_t j = 0; j < T.theta_rad.size(); ++j) {
+      const double w2 = 2.0 * (E - mg * node_z_[k][j]) / node_M_[k][j];
+      T.thetadot_rad_s.push_back(std::sqrt(std::max(0.0, w2)));
+    }
+  } else {
+    for (double th : T.theta_rad) {
+      T.thetadot_rad_s.push_back(std::sqrt(std::max(0.0, thetadot2(state(k, th), E))));
+    }
   }
   return T;
 }

@@ -92,8 +92,9 @@ class StepModel {
   std::array<double, 2> zmax_{0, 0}, zmin_{0, 0};
   std::array<std::vector<LinkageState>, 2> scan_;
   // Increments scheme: per segment node angles, and per increment m|dr|^2 + I dbeta^2 and the
-  // mean node height.
-  std::array<std::vector<double>, 2> node_theta_, inc_num_, inc_zmid_;
+  // mean node height; per node its COM height and M (segment_table's rates at the nodes, from
+  // the states the constructor evaluated, not a second evaluation of each).
+  std::array<std::vector<double>, 2> node_theta_, inc_num_, inc_zmid_, node_z_, node_M_;
   std::array<double, 2> inc_zmid_max_{0, 0};
 };
 
