@@ -20,7 +20,10 @@ double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
 }
 
-void require(bool ok, const std::string& what) {
+// The message is a literal, turned into a string only when the check fails: eval_linkage runs
+// thousands of times per matched run, and a std::string parameter would build (and, past the
+// small-string size, allocate) each message on every call.
+void require(bool ok, const char* what) {
   if (!ok) throw NumericsError("model", what);
 }
 
