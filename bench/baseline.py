@@ -319,9 +319,11 @@ def draws(study_yaml, n, bench_kernels=None):
     _, grf = read_csv(os.path.join(trial_dir, "grf.csv"))
     mh, mk = read_csv(os.path.join(trial_dir, "markers.csv"))
     rng = np.random.default_rng(1)
+    # CPU time of this process per draw, as Google Benchmark reports quadwalk's: on a shared
+    # machine wall time counts the other processes' share too, and differently on each side.
     times = []
     for _ in range(n):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         g = grf.copy()
         g[:, 1:4] += 2.0 * rng.standard_normal(g[:, 1:4].shape)
         m = mk.copy()
@@ -329,9 +331,9 @@ def draws(study_yaml, n, bench_kernels=None):
         dl = 0.005 * rng.standard_normal(3)
         chain(g, mh, m, mass * (1 + 0.01 * rng.standard_normal()), Lh + dl[0], Lf + dl[1],
               B + dl[2])
-        times.append(time.perf_counter() - t0)
+        times.append(time.process_time() - t0)
     py_us = 1e6 * float(np.median(times))
-    print("baseline: %d draws of %s, median %.0f us per draw" % (n, trial_dir, py_us))
+    print("baseline: %d draws of %s, median %.0f us per draw (CPU)" % (n, trial_dir, py_us))
     if bench_kernels:
         import json
         import subprocess

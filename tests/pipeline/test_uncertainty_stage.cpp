@@ -8,13 +8,16 @@
 
 #include <cmath>
 
+#include "pipeline/lib/chain.hpp"
 #include "pipeline/lib/trial_runner.hpp"
 #include "pipeline/lib/uncertainty_stage.hpp"
 #include "pipeline/lib/uncertainty_summary.hpp"
+#include "stages/com/com.hpp"
 #include "stages/common/errors.hpp"
 #include "stages/common/h5store.hpp"
 #include "stages/filter/params.hpp"
 #include "stages/load/file_cache.hpp"
+#include "stages/model/model_stage.hpp"
 #include "tests/pipeline/trial_fixture.hpp"
 
 namespace fs = std::filesystem;
@@ -181,6 +184,82 @@ TEST(UncertaintyStage, MassDrawsScaleOnlyTheModelsEnergies) {
   const uncertainty::Interval iv = uncertainty::measurement_interval(0.0, rel);
   EXPECT_GT(iv.sd, 0.005);
   EXPECT_LT(iv.sd, 0.015);
+}
+
+// The draw loop's reuse (one kept Raw, the summary-only chain) changes nothing: each draw equals
+// the same perturbed trial run through the full chain with fresh buffers and read from its
+// summary row, and a draw does not depend on the draws before it.
+TEST(MeasurementDraws, EqualTheFullChainOnTheSamePerturbedTrial) {
+  const DogConfig dog = dog3();
+  const Registry chain = uncertainty::draw_chain(builtin_registry());
+  ASSERT_EQ(chain.names(), (Names{"raw", "filter", "events", "com", "energetics", "model"}));
+  StageContext context;
+  context.dog = &dog;
+  context.trial_dir = trial_dir();
+  FileCache files;
+  context.files = &files;
+  StageData base;
+  run_chain(chain, dog.params, context, base);
+  const Raw& raw = base.get<Raw>("raw");
+  const uncertainty::NoiseModel noise = uncertainty::estimate_noise(
+      raw, base.get<FilterOutput>("filter"), dog.params.get<UncertaintyParams>("uncertainty"));
+
+  uncertainty::MeasurementDraws draws(chain, dog.params, context, raw, noise, 9, "trial_01");
+  std::vector<uncertainty::Values> got(4);
+  for (long d = 0; d < 4; ++d) ASSERT_TRUE(draws.draw(d, got[static_cast<std::size_t>(d)]));
+  EXPECT_NE(got[0][index_of("ER")], got[1][index_of("ER")]);  // the draws do scatter
+
+  for (long d = 0; d < 4; ++d) {
+    // The same draw by hand: a fresh copy of the record, the stored-result chain (series and
+    // all), the summary row.
+    uncertainty::NormalStream rng(uncertainty::draw_seed(9, dog.id, "trial_01", d));
+    StageData data;
+    data.put("raw", uncertainty::perturbed_raw(raw, noise, rng));
+    const Subject perturbed = uncertainty::perturbed_subject(dog, noise, rng);
+    StageContext c = context;
+    c.dog = &perturbed;
+    run_chain(chain, dog.params, c, data);
+    EXPECT_FALSE(data.get<MatchedModel>("model").series.t_s.empty());
+    TrialSummary row;
+    fill_summary(row, chain, data);
+    const auto& v = got[static_cast<std::size_t>(d)];
+    for (std::size_t q = 0; q < uncertainty::kQuantityCount; ++q) {
+      const std::string name = uncertainty::kQuantities[q].name;
+      const double expected = name == "dE_step_mod_J"
+                                  ? *row.number("dE_hind_mod_J") + *row.number("dE_fore_mod_J")
+                                  : *row.number(name);
+      EXPECT_EQ(v[q], expected) << "draw " << d << " " << name;
+    }
+  }
+  // Draw 3 on its own, from a loop that made no draw before it.
+  uncertainty::MeasurementDraws alone(chain, dog.params, context, raw, noise, 9, "trial_01");
+  uncertainty::Values v3;
+  ASSERT_TRUE(alone.draw(3, v3));
+  EXPECT_EQ(v3, got[3]);
+}
+
+// Only the summary wanted: the model skips its series and every summary column stays.
+TEST(MeasurementDraws, SummaryOnlyModelHasTheColumnsWithoutTheSeries) {
+  const DogConfig dog = dog3();
+  const Registry chain = uncertainty::draw_chain(builtin_registry());
+  StageContext context;
+  context.dog = &dog;
+  context.trial_dir = trial_dir();
+  StageData full, summary_only;
+  run_chain(chain, dog.params, context, full);
+  context.summary_only = true;
+  run_chain(chain, dog.params, context, summary_only);
+  const auto& a = full.get<MatchedModel>("model");
+  const auto& b = summary_only.get<MatchedModel>("model");
+  EXPECT_GT(a.series.t_s.size(), 100u);
+  EXPECT_EQ(a.series.t_s.size(), full.get<ComOutput>("com").t_s.size());  // on /com's time base
+  EXPECT_TRUE(b.series.t_s.empty());
+  EXPECT_TRUE(b.P_com_W.empty());
+  TrialSummary ra, rb;
+  fill_summary(ra, chain, full);
+  fill_summary(rb, chain, summary_only);
+  EXPECT_EQ(ra.numbers, rb.numbers);
+  EXPECT_EQ(ra.flags, rb.flags);
 }
 
 // A processing variation is the trial run with that setting: the same numbers by another path.

@@ -165,6 +165,38 @@ TEST(PerturbedRaw, AddsTheModelsNoiseAndDriftKeepingGaps) {
   EXPECT_TRUE(std::isnan(out.markers_m[0](5, 1)));
 }
 
+// The draw loop's buffer: the same numbers as a fresh copy, written into the storage it had.
+TEST(PerturbedRaw, IntoAKeptBufferGivesAFreshCopysNumbersInTheSameStorage) {
+  Raw raw;
+  raw.force_N = Eigen::MatrixXd::Constant(1000, 3, 200.0);
+  raw.markers_m = {Eigen::MatrixXd::Constant(240, 3, 0.5), Eigen::MatrixXd::Zero(240, 3)};
+  raw.markers_m[1](7, 2) = std::nan("");
+  NoiseModel m;
+  m.force_N = {1.0, 2.0, 3.0};
+  m.marker_m = 0.001;
+  m.plate_drift_N = 0.5;
+  Raw kept;
+  NormalStream warm(1);
+  perturb_raw_into(raw, m, warm, kept);  // the first draw sizes the buffers
+  const double* force_storage = kept.force_N.data();
+  const double* marker_storage = kept.markers_m[1].data();
+  for (const std::uint64_t seed : {2u, 3u}) {
+    NormalStream a(seed), b(seed);
+    Raw fresh = perturbed_raw(raw, m, a);
+    perturb_raw_into(raw, m, b, kept);
+    EXPECT_EQ(kept.force_N.data(), force_storage);  // refilled, not reallocated
+    EXPECT_EQ(kept.markers_m[1].data(), marker_storage);
+    EXPECT_TRUE(kept.force_N.cwiseEqual(fresh.force_N).all());
+    ASSERT_EQ(kept.markers_m.size(), 2u);
+    EXPECT_TRUE(kept.markers_m[0].cwiseEqual(fresh.markers_m[0]).all());
+    EXPECT_TRUE(std::isnan(kept.markers_m[1](7, 2)));  // still missing, not the last draw's
+    kept.markers_m[1](7, 2) = fresh.markers_m[1](7, 2) = 0.0;
+    EXPECT_TRUE(kept.markers_m[1].cwiseEqual(fresh.markers_m[1]).all());
+    // The draws differ from the record by the noise (Fz s.d. 3 N), not by nothing.
+    EXPECT_GT((kept.force_N - raw.force_N).col(2).cwiseAbs().maxCoeff(), 3.0);
+  }
+}
+
 TEST(Intervals, ProcessingAddsEachChoicesLargestChangeInQuadrature) {
   // estimate 10; choice a: 9 and 12; choice b: 10.5; choice c failed (NaN).
   const Interval p =
