@@ -311,8 +311,8 @@ def run_study(study_yaml, out_dir):
 def draws(study_yaml, n, bench_kernels=None):
     """n draws of the first trial as the uncertainty stage makes them: white noise (2 N per
     force channel, 1 mm per marker coordinate, the bundled trials' own), 1 % mass, 5 mm
-    lengths, then the whole chain in memory. Prints the median CPU time per draw; with bench_kernels,
-    quadwalk's BM_UncertaintyDraw (the same draw in C++) and the ratio."""
+    lengths, then the whole chain in memory. Prints the median CPU time per draw; with
+    bench_kernels, quadwalk's BM_UncertaintyDraw (the same draw in C++) and the ratio."""
     dog, trial_dir = study_trials(study_yaml)[0]
     mass = float(dog["mass_kg"])
     Lh, Lf, B = float(dog["hindlimb_m"]), float(dog["forelimb_m"]), float(dog["back_m"])
