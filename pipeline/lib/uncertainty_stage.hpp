@@ -45,6 +45,8 @@ class QuantityColumns {
 // chain, the column lookup and one Raw that each draw's perturbed record is written into (its
 // buffers keep their size from draw to draw). Each draw re-runs the stages through run_chain
 // with StageContext::summary_only, so the stages are the same code as for a stored result.
+// The chain, the settings, the record and the context's dog are referred to, not copied: they
+// must outlive it.
 class MeasurementDraws {
  public:
   MeasurementDraws(const Registry& chain, const ParamSet& params, const StageContext& context,
