@@ -9,5 +9,7 @@ quadwalk_warnings(quadwalk_hold_rename)
 add_test(NAME cluster_slurm_array
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array.sh $<TARGET_FILE:quadwalk>
                  ${PROJECT_SOURCE_DIR} $<TARGET_FILE:quadwalk_hold_rename>)
+# COST: ctest -j starts the costliest tests first (a clean build has no timings of its own), so
+# the longest test, mostly waiting on the scheduler, overlaps the others instead of running last.
 set_tests_properties(cluster_slurm_array PROPERTIES LABELS cluster SKIP_RETURN_CODE 77
-                     TIMEOUT 400)
+                     TIMEOUT 400 COST 40)

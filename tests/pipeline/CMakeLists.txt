@@ -19,6 +19,8 @@ add_test(NAME cli_run_lock COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_lock
          $<TARGET_FILE:quadwalk> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_slurm.sh $<TARGET_FILE:quadwalk>
          ${PROJECT_SOURCE_DIR})
+# The longest of these scripts start first under ctest -j (tests/cluster/CMakeLists.txt: COST).
+set_tests_properties(cli_slurm PROPERTIES COST 15)
 add_test(NAME cli_formats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_formats.sh $<TARGET_FILE:quadwalk>
          ${PROJECT_SOURCE_DIR})
 
@@ -44,3 +46,4 @@ quadwalk_test(test_uncertainty_stage SOURCES test_uncertainty_stage.cpp
   DEPS quadwalk_pipeline)
 add_test(NAME cli_uncertainty COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_uncertainty.sh
          $<TARGET_FILE:quadwalk> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_uncertainty PROPERTIES COST 8)
