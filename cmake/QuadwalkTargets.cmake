@@ -11,13 +11,15 @@ function(quadwalk_warnings target)
   endif()
 endfunction()
 
-# quadwalk_unity(target): the target's sources compiled a few at a time as one translation unit
-# (CMake's unity build), for the test programs and the command-line front end only. Their files
-# share heavy headers (googletest, CLI11, nlohmann-json, fmt) whose inline code every file would
-# otherwise compile and optimise again; the libraries keep one object per source, so their code
-# and numbers do not depend on it. QUADWALK_UNITY_BUILD=OFF builds file by file (what an IDE or
-# a single failing test file may want).
-option(QUADWALK_UNITY_BUILD "unity-build the test programs and the CLI front end" ON)
+# quadwalk_unity(target): the target's sources compiled four at a time as one translation unit
+# (CMake's unity build), for every library, test program and the command-line front end. The
+# files of one target share heavy headers (Eigen, HDF5, yaml-cpp, googletest, CLI11,
+# nlohmann-json, fmt) whose inline code each file would otherwise compile and optimise again:
+# CI's two builds took a third less CPU (docs/performance.md). Numbers do not depend on it (no
+# -ffast-math or FMA contraction: inlining across files changes no rounding; the golden test and
+# trials.csv agree byte for byte). A name in an anonymous namespace must then be unique within
+# its target. QUADWALK_UNITY_BUILD=OFF builds file by file.
+option(QUADWALK_UNITY_BUILD "compile each target's sources a few per translation unit" ON)
 function(quadwalk_unity target)
   if(QUADWALK_UNITY_BUILD)
     set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
@@ -39,6 +41,7 @@ function(quadwalk_library name)
     target_compile_options(${name} PRIVATE -fno-semantic-interposition)
   endif()
   quadwalk_warnings(${name})
+  quadwalk_unity(${name})
 endfunction()
 
 # The folder whose real_data/ holds lab files that may not be copied into the repository (the

@@ -5,6 +5,7 @@
 
 #include "pipeline/lib/chain.hpp"
 #include "pipeline/lib/params.hpp"
+#include "stages/common/constants.hpp"
 #include "stages/common/errors.hpp"
 #include "stages/common/stage_builder.hpp"
 #include "stages/filter/filter.hpp"
@@ -16,7 +17,6 @@ namespace {
 using U = uncertainty::UncertaintyOutput;
 using P = UncertaintyParams;
 using uncertainty::Values;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The chain re-run from `data` on; a fault in the data (the draw's trial would fail) is NaN.
 bool run_draw(const Registry& chain, const ParamSet& params, const StageContext& context,

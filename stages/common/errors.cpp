@@ -65,4 +65,10 @@ ConfigError::ConfigError(std::string file, std::string key, std::string message,
 NumericsError::NumericsError(std::string stage, const std::string& message)
     : std::runtime_error(stage + ": " + message), stage_(std::move(stage)) {}
 
+std::string message_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 }  // namespace quadwalk

@@ -56,4 +56,7 @@ class NumericsError : public std::runtime_error {
   std::string stage_;
 };
 
+// A number as the messages show it: printf's %g (six significant digits, "nan", "inf").
+std::string message_number(double v);
+
 }  // namespace quadwalk

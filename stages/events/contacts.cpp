@@ -3,11 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include "stages/common/constants.hpp"
 
 namespace quadwalk {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Linear-interpolated percentile (0-100) of a non-empty sample. Only the two order statistics
 // either side of the position are needed, so they are selected rather than the whole sample

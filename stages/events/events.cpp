@@ -27,8 +27,6 @@ std::string_view foot_name(Foot f) {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 [[noreturn]] void fail(const std::string& message) {
   throw NumericsError("events", message);
 }

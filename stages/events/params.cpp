@@ -2,21 +2,16 @@
 
 #include <cmath>
 #include <sstream>
+#include "stages/common/errors.hpp"
 
 namespace quadwalk {
 namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 void require_positive(std::vector<std::string>& problems, const char* key, double v,
                       const char* unit) {
   if (!(std::isfinite(v) && v > 0.0)) {
     problems.push_back(std::string("events.") + key + " must be a positive number of " + unit +
-                       ", got " + num(v));
+                       ", got " + message_number(v));
   }
 }
 
@@ -31,15 +26,16 @@ std::vector<std::string> EventsParams::validate() const {
     problems.push_back(
         "events.stance_height_percentile must be a percentile in [0, 50] (a low one: the "
         "stance level), got " +
-        num(stance_height_percentile));
+        message_number(stance_height_percentile));
   }
   require_positive(problems, "min_stance_s", min_stance_s, "seconds");
   require_positive(problems, "min_swing_s", min_swing_s, "seconds");
   if (!(std::isfinite(max_gap_s) && max_gap_s >= 0.0)) {
-    problems.push_back("events.max_gap_s must be >= 0 seconds, got " + num(max_gap_s));
+    problems.push_back("events.max_gap_s must be >= 0 seconds, got " + message_number(max_gap_s));
   }
   if (!(std::isfinite(force_margin_s) && force_margin_s >= 0.0)) {
-    problems.push_back("events.force_margin_s must be >= 0 seconds, got " + num(force_margin_s));
+    problems.push_back("events.force_margin_s must be >= 0 seconds, got " +
+                       message_number(force_margin_s));
   }
   require_positive(problems, "min_travel_m", min_travel_m, "metres");
   if (phase_window != "after" && phase_window != "nearest") {

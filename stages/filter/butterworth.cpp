@@ -13,11 +13,6 @@ namespace quadwalk {
 namespace {
 
 // A number as messages show it ("25", "0.05", not std::to_string's "25.000000").
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 using cplx = std::complex<double>;
 
@@ -27,8 +22,8 @@ void check_design(int order, double wn) {
                         "Butterworth order must be at least 1, got " + std::to_string(order));
   }
   if (!(wn > 0.0 && wn < 1.0)) {
-    throw NumericsError("filter",
-                        "Butterworth normalised cutoff Wn must lie in (0, 1), got " + num(wn));
+    throw NumericsError(
+        "filter", "Butterworth normalised cutoff Wn must lie in (0, 1), got " + message_number(wn));
   }
 }
 
@@ -161,9 +156,9 @@ double cascade_correction(int order, int passes) {
 
 double cascade_design_wn(double cutoff_hz, double rate_hz, int order, int passes) {
   if (!(rate_hz > 0.0) || !(cutoff_hz > 0.0 && cutoff_hz < rate_hz / 2.0)) {
-    throw NumericsError("filter", "cutoff " + num(cutoff_hz) +
+    throw NumericsError("filter", "cutoff " + message_number(cutoff_hz) +
                                       " Hz must lie between 0 and the Nyquist frequency of " +
-                                      num(rate_hz) + " Hz sampling");
+                                      message_number(rate_hz) + " Hz sampling");
   }
   const double c = cascade_correction(order, passes);
   return 2.0 / pi * std::atan(std::tan(pi * cutoff_hz / rate_hz) / c);

@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "stages/common/constants.hpp"
 #include "stages/common/errors.hpp"
 #include "stages/filter/zero_lag.hpp"
 
@@ -16,13 +17,6 @@ namespace quadwalk {
 namespace {
 
 // A number as messages show it ("25", "0.05", not std::to_string's "25.000000").
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Fills x[i0+1 .. i1-1] (x[i0], x[i1] present) on a straight line.
 void fill_linear(double* x, Eigen::Index i0, Eigen::Index i1) {
@@ -82,12 +76,12 @@ FilterDesign design_filter(FilterReading reading, double cutoff_hz, double rate_
   d.passes = 2;
   d.cutoff_hz = cutoff_hz;
   if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) {
-    throw NumericsError("filter", "sampling rate must be positive, got " + num(rate_hz));
+    throw NumericsError("filter", "sampling rate must be positive, got " + message_number(rate_hz));
   }
   if (!(cutoff_hz > 0.0 && cutoff_hz < rate_hz / 2.0)) {
-    throw NumericsError("filter", "cutoff " + num(cutoff_hz) +
+    throw NumericsError("filter", "cutoff " + message_number(cutoff_hz) +
                                       " Hz must lie between 0 and the Nyquist frequency (" +
-                                      num(rate_hz / 2.0) + " Hz)");
+                                      message_number(rate_hz / 2.0) + " Hz)");
   }
   switch (reading) {
     case FilterReading::second_order_twice:

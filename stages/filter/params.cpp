@@ -2,21 +2,16 @@
 
 #include <cmath>
 #include <sstream>
+#include "stages/common/errors.hpp"
 
 namespace quadwalk {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 void check_cutoff(std::vector<std::string>& out, const char* key, double cutoff_hz) {
   if (!std::isfinite(cutoff_hz) || cutoff_hz <= 0.0) {
     out.push_back(std::string("filter.") + key + " must be a positive number of Hz, got " +
-                  num(cutoff_hz) + ".");
+                  message_number(cutoff_hz) + ".");
   }
 }
 
@@ -24,20 +19,23 @@ void check_nyquist(std::vector<std::string>& out, const char* key, double cutoff
                    const char* record, double rate_hz) {
   if (!std::isfinite(rate_hz) || rate_hz <= 0.0) {
     out.push_back(std::string("The ") + record +
-                  " sampling rate must be a positive number of Hz, got " + num(rate_hz) + ".");
+                  " sampling rate must be a positive number of Hz, got " + message_number(rate_hz) +
+                  ".");
     return;
   }
   if (std::isfinite(cutoff_hz) && cutoff_hz > 0.0 && cutoff_hz >= rate_hz / 2.0) {
-    out.push_back(std::string("filter.") + key + " (" + num(cutoff_hz) +
+    out.push_back(std::string("filter.") + key + " (" + message_number(cutoff_hz) +
                   " Hz) must be below the Nyquist frequency of the " + record + " (" +
-                  num(rate_hz / 2.0) + " Hz at " + num(rate_hz) + " Hz sampling).");
+                  message_number(rate_hz / 2.0) + " Hz at " + message_number(rate_hz) +
+                  " Hz sampling).");
   }
 }
 
 void check_gap(std::vector<std::string>& out, const char* key, double gap_s) {
   if (!std::isfinite(gap_s) || gap_s < 0.0) {
     out.push_back(std::string("filter.") + key +
-                  " must be zero or a positive number of seconds, got " + num(gap_s) + ".");
+                  " must be zero or a positive number of seconds, got " + message_number(gap_s) +
+                  ".");
   }
 }
 

@@ -14,8 +14,6 @@ namespace quadwalk::simulate {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 bool is_hind_foot(std::size_t f) {
   return f < 2;
 }

@@ -5,11 +5,11 @@
 #include <limits>
 #include <map>
 #include <utility>
+#include "stages/common/constants.hpp"
 
 namespace quadwalk::uncertainty {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = 3.14159265358979323846;
 
 std::uint64_t fnv1a(std::string_view s, std::uint64_t h) {

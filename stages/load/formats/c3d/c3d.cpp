@@ -8,13 +8,13 @@
 #include <limits>
 #include <optional>
 
+#include "stages/common/constants.hpp"
 #include "stages/common/errors.hpp"
 
 namespace quadwalk::c3d {
 namespace {
 
 constexpr std::size_t kBlock = 512;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string upper(std::string_view s) {
   std::string out(s);
@@ -231,12 +231,6 @@ std::optional<long> count_param(const C3dFile& f, std::string_view g, std::strin
   const Parameter* p = f.find(g, n);
   if (!p || p->type == ParamType::character || p->values.empty()) return std::nullopt;
   return p->integer(0, true);
-}
-
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
 }
 
 // Bytes of one frame of the data section with `analog_values` analog words per frame.
@@ -467,13 +461,13 @@ void resolve_points(C3dFile& f) {
     f.point_scale = *s;
   } else {
     f.point_scale = h.scale;
-    f.warnings.push_back("POINT:SCALE missing; the header's scale factor " + fmt(h.scale) +
-                         " is used");
+    f.warnings.push_back("POINT:SCALE missing; the header's scale factor " +
+                         message_number(h.scale) + " is used");
   }
   f.float_storage = f.point_scale < 0.0;
   if ((h.scale < 0.0) != f.float_storage && h.scale != 0.0) {
-    f.warnings.push_back("the header's scale " + fmt(h.scale) + " and POINT:SCALE " +
-                         fmt(f.point_scale) +
+    f.warnings.push_back("the header's scale " + message_number(h.scale) + " and POINT:SCALE " +
+                         message_number(f.point_scale) +
                          " differ in sign; POINT:SCALE decides the "
                          "storage (" +
                          std::string(f.float_storage ? "float" : "int16") + ")");
@@ -488,11 +482,12 @@ void resolve_points(C3dFile& f) {
     f.point_rate_hz = *r;
   } else {
     f.point_rate_hz = h.frame_rate_hz;
-    f.warnings.push_back("POINT:RATE missing; the header's frame rate " + fmt(h.frame_rate_hz) +
-                         " Hz is used");
+    f.warnings.push_back("POINT:RATE missing; the header's frame rate " +
+                         message_number(h.frame_rate_hz) + " Hz is used");
   }
   if (!(f.point_rate_hz > 0.0) || !std::isfinite(f.point_rate_hz)) {
-    fail(f.file, "header", 20, "point frame rate " + fmt(f.point_rate_hz) + " Hz is not positive");
+    fail(f.file, "header", 20,
+         "point frame rate " + message_number(f.point_rate_hz) + " Hz is not positive");
   }
   resolve_frames(f);
 
@@ -580,14 +575,14 @@ void resolve_analog(C3dFile& f) {
     if (nch > 0) {
       const double ratio = f.analog_rate_hz / f.point_rate_hz;
       if (std::fabs(ratio - std::round(ratio)) > 1e-6 * ratio) {
-        throw InputError(f.file, "ANALOG:RATE " + fmt(f.analog_rate_hz) +
+        throw InputError(f.file, "ANALOG:RATE " + message_number(f.analog_rate_hz) +
                                      " Hz is not an integer "
                                      "multiple of POINT:RATE " +
-                                     fmt(f.point_rate_hz) + " Hz (ratio " + fmt(ratio) +
-                                     "); such files are refused");
+                                     message_number(f.point_rate_hz) + " Hz (ratio " +
+                                     message_number(ratio) + "); such files are refused");
       }
       if (std::lround(ratio) != spf) {
-        throw InputError(f.file, "ANALOG:RATE / POINT:RATE = " + fmt(ratio) +
+        throw InputError(f.file, "ANALOG:RATE / POINT:RATE = " + message_number(ratio) +
                                      " but the header stores " + std::to_string(spf) +
                                      " analog samples per frame (inconsistent file)");
       }
@@ -596,10 +591,10 @@ void resolve_analog(C3dFile& f) {
     f.analog_rate_hz = f.point_rate_hz * spf;
     if (nch > 0) {
       f.warnings.push_back(
-          std::string(f.find("ANALOG", "RATE") ? "ANALOG:RATE is " + fmt(r ? *r : 0.0)
+          std::string(f.find("ANALOG", "RATE") ? "ANALOG:RATE is " + message_number(r ? *r : 0.0)
                                                : "ANALOG:RATE missing") +
           "; derived from the header as " + std::to_string(spf) + " samples per frame x " +
-          fmt(f.point_rate_hz) + " Hz = " + fmt(f.analog_rate_hz) + " Hz");
+          message_number(f.point_rate_hz) + " Hz = " + message_number(f.analog_rate_hz) + " Hz");
     }
   }
   const auto nchs = static_cast<std::size_t>(nch);

@@ -7,12 +7,11 @@
 #include <cmath>
 #include <limits>
 
+#include "stages/common/constants.hpp"
 #include "stages/common/errors.hpp"
 
 namespace quadwalk::c3d {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 int channels_for_type(int type) {
   switch (type) {
@@ -42,12 +41,6 @@ double nmm_per_unit(const std::string& units) {
   if (u == "nmm" || u == "ntmm") return 1.0;
   if (u == "nm" || u == "ntm") return 1000.0;
   return 0.0;
-}
-
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
 }
 
 }  // namespace
@@ -149,12 +142,13 @@ bool baseline_usable(const Eigen::MatrixXd& local_force_N, const BaselineRows& w
   const double quiet_N = std::max(0.05 * level, 0.5 * params.cop_min_fz_N);
   std::string why;
   if (!std::isfinite(mean) || std::fabs(mean) > unloaded_N) {
-    why = "the plate is loaded there (mean force along its normal " + fmt(mean) + " N, more than " +
-          fmt(unloaded_N) + " N from zero, while the trial departs from that level by at most " +
-          fmt(level) + " N)";
+    why = "the plate is loaded there (mean force along its normal " + message_number(mean) +
+          " N, more than " + message_number(unloaded_N) +
+          " N from zero, while the trial departs from that level by at most " +
+          message_number(level) + " N)";
   } else if (sd > quiet_N) {
-    why = "the plate is not quiet there (standard deviation " + fmt(sd) + " N, more than " +
-          fmt(quiet_N) + " N)";
+    why = "the plate is not quiet there (standard deviation " + message_number(sd) +
+          " N, more than " + message_number(quiet_N) + " N)";
   }
   if (why.empty()) return true;
   warnings.push_back(who + ": FORCE_PLATFORM:ZERO frames are no baseline: " + why +
@@ -209,8 +203,9 @@ PlateFrame plate_frame(const C3dFile& f, const Eigen::Matrix<double, 3, 4>& corn
   // laboratory that resolve_lab_up detects and says.
   const Eigen::Vector3d ez = frame->plate_to_lab.col(2);
   if (ez.cwiseAbs().maxCoeff() < 0.9) {
-    warnings.push_back(who + ": its normal (" + fmt(ez.x()) + ", " + fmt(ez.y()) + ", " +
-                       fmt(ez.z()) + ") is along no lab axis (a tilted plate)");
+    warnings.push_back(who + ": its normal (" + message_number(ez.x()) + ", " +
+                       message_number(ez.y()) + ", " + message_number(ez.z()) +
+                       ") is along no lab axis (a tilted plate)");
   }
   (void)f;
   return *frame;
@@ -236,9 +231,9 @@ Eigen::Vector3d plate_origin(const C3dFile& f, std::size_t ip, int type, const s
     } else {
       o = -o;
     }
-    warnings.push_back(who + ": FORCE_PLATFORM:ORIGIN z is positive (" + fmt(-o.z()) +
-                       "); taken as the opposite vector (" + fmt(o.x()) + ", " + fmt(o.y()) + ", " +
-                       fmt(o.z()) + ")");
+    warnings.push_back(who + ": FORCE_PLATFORM:ORIGIN z is positive (" + message_number(-o.z()) +
+                       "); taken as the opposite vector (" + message_number(o.x()) + ", " +
+                       message_number(o.y()) + ", " + message_number(o.z()) + ")");
   }
   return o;
 }
@@ -434,7 +429,7 @@ void mask_filler(Eigen::MatrixXd& force_N, PlateWrench& w, const C3dFile& f,
   const long spf = std::max(f.samples_per_frame, 1);
   warnings.push_back(who + ": " + std::to_string(count) + " analog samples from frame " +
                      std::to_string(f.first_frame + first / spf) +
-                     " on hold every channel's raw 0 (" + fmt(value) +
+                     " on hold every channel's raw 0 (" + message_number(value) +
                      " N along the vertical): a writer's filler, not a measurement; set missing");
 }
 

@@ -43,6 +43,7 @@ Raw raw_from_c3d(const c3d::C3dFile& f, const c3d::PlateForces& plates) {
 }
 
 namespace {
+namespace c3d_format {  // unique within a unity build of the readers
 
 std::vector<fs::path> claim_folder(const TrialFolder& folder, bool) {
   return folder.files_with_extension(".c3d");
@@ -83,10 +84,12 @@ Raw load(const std::vector<fs::path>& files, FileCache& cache, const LoadOptions
   return raw;
 }
 
+}  // namespace c3d_format
 }  // namespace
 
 const FormatReader& c3d_reader() {
-  static const FormatReader r{"c3d", "one .c3d file", claim_folder, claims_file, load};
+  static const FormatReader r{"c3d", "one .c3d file", c3d_format::claim_folder,
+                              c3d_format::claims_file, c3d_format::load};
   return r;
 }
 

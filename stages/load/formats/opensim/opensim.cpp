@@ -6,12 +6,11 @@
 #include <cstdio>
 #include <limits>
 
+#include "stages/common/constants.hpp"
 #include "stages/common/errors.hpp"
 
 namespace quadwalk::opensim {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string_view strip(std::string_view s) {
   while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t'))

@@ -15,6 +15,7 @@ namespace fs = std::filesystem;
 
 namespace quadwalk {
 namespace {
+namespace opensim_format {  // unique within a unity build of the readers
 
 std::vector<fs::path> claim_folder(const TrialFolder& folder, bool) {
   std::vector<fs::path> out;
@@ -125,10 +126,12 @@ Raw load(const std::vector<fs::path>& files, FileCache& cache, const LoadOptions
   return raw;
 }
 
+}  // namespace opensim_format
 }  // namespace
 
 const FormatReader& opensim_reader() {
-  static const FormatReader r{"opensim", "one .trc with one .mot", claim_folder, claims_file, load};
+  static const FormatReader r{"opensim", "one .trc with one .mot", opensim_format::claim_folder,
+                              opensim_format::claims_file, opensim_format::load};
   return r;
 }
 

@@ -7,6 +7,7 @@ namespace fs = std::filesystem;
 
 namespace quadwalk {
 namespace {
+namespace plain_text_format {  // unique within a unity build of the readers
 
 bool is_plain_name(const fs::path& p) {
   const std::string n = p.filename().string();
@@ -51,11 +52,13 @@ Raw load(const std::vector<fs::path>& files, FileCache& cache, const LoadOptions
   return raw;
 }
 
+}  // namespace plain_text_format
 }  // namespace
 
 const FormatReader& plain_text_reader() {
-  static const FormatReader r{"plain-text", "grf.csv and markers.csv", claim_folder, claims_file,
-                              load};
+  static const FormatReader r{"plain-text", "grf.csv and markers.csv",
+                              plain_text_format::claim_folder, plain_text_format::claims_file,
+                              plain_text_format::load};
   return r;
 }
 

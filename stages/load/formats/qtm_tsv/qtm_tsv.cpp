@@ -6,12 +6,11 @@
 #include <cmath>
 #include <limits>
 
+#include "stages/common/constants.hpp"
 #include "stages/common/errors.hpp"
 
 namespace quadwalk::qtm {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct Line {
   long number;  // 1-based

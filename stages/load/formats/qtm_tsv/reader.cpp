@@ -11,6 +11,7 @@ namespace fs = std::filesystem;
 
 namespace quadwalk {
 namespace {
+namespace qtm_tsv_format {  // unique within a unity build of the readers
 
 std::vector<fs::path> claim_folder(const TrialFolder& folder, bool) {
   return folder.files_with_extension(".tsv");
@@ -115,11 +116,13 @@ Raw load(const std::vector<fs::path>& files, FileCache& cache, const LoadOptions
   return raw;
 }
 
+}  // namespace qtm_tsv_format
 }  // namespace
 
 const FormatReader& qtm_tsv_reader() {
   static const FormatReader r{"qtm-tsv", "one QTM 3D export (.tsv) with its force exports",
-                              claim_folder, claims_file, load};
+                              qtm_tsv_format::claim_folder, qtm_tsv_format::claims_file,
+                              qtm_tsv_format::load};
   return r;
 }
 
