@@ -11,5 +11,6 @@ inline constexpr double g_mps2 = 9.81;
 inline constexpr double pi = 3.14159265358979323846;
 // A missing value (a gap, a quantity that could not be computed).
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace quadwalk

@@ -15,7 +15,6 @@ WalkingLimit walking_limit(const Morphology& m, double theta_hind_rad, double ph
   p.strategy = Strategy::immediate;
   const StepModel sm(m, theta_hind_rad, phase_pct, p);
   const double mass = m.mass_kg, mg = mass * g_mps2;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   // E at which a_z(theta) = -g: with A = 2 z'' / M - z' M' / M^2 < 0,
   // E*(theta) = m g z + g (1 - m z'^2 / M) / (-A); +inf where A >= 0 (a_z rises with speed).
   auto E_star = [&](const LinkageState& s) {

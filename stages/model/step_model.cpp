@@ -11,8 +11,6 @@ namespace quadwalk::model {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 double angle_between(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b));
 }
