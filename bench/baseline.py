@@ -21,16 +21,15 @@ not deliberately slow; it is a baseline for speed, not a second implementation t
 """
 
 import csv
-import math
 import os
 import sys
 import time
 
 import h5py
 import numpy as np
-from scipy import integrate, optimize, signal
+from scipy import signal
 
-G = 9.81
+import baseline_chain as bc
 
 
 # ---------------------------------------------------------------------------- configuration
@@ -42,7 +41,10 @@ def load_yaml_light(path):
         line = line.split("#", 1)[0].rstrip()
         if ":" in line and not line.startswith(" "):
             k, v = line.split(":", 1)
-            out[k.strip()] = v.strip()
+            v = v.strip()
+            if v.startswith("{"):  # a flow mapping: the markers' role -> name table
+                v = dict((x.strip() for x in kv.split(":", 1)) for kv in v.strip("{}").split(","))
+            out[k.strip()] = v
     return out
 
 
@@ -65,6 +67,9 @@ def study_trials(study_path):
         else:
             dog_path = os.path.join(base, d)
             dog, dog_dir = load(dog_path), os.path.dirname(dog_path)
+            dog["_file"] = dog_path  # for --check's quadwalk trial --dog
+        for k in ("mass_kg", "hindlimb_m", "forelimb_m", "back_m"):
+            dog[k] = float(dog[k])
         pattern = os.path.join(dog_dir, dog["trials"])
         for t in sorted(glob.glob(pattern)):
             if os.path.isdir(t):
@@ -73,208 +78,42 @@ def study_trials(study_path):
 
 
 # ---------------------------------------------------------------------------- stages
-def read_csv(path):
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-    data = np.genfromtxt(path, delimiter=",", skip_header=1, dtype=float)
-    return header, data
+def butter_zero_lag(cutoff_hz, rate_hz):
+    """(b, a) of one pass of the default reading (bench/compare.py times filtfilt with it)."""
+    return signal.sos2tf(bc.filter_design(cutoff_hz, rate_hz)["sos"])
 
 
-def butter_zero_lag(cutoff_hz, rate_hz, order=2, passes=2):
-    # Winter's correction so the double pass is -3 dB at cutoff_hz.
-    c = (2.0 ** (1.0 / passes) - 1.0) ** (-1.0 / (2 * order))
-    wn = cutoff_hz * c / (rate_hz / 2.0)
-    return signal.butter(order, wn)
-
-
-def fill_gaps(x):
-    x = np.array(x, dtype=float)
-    for j in range(x.shape[1]):
-        col = x[:, j]
-        bad = np.isnan(col)
-        if bad.any() and (~bad).sum() >= 2:
-            idx = np.arange(len(col))
-            col[bad] = np.interp(idx[bad], idx[~bad], col[~bad])
-    return x
-
-
-def filt(x, cutoff_hz, rate_hz):
-    b, a = butter_zero_lag(cutoff_hz, rate_hz)
-    return signal.filtfilt(b, a, fill_gaps(x), axis=0)
-
-
-def contacts(z, v, rate, t0, speed=0.2, height=0.02, min_stance=0.05):
-    """Onsets of stance: foot low (within `height` of its stance level) and slow."""
-    stance_z = np.nanpercentile(z, 10.0)
-    on = (z < stance_z + height) & (v < speed)
-    d = np.diff(on.astype(int))
-    starts = np.flatnonzero(d == 1) + 1
-    ends = np.flatnonzero(d == -1) + 1
-    if on[0]:
-        starts = np.r_[0, starts]
-    if on[-1]:
-        ends = np.r_[ends, len(on)]
-    keep = (ends - starts) / rate >= min_stance
-    return t0 + starts[keep] / rate, t0 + ends[keep] / rate
-
-
-def events(markers, names, mrate, mt0, f_t0, f_t1, L_hind):
-    pos = {}
-    for role in ("trunk", "LH", "RH", "LF", "RF"):
-        k = names.index(role)
-        pos[role] = markers[:, 3 * k:3 * k + 3]
-    feet = {}
-    for foot in ("LH", "RH", "LF", "RF"):
-        p = pos[foot]
-        v = np.linalg.norm(np.gradient(p, 1.0 / mrate, axis=0)[:, :2], axis=1)
-        feet[foot] = contacts(p[:, 2], v, mrate, mt0)
-    hind = sorted([(t, "LH") for t in feet["LH"][0]] + [(t, "RH") for t in feet["RH"][0]])
-    for (t1, f1), (t2, f2) in zip(hind, hind[1:]):
-        if f1 != f2 and t1 - 0.1 >= f_t0 and t2 + 0.1 <= f_t1:
-            break
-    else:
-        raise ValueError("no step covered by the force record")
-    H1, H2, first = t1, t2, f1
-    T = 2.0 * (H2 - H1)
-    fore = "LF" if first == "LH" else "RF"
-    later = [t for t in feet[fore][0] if t >= H1]
-    phase = 100.0 * (later[0] - H1) / T if later else math.nan
-    tr = pos["trunk"]
-    i1, i2 = int(round((H1 - mt0) * mrate)), int(round((H2 - mt0) * mrate))
-    V = abs(tr[i2, 0] - tr[i1, 0]) / (H2 - H1)
-    theta = math.asin(min(1.0, V * T / (4 * L_hind)))
-    return dict(H1=H1, H2=H2, T=T, phase=phase % 50.0, V=V, theta=theta,
-                froude=V * V / (G * L_hind), direction=1.0 if tr[i2, 0] > tr[i1, 0] else -1.0)
-
-
-def com(force, frate, ft0, ev, mass):
-    t = np.arange(ev["H1"], ev["H2"], 1.0 / frate)
-    i = (t - ft0) * frate
-    fx = np.interp(i, np.arange(len(force)), force[:, 0]) * ev["direction"]
-    fz = np.interp(i, np.arange(len(force)), force[:, 2])
-    plate_mass = fz.mean() / G
-    ax = fx / mass
-    az = fz / mass - G
-    ax -= ax.mean()  # drift constraints: periodic velocities over the step
-    az -= az.mean()
-    dt = 1.0 / frate
-    vx = integrate.cumulative_trapezoid(ax, dx=dt, initial=0.0)
-    vz = integrate.cumulative_trapezoid(az, dx=dt, initial=0.0)
-    vx += ev["V"] - vx.mean()
-    vz -= vz.mean()
-    z = integrate.cumulative_trapezoid(vz, dx=dt, initial=0.0)
-    z -= z.mean()
-    return dict(t=t, vx=vx, vz=vz, z=z, dt=dt, plate_mass=plate_mass,
-                dvx=(fx.mean() / mass) * (ev["H2"] - ev["H1"]))
-
-
-def energetics(c, mass):
-    Ep = mass * G * (c["z"] - c["z"].min())
-    Ek = 0.5 * mass * (c["vx"] ** 2 + c["vz"] ** 2)
-    Em = Ep + Ek
-    P = np.gradient(Em, c["dt"])
-
-    def pos(x):
-        d = np.diff(np.r_[x, x[0]])
-        return d[d > 0].sum()
-
-    sp, sk, sm = pos(Ep), pos(Ek), pos(Em)
-    return dict(Ep=Ep, Ek=Ek, Em=Em, P=P, ER=(sp + sk - sm) / (sp + sk),
-                Ep_amp=np.ptp(Ep), Ek_amp=np.ptp(Ek))
-
-
-def model(Lh, Lf, B, mass, p, V, T, phase, n=1000):
-    """The 4-bar linkage: COM height over the hind sweep, energy conservation, and the energy
-    whose step time matches T/2 (brentq)."""
-    th = math.asin(min(0.999, V * T / (4 * Lh)))
-    S = 2 * Lh * math.sin(th)
-    tf = math.asin(Lh * math.sin(th) / Lf)
-    tfs = tf * (1 - 4 * phase / 100.0)
-    H0 = np.array([-Lh * math.sin(th), Lh * math.cos(th)])
-    dz = Lf * math.cos(tfs) - H0[1]
-    Sx = H0[0] + math.sqrt(B * B - dz * dz)
-    F0 = Sx - Lf * math.sin(tfs)
-    I = mass * B * B * p * (1 - p) / 3.0
-    theta = np.linspace(-th, th, n)
-
-    def linkage(F):
-        H = np.stack([Lh * np.sin(theta), Lh * np.cos(theta)], axis=1)
-        w = H - np.array([F, 0.0])
-        wn = np.linalg.norm(w, axis=1)
-        c = np.clip((Lf * Lf + wn * wn - B * B) / (2 * Lf * wn), -1, 1)
-        phi = np.arctan2(w[:, 0], w[:, 1]) + np.arccos(c)
-        Sh = np.stack([F + Lf * np.sin(phi), Lf * np.cos(phi)], axis=1)
-        comp = H + p * (Sh - H)
-        beta = np.arctan2(Sh[:, 1] - H[:, 1], Sh[:, 0] - H[:, 0])
-        return phi, comp, beta
-
-    phi0, c0, b0 = linkage(F0)
-    phi1, c1, b1 = linkage(F0 + S)
-    after = phi0 > tf  # the next fore foot has landed
-    comp = np.where(after[:, None], c1, c0)
-    beta = np.where(after, b1, b0)
-    dcom = np.gradient(comp, theta, axis=0)
-    dbeta = np.gradient(beta, theta)
-    inertia = mass * (dcom ** 2).sum(axis=1) + I * dbeta ** 2
-    zc = comp[:, 1]
-    Emin = mass * G * zc.max()
-
-    def step_time(E):
-        thd = np.sqrt(2.0 * np.maximum(E - mass * G * zc, 1e-12) / inertia)
-        return np.trapz(1.0 / thd, theta)
-
-    E = optimize.brentq(lambda e: step_time(e) - T / 2, Emin + 1e-9, Emin + 50 * mass * G * Lh)
-    Ep = mass * G * (zc - zc.min())
-    return dict(E=E, Ep_amp_mod=np.ptp(Ep), theta=th)
-
-
-def chain(grf, mh, mk, mass, Lh, Lf, B, cutoff_hz=25.0, marker_cutoff_hz=10.0):
-    """filter -> events -> com -> energetics -> model on records in memory."""
-    frate = 1.0 / np.median(np.diff(grf[:, 0]))
-    mrate = 1.0 / np.median(np.diff(mk[:, 0]))
-    force = filt(grf[:, 1:4], cutoff_hz, frate)
-    markers = filt(mk[:, 1:], marker_cutoff_hz, mrate)
-    names = [h[:-2] for h in mh[1::3]]
-    ev = events(markers, names, mrate, mk[0, 0], grf[0, 0], grf[-1, 0], Lh)
-    c = com(force, frate, grf[0, 0], ev, mass)
-    en = energetics(c, mass)
-    mo = model(Lh, Lf, B, mass, 0.6, ev["V"], ev["T"], ev["phase"])
-    return force, markers, ev, c, en, mo
-
-
-def process_trial(dog, trial_dir, out_dir, cutoff_hz=25.0, marker_cutoff_hz=10.0):
+def process_trial(dog, trial_dir, out_dir):
     name = os.path.basename(trial_dir.rstrip("/"))
-    mass = float(dog["mass_kg"])
-    Lh, Lf, B = float(dog["hindlimb_m"]), float(dog["forelimb_m"]), float(dog["back_m"])
-    _, grf = read_csv(os.path.join(trial_dir, "grf.csv"))
-    mh, mk = read_csv(os.path.join(trial_dir, "markers.csv"))
-    force, markers, ev, c, en, mo = chain(grf, mh, mk, mass, Lh, Lf, B, cutoff_hz,
-                                          marker_cutoff_hz)
-    row = dict(dog=dog["id"], trial=name, status="ok", V_mps=ev["V"], T_s=ev["T"],
-               phase_pct=ev["phase"], theta_hind_deg=math.degrees(ev["theta"]),
-               froude=ev["froude"], ER=en["ER"], CR=en["Ep_amp"] / mo["Ep_amp_mod"],
-               Ep_amp_obs_J=en["Ep_amp"], Ep_amp_mod_J=mo["Ep_amp_mod"])
+    raw = bc.read_trial(trial_dir)
+    q, st = bc.chain(raw, dog)
+    ev, c, en = st["events"], st["com"], st["energetics"]
+    row = dict(dog=dog["id"], trial=name, status="ok", V_mps=q["V_mps"], T_s=q["T_s"],
+               phase_pct=q["phase_pct"], theta_hind_deg=q["theta_hind_deg"], froude=q["froude"],
+               ER=q["ER"], CR=q["CR"], Ep_amp_obs_J=q["Ep_amp_obs_J"],
+               Ep_amp_mod_J=q["Ep_amp_mod_J"], dE_hind_mod_J=q["dE_hind_mod_J"],
+               dE_fore_mod_J=q["dE_fore_mod_J"])
     os.makedirs(out_dir, exist_ok=True)
     tmp = os.path.join(out_dir, name + ".h5.tmp")
     with h5py.File(tmp, "w") as f:
         g = f.create_group("raw")
-        g["force_N"] = grf[:, 1:4]
-        g["markers_m"] = mk[:, 1:]
+        g["force_N"] = raw["force"]
+        g["markers_m"] = raw["markers"]
         g = f.create_group("filter")
-        g["force_N"] = force
-        g["markers_m"] = markers
+        g["force_N"] = st["filtered"]["force"]
+        g["markers_m"] = st["filtered"]["markers"]
         g = f.create_group("events")
         for k, v in ev.items():
             g.attrs[k] = v
         g = f.create_group("com")
-        for k in ("t", "vx", "vz", "z"):
+        for k in ("vx", "vz", "z"):
             g[k] = c[k]
         g = f.create_group("energetics")
-        for k in ("Ep", "Ek", "Em", "P"):
-            g[k] = en[k]
-        g.attrs["ER"] = en["ER"]
+        for k, v in en.items():
+            g.attrs[k] = v
         g = f.create_group("model")
-        g.attrs["Ep_amp_mod_J"] = mo["Ep_amp_mod"]
+        for k, v in st["model"].items():
+            g.attrs[k] = v
     os.replace(tmp, os.path.join(out_dir, name + ".h5"))
     return row
 
@@ -303,37 +142,35 @@ def run_study(study_yaml, out_dir):
         for d, rs in by_dog.items():
             th = np.array([r["theta_hind_deg"] for r in rs])
             ph = np.array([r["phase_pct"] for r in rs])
-            f.write("%s,%d,%g,%g,%g,%g\n" % (d, len(rs), th.mean(), th.std(ddof=1) if len(rs) > 1
-                                            else 0, ph.mean(), ph.std(ddof=1) if len(rs) > 1 else 0))
+            sd = (lambda x: x.std(ddof=1) if len(x) > 1 else 0)  # noqa: E731
+            f.write("%s,%d,%g,%g,%g,%g\n" % (d, len(rs), th.mean(), sd(th), ph.mean(), sd(ph)))
     return rows
 
 
 def draws(study_yaml, n, bench_kernels=None):
-    """n draws of the first trial as the uncertainty stage makes them: white noise (2 N per
-    force channel, 1 mm per marker coordinate, the bundled trials' own), 1 % mass, 5 mm
-    lengths, then the whole chain in memory. Prints the median CPU time per draw; with
-    bench_kernels, quadwalk's BM_UncertaintyDraw (the same draw in C++) and the ratio."""
+    """n draws of the study's first trial as quadwalk's uncertainty stage makes them
+    (bench_kernels.cpp BM_UncertaintyDraw): the noise model estimated once from the trial's own
+    residuals, then per draw the record and the dog perturbed (baseline_chain.perturb) and
+    filter, events, com, energetics and the model with its energy match re-run in memory.
+    Prints the median CPU time per draw; with bench_kernels, quadwalk's BM_UncertaintyDraw and
+    the ratio."""
     dog, trial_dir = study_trials(study_yaml)[0]
-    mass = float(dog["mass_kg"])
-    Lh, Lf, B = float(dog["hindlimb_m"]), float(dog["forelimb_m"]), float(dog["back_m"])
-    _, grf = read_csv(os.path.join(trial_dir, "grf.csv"))
-    mh, mk = read_csv(os.path.join(trial_dir, "markers.csv"))
+    raw = bc.read_trial(trial_dir)
+    noise = bc.noise_model(raw, bc.run_filter(raw))
     rng = np.random.default_rng(1)
     # CPU time of this process per draw, as Google Benchmark reports quadwalk's: on a shared
     # machine wall time counts the other processes' share too, and differently on each side.
-    times = []
+    times, failed = [], 0
     for _ in range(n):
         t0 = time.process_time()
-        g = grf.copy()
-        g[:, 1:4] += 2.0 * rng.standard_normal(g[:, 1:4].shape)
-        m = mk.copy()
-        m[:, 1:] += 0.001 * rng.standard_normal(m[:, 1:].shape)  # NaN stays NaN
-        dl = 0.005 * rng.standard_normal(3)
-        chain(g, mh, m, mass * (1 + 0.01 * rng.standard_normal()), Lh + dl[0], Lf + dl[1],
-              B + dl[2])
+        try:
+            bc.chain(*bc.perturb(raw, dog, noise, rng))
+        except bc.ChainError:  # the draw's trial fails: NaN in quadwalk, counted here
+            failed += 1
         times.append(time.process_time() - t0)
     py_us = 1e6 * float(np.median(times))
-    print("baseline: %d draws of %s, median %.0f us per draw (CPU)" % (n, trial_dir, py_us))
+    print("baseline: %d draws of %s (%d failed), median %.0f us per draw (CPU)"
+          % (n, trial_dir, failed, py_us))
     if bench_kernels:
         import json
         import subprocess
@@ -346,12 +183,70 @@ def draws(study_yaml, n, bench_kernels=None):
         print("ratio: %.1fx (goal: at least 30x)" % (py_us / cpp_us))
 
 
+# The quantities --check compares, and how (relative difference, except where a value can be
+# near zero).
+CHECKED = ("V_mps", "T_s", "phase_pct", "theta_hind_deg", "froude", "ER", "Ep_amp_obs_J",
+           "Ep_amp_mod_J", "CR", "dE_hind_mod_J", "dE_fore_mod_J")
+
+
+def check(quadwalk, study_yaml, tol):
+    """The baseline's unperturbed chain against `quadwalk trial --json` on every trial of the
+    study: per trial the largest relative difference over the chain's outputs (CHECKED), and
+    the model alone given quadwalk's own V, T and phase (Ep_amp_mod_J, dE_step_mod_J, and CR
+    from quadwalk's observed Ep amplitude). Returns the number of trials beyond tol."""
+    import json
+    import subprocess
+    import tempfile
+
+    def rel(a, b):
+        return abs(a - b) / max(abs(b), 1e-300)
+
+    bad = 0
+    worst_chain = worst_model = 0.0
+    print("%-16s %-14s %10s  %-14s %10s" % ("trial", "chain: worst", "rel diff", "model: worst",
+                                             "rel diff"))
+    with tempfile.TemporaryDirectory() as tmp:
+        for dog, trial_dir in study_trials(study_yaml):
+            ref = json.loads(subprocess.run(
+                [quadwalk, "trial", trial_dir, "--dog", dog["_file"], "-o", tmp, "--json"],
+                check=True, capture_output=True, text=True).stdout)
+            name = "%s/%s" % (dog["id"], os.path.basename(trial_dir))
+            if ref["status"] != "ok":
+                print("%-16s quadwalk status %s" % (name, ref["status"]))
+                bad += 1
+                continue
+            q, _ = bc.chain(bc.read_trial(trial_dir), dog)
+            d_chain = {k: rel(q[k], ref[k]) for k in CHECKED}
+            mo = bc.run_model(bc.morphology(dog), ref["V_mps"], ref["T_s"], ref["phase_pct"])
+            d_model = dict(Ep_amp_mod_J=rel(mo["Ep_amp_mod"], ref["Ep_amp_mod_J"]),
+                           dE_step_mod_J=rel(mo["dE_step"],
+                                             ref["dE_hind_mod_J"] + ref["dE_fore_mod_J"]),
+                           CR=rel(ref["Ep_amp_obs_J"] / mo["Ep_amp_mod"], ref["CR"]))
+            kc = max(d_chain, key=d_chain.get)
+            km = max(d_model, key=d_model.get)
+            worst_chain, worst_model = max(worst_chain, d_chain[kc]), max(worst_model, d_model[km])
+            over = d_chain[kc] > tol or d_model[km] > tol
+            bad += over
+            print("%-16s %-14s %10.2e  %-14s %10.2e%s" % (name, kc, d_chain[kc], km, d_model[km],
+                                                          "  BEYOND %g" % tol if over else ""))
+    print("worst relative difference: chain %.2e, model given quadwalk's inputs %.2e "
+          "(tolerance %g); %d trial(s) beyond" % (worst_chain, worst_model, tol, bad))
+    return bad
+
+
+USAGE = __doc__.split("\n\n")[0]
+
 if __name__ == "__main__":
-    if len(sys.argv) > 1 and sys.argv[1] == "--draws":
-        draws(sys.argv[3], int(sys.argv[2]), sys.argv[4] if len(sys.argv) > 4 else None)
+    args = sys.argv[1:]
+    if args and args[0] == "--draws" and len(args) in (3, 4):
+        draws(args[2], int(args[1]), args[3] if len(args) > 3 else None)
         sys.exit(0)
+    if args and args[0] == "--check" and len(args) in (3, 4):
+        sys.exit(1 if check(args[1], args[2], float(args[3]) if len(args) > 3 else 1e-6) else 0)
+    if len(args) != 2 or args[0].startswith("--"):
+        sys.exit(USAGE)
     t0 = time.perf_counter()
-    rows = run_study(sys.argv[1], sys.argv[2])
+    rows = run_study(args[0], args[1])
     dt = time.perf_counter() - t0
     ok = sum(r["status"] == "ok" for r in rows)
     print("baseline: %d of %d trials ok in %.3f s" % (ok, len(rows), dt))
