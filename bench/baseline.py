@@ -190,10 +190,12 @@ CHECKED = ("V_mps", "T_s", "phase_pct", "theta_hind_deg", "froude", "ER", "Ep_am
 
 
 def check(quadwalk, study_yaml, tol):
-    """The baseline's unperturbed chain against `quadwalk trial --json` on every trial of the
-    study: per trial the largest relative difference over the chain's outputs (CHECKED), and
-    the model alone given quadwalk's own V, T and phase (Ep_amp_mod_J, dE_step_mod_J, and CR
-    from quadwalk's observed Ep amplitude). Returns the number of trials beyond tol."""
+    """The baseline's unperturbed chain against quadwalk on every trial of the study: per trial
+    the largest relative difference over the chain's outputs (CHECKED, from `quadwalk trial
+    --json`), of the model alone given quadwalk's own V, T and phase (Ep_amp_mod_J,
+    dE_step_mod_J, and CR from quadwalk's observed Ep amplitude), and of the draws' noise model
+    estimated from the trial (the /uncertainty group of a `quadwalk run --uncertainty 1`).
+    Returns the number of trials beyond tol."""
     import json
     import subprocess
     import tempfile
@@ -201,36 +203,55 @@ def check(quadwalk, study_yaml, tol):
     def rel(a, b):
         return abs(a - b) / max(abs(b), 1e-300)
 
+    def worst(d):
+        k = max(d, key=d.get)
+        return k, d[k]
+
+    noise_keys = ("force_noise_Fx_N", "force_noise_Fy_N", "force_noise_Fz_N", "marker_noise_m")
     bad = 0
-    worst_chain = worst_model = 0.0
-    print("%-16s %-14s %10s  %-14s %10s" % ("trial", "chain: worst", "rel diff", "model: worst",
-                                             "rel diff"))
+    top = dict(chain=0.0, model=0.0, noise=0.0)
+    print("%-14s %-14s %8s  %-14s %8s  %-16s %8s" % ("trial", "chain: worst", "rel diff",
+                                                    "model: worst", "rel diff", "noise: worst",
+                                                    "rel diff"))
     with tempfile.TemporaryDirectory() as tmp:
+        run_out = os.path.join(tmp, "run")
+        subprocess.run([quadwalk, "run", study_yaml, "--uncertainty", "1", "-j1", "--no-figures",
+                        "-o", run_out], check=True, capture_output=True)
         for dog, trial_dir in study_trials(study_yaml):
             ref = json.loads(subprocess.run(
                 [quadwalk, "trial", trial_dir, "--dog", dog["_file"], "-o", tmp, "--json"],
                 check=True, capture_output=True, text=True).stdout)
-            name = "%s/%s" % (dog["id"], os.path.basename(trial_dir))
+            trial = os.path.basename(trial_dir.rstrip("/"))
+            name = "%s/%s" % (dog["id"], trial)
             if ref["status"] != "ok":
-                print("%-16s quadwalk status %s" % (name, ref["status"]))
+                print("%-14s quadwalk status %s" % (name, ref["status"]))
                 bad += 1
                 continue
-            q, _ = bc.chain(bc.read_trial(trial_dir), dog)
+            raw = bc.read_trial(trial_dir)
+            q, st = bc.chain(raw, dog)
             d_chain = {k: rel(q[k], ref[k]) for k in CHECKED}
             mo = bc.run_model(bc.morphology(dog), ref["V_mps"], ref["T_s"], ref["phase_pct"])
             d_model = dict(Ep_amp_mod_J=rel(mo["Ep_amp_mod"], ref["Ep_amp_mod_J"]),
                            dE_step_mod_J=rel(mo["dE_step"],
                                              ref["dE_hind_mod_J"] + ref["dE_fore_mod_J"]),
                            CR=rel(ref["Ep_amp_obs_J"] / mo["Ep_amp_mod"], ref["CR"]))
-            kc = max(d_chain, key=d_chain.get)
-            km = max(d_model, key=d_model.get)
-            worst_chain, worst_model = max(worst_chain, d_chain[kc]), max(worst_model, d_model[km])
-            over = d_chain[kc] > tol or d_model[km] > tol
+            nm = bc.noise_model(raw, st["filtered"])
+            with h5py.File(os.path.join(run_out, dog["id"], trial + ".h5"), "r") as f:
+                a = f["uncertainty"].attrs
+                d_noise = {k: rel(v, float(a[k]))
+                           for k, v in zip(noise_keys, list(nm["force_N"]) + [nm["marker_m"]])}
+            row = []
+            for what, d in (("chain", d_chain), ("model", d_model), ("noise", d_noise)):
+                k, v = worst(d)
+                top[what] = max(top[what], v)
+                row += [k, v]
+            over = max(row[1::2]) > tol
             bad += over
-            print("%-16s %-14s %10.2e  %-14s %10.2e%s" % (name, kc, d_chain[kc], km, d_model[km],
-                                                          "  BEYOND %g" % tol if over else ""))
-    print("worst relative difference: chain %.2e, model given quadwalk's inputs %.2e "
-          "(tolerance %g); %d trial(s) beyond" % (worst_chain, worst_model, tol, bad))
+            print("%-14s %-14s %8.1e  %-14s %8.1e  %-16s %8.1e%s"
+                  % ((name,) + tuple(row) + ("  BEYOND %g" % tol if over else "",)))
+    print("worst relative difference: chain %.1e, model given quadwalk's inputs %.1e, noise "
+          "model %.1e (tolerance %g); %d trial(s) beyond"
+          % (top["chain"], top["model"], top["noise"], tol, bad))
     return bad
 
 

@@ -14,6 +14,7 @@ input. The walking-limit scan (run only when a matched model's vertical accelera
 which no bundled trial does) is not transcribed: such a run raises instead of guessing.
 """
 
+import functools
 import math
 
 import numpy as np
@@ -70,10 +71,13 @@ def read_trial(trial_dir):
 
 
 # ---------------------------------------------------------------------------- filter
+@functools.lru_cache(maxsize=None)
 def filter_design(cutoff_hz, rate_hz, pad_factor=DEFAULTS["pad_factor"]):
     """The default reading: a 2nd-order Butterworth per pass, the cutoff raised by Winter's
     correction in the pre-warped domain so forward + backward is -3 dB at cutoff_hz
-    (filter.cpp design_filter, butterworth.cpp cascade_design_wn)."""
+    (filter.cpp design_filter, butterworth.cpp cascade_design_wn). Kept across calls: quadwalk
+    designs the filter per run (a few hundred nanoseconds), scipy's butter costs about 0.5 ms,
+    and a numpy programmer would not redesign a fixed filter every draw."""
     if not (0.0 < cutoff_hz < rate_hz / 2.0):
         raise ChainError("filter: cutoff %g Hz must lie below Nyquist (%g Hz)"
                          % (cutoff_hz, rate_hz / 2.0))
@@ -194,16 +198,19 @@ def detect_contacts(foot, rate, t0, p):
     if not valid.any():
         raise ChainError("events: a foot marker is never seen")
     z_stance = np.percentile(foot[valid, 2], p["stance_height_percentile"])
-    prev = np.r_[False, valid[:-1]]
-    nxt = np.r_[valid[1:], False]
+    # Central differences where both neighbours are valid, one-sided at the edge of a gap or of
+    # the record, none for an isolated sample.
+    prev = np.empty_like(valid)
+    prev[0], prev[1:] = False, valid[:-1]
+    nxt = np.empty_like(valid)
+    nxt[-1], nxt[:-1] = False, valid[1:]
     xy = foot[:, :2]
-    v = np.full((n, 2), np.nan)
-    both = valid & prev & nxt
-    v[both] = (np.roll(xy, -1, axis=0)[both] - np.roll(xy, 1, axis=0)[both]) / (2.0 * dt)
-    fwd = valid & nxt & ~prev
-    v[fwd] = (np.roll(xy, -1, axis=0)[fwd] - xy[fwd]) / dt
-    bwd = valid & prev & ~nxt
-    v[bwd] = (xy[bwd] - np.roll(xy, 1, axis=0)[bwd]) / dt
+    ahead = np.concatenate((xy[1:], xy[-1:]))
+    behind = np.concatenate((xy[:1], xy[:-1]))
+    both = (valid & prev & nxt)[:, None]
+    v = np.where(both, (ahead - behind) / (2.0 * dt),
+                 np.where(nxt[:, None], (ahead - xy) / dt, (xy - behind) / dt))
+    v[~(valid & (prev | nxt))] = np.nan
     speed = np.sqrt(v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1])
     margin = np.maximum(speed / p["contact_speed_mps"],
                         (foot[:, 2] - z_stance) / p["contact_height_m"]) - 1.0
@@ -213,7 +220,7 @@ def detect_contacts(foot, rate, t0, p):
     stance = m < 0.0
     brk = (vi[1:] - vi[:-1] - 1) * dt > p["max_gap_s"] + 1e-9 * dt
     change = (stance[1:] != stance[:-1]) & ~brk
-    starts = np.r_[0, np.flatnonzero(brk | change) + 1]
+    starts = np.concatenate(([0], np.flatnonzero(brk | change) + 1))
     # The crossing of a change of state, the sample time at a break (an edge).
     frac = m[:-1] / (m[:-1] - m[1:])
     t_cross = t[:-1] + frac * (t[1:] - t[:-1])
@@ -392,8 +399,10 @@ def run_energetics(c, mass):
 
 # ---------------------------------------------------------------------------- model
 class _Math:
-    """The scalar functions under the names the linkage uses (math for one angle)."""
+    """The scalar functions under the names the linkage uses (math for one angle: the golden
+    refinements evaluate one angle at a time, where numpy's per-call overhead would dominate)."""
     sin, cos, sqrt, arctan2, arccos = math.sin, math.cos, math.sqrt, math.atan2, math.acos
+    any = bool
 
 
 def linkage(morph, F, th, xp=np):
@@ -407,13 +416,13 @@ def linkage(morph, F, th, xp=np):
     wx = Hx - F
     wn = xp.sqrt(wx * wx + Hz * Hz)
     cc = (Lf * Lf + wn * wn - B * B) / (2.0 * Lf * wn)
-    if np.any(abs(cc) > 1.0) or np.any(wn <= 1e-12):
+    if xp.any(abs(cc) > 1.0) or xp.any(wn <= 1e-12):
         raise ChainError("model: the 4-bar linkage cannot close")
     phi = xp.arctan2(wx, Hz) + xp.arccos(cc)
     ux, uz = xp.sin(phi), xp.cos(phi)
     dx, dz = F + Lf * ux - Hx, Lf * uz - Hz
     den = Lf * (dx * uz - dz * ux)  # uf = (uz, -ux)
-    if np.any(abs(den) <= 1e-12 * Lf * B):
+    if xp.any(abs(den) <= 1e-12 * Lf * B):
         raise ChainError("model: the 4-bar linkage is at a toggle point")
     phi1 = (dx * H1x + dz * H1z) / den
     d1x, d1z = Lf * uz * phi1 - H1x, -Lf * ux * phi1 - H1z
@@ -641,7 +650,8 @@ def run_model(morph, V, T, phase_pct, p=DEFAULTS):
             continue
         if not E0 > mg * inc[k]["zmid_max"]:
             raise ChainError("model: energy too low to pass the top of the COM path")
-        t_nodes = np.r_[0.0, np.cumsum(np.sqrt(inc[k]["num"] / (2.0 * (E0 - mg * inc[k]["zmid"]))))]
+        dt_inc = np.sqrt(inc[k]["num"] / (2.0 * (E0 - mg * inc[k]["zmid"])))
+        t_nodes = np.concatenate(([0.0], np.cumsum(dt_inc)))
         tables.append((inc[k]["theta"], t_nodes,
                        np.sqrt(np.maximum(0.0, 2.0 * (E0 - mg * inc[k]["z"]) / inc[k]["M"]))))
     tF = tables[0][1][-1]
