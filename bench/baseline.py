@@ -1,26 +1,28 @@
 #!/usr/bin/env python3
-"""The numpy/scipy baseline: the pipeline as a gait lab would write it in Python.
+"""The numpy/scipy baseline: quadwalk's pipeline as a careful numpy programmer would write it.
 
     /usr/bin/python3 bench/baseline.py STUDY_YAML OUT_DIR        # whole study, prints timings
     /usr/bin/python3 bench/baseline.py --draws N STUDY_YAML [BENCH_KERNELS]
-        # N Monte Carlo draws of the study's first trial (issue 17: noise added to the raw
-        # record, the whole chain re-run in memory), median per draw; with the path of
-        # build/bench/bench_kernels also quadwalk's BM_UncertaintyDraw and the ratio
+        # N Monte Carlo draws of the study's first trial (issue 17), median CPU time per draw;
+        # with the path of build-bench/bench/bench_kernels also quadwalk's BM_UncertaintyDraw
+        # and the ratio
+    /usr/bin/python3 bench/baseline.py --check QUADWALK STUDY_YAML [TOLERANCE]
+        # the baseline against the quadwalk binary on every trial of the study (default
+        # tolerance 1e-8 relative); exits 1 when a trial differs by more
     (imported by bench/compare.py for the per-kernel timings)
 
-Same stages as quadwalk, same trials, same settings: read grf.csv/markers.csv (numpy), fill
-gaps and low-pass with scipy.signal.butter + filtfilt (the default reading: 2nd-order
-Butterworth, Winter's double-pass cutoff correction, forward + backward = 4th order, 25 Hz
-force, 10 Hz markers), foot contacts from marker speed and height, the step H1..H2, T, phase,
-V, theta_hind, Froude; COM by single-step integration with the drift constraints
-(scipy.integrate.cumulative_trapezoid), Ep/Ek/Em, P_com, ER (Eq. 8); the 4-bar linkage model
-in numpy (vectorised linkage closure over theta, energy conservation, scipy.optimize.brentq
-for the energy that gives the observed step time) and CR (Eq. 9); one HDF5 file per trial
-(h5py) and trials.csv + table1.csv. Written to be straightforward, idiomatic and vectorised,
-not deliberately slow; it is a baseline for speed, not a second implementation to trust.
+The chain itself is bench/baseline_chain.py: the same algorithm as quadwalk's stages with the
+same default settings (filter with its gap fills and the pre-warped Winter correction, contact
+detection with its margin, crossings and debounce, COM with the drift constraints, energetics,
+the 4-bar model with 125 increments per theta_hind, 400-point scans with golden-section
+refinement of every extremum, the energy match to |V_model / V - 1| <= 1e-9, the collisions),
+vectorised wherever numpy can; --check proves that it computes what quadwalk computes. One HDF5
+file per trial (h5py) and trials.csv + table1.csv. A baseline for speed: quadwalk is the
+implementation to trust.
 """
 
 import csv
+import math
 import os
 import sys
 import time
@@ -158,13 +160,14 @@ def draws(study_yaml, n, bench_kernels=None):
     raw = bc.read_trial(trial_dir)
     noise = bc.noise_model(raw, bc.run_filter(raw))
     rng = np.random.default_rng(1)
+    count = bc.deviates_needed(raw)
     # CPU time of this process per draw, as Google Benchmark reports quadwalk's: on a shared
     # machine wall time counts the other processes' share too, and differently on each side.
     times, failed = [], 0
     for _ in range(n):
         t0 = time.process_time()
         try:
-            bc.chain(*bc.perturb(raw, dog, noise, rng))
+            bc.chain(*bc.perturb(raw, dog, noise, rng.standard_normal(count)))
         except bc.ChainError:  # the draw's trial fails: NaN in quadwalk, counted here
             failed += 1
         times.append(time.process_time() - t0)
@@ -189,13 +192,17 @@ CHECKED = ("V_mps", "T_s", "phase_pct", "theta_hind_deg", "froude", "ER", "Ep_am
            "Ep_amp_mod_J", "CR", "dE_hind_mod_J", "dE_fore_mod_J")
 
 
+CHECK_DRAWS = 2  # quadwalk's perturbed draws per trial that --check re-runs
+
+
 def check(quadwalk, study_yaml, tol):
     """The baseline's unperturbed chain against quadwalk on every trial of the study: per trial
     the largest relative difference over the chain's outputs (CHECKED, from `quadwalk trial
     --json`), of the model alone given quadwalk's own V, T and phase (Ep_amp_mod_J,
-    dE_step_mod_J, and CR from quadwalk's observed Ep amplitude), and of the draws' noise model
-    estimated from the trial (the /uncertainty group of a `quadwalk run --uncertainty 1`).
-    Returns the number of trials beyond tol."""
+    dE_step_mod_J, and CR from quadwalk's observed Ep amplitude), of the draws' noise model
+    estimated from the trial, and of the nine quantities of quadwalk's own perturbed draws
+    (its deviates reproduced by baseline_chain.QuadwalkStream) against the /uncertainty group
+    of a `quadwalk run --uncertainty CHECK_DRAWS`. Returns the number of trials beyond tol."""
     import json
     import subprocess
     import tempfile
@@ -209,14 +216,14 @@ def check(quadwalk, study_yaml, tol):
 
     noise_keys = ("force_noise_Fx_N", "force_noise_Fy_N", "force_noise_Fz_N", "marker_noise_m")
     bad = 0
-    top = dict(chain=0.0, model=0.0, noise=0.0)
-    print("%-14s %-14s %8s  %-14s %8s  %-16s %8s" % ("trial", "chain: worst", "rel diff",
-                                                    "model: worst", "rel diff", "noise: worst",
-                                                    "rel diff"))
+    top = dict(chain=0.0, model=0.0, noise=0.0, draws=0.0)
+    print("%-14s %-13s %7s  %-13s %7s  %-16s %7s  %-14s %7s"
+          % ("trial", "chain: worst", "rel", "model: worst", "rel", "noise: worst", "rel",
+             "draws: worst", "rel"))
     with tempfile.TemporaryDirectory() as tmp:
         run_out = os.path.join(tmp, "run")
-        subprocess.run([quadwalk, "run", study_yaml, "--uncertainty", "1", "-j1", "--no-figures",
-                        "-o", run_out], check=True, capture_output=True)
+        subprocess.run([quadwalk, "run", study_yaml, "--uncertainty", str(CHECK_DRAWS), "-j1",
+                        "--no-figures", "-o", run_out], check=True, capture_output=True)
         for dog, trial_dir in study_trials(study_yaml):
             ref = json.loads(subprocess.run(
                 [quadwalk, "trial", trial_dir, "--dog", dog["_file"], "-o", tmp, "--json"],
@@ -240,18 +247,32 @@ def check(quadwalk, study_yaml, tol):
                 a = f["uncertainty"].attrs
                 d_noise = {k: rel(v, float(a[k]))
                            for k, v in zip(noise_keys, list(nm["force_N"]) + [nm["marker_m"]])}
+                seed, drawn = int(a["seed"]), f["uncertainty/measurement"][()]
+            d_draws = {}
+            for d, ref_q in enumerate(drawn):
+                s = bc.QuadwalkStream.for_draw(seed, dog["id"], trial, d)
+                z = np.array([s.normal() for _ in range(bc.deviates_needed(raw))])
+                try:
+                    qd, _ = bc.chain(*bc.perturb(raw, dog, nm, z))
+                except bc.ChainError:  # quadwalk's failed draws are NaN
+                    qd = {k: math.nan for k in drawn.dtype.names}
+                for k in drawn.dtype.names:
+                    both_nan = math.isnan(qd[k]) and math.isnan(ref_q[k])
+                    diff = 0.0 if both_nan else rel(qd[k], ref_q[k])
+                    d_draws[k] = max(d_draws.get(k, 0.0), math.inf if math.isnan(diff) else diff)
             row = []
-            for what, d in (("chain", d_chain), ("model", d_model), ("noise", d_noise)):
+            for what, d in (("chain", d_chain), ("model", d_model), ("noise", d_noise),
+                            ("draws", d_draws)):
                 k, v = worst(d)
                 top[what] = max(top[what], v)
                 row += [k, v]
             over = max(row[1::2]) > tol
             bad += over
-            print("%-14s %-14s %8.1e  %-14s %8.1e  %-16s %8.1e%s"
+            print("%-14s %-13s %7.1e  %-13s %7.1e  %-16s %7.1e  %-14s %7.1e%s"
                   % ((name,) + tuple(row) + ("  BEYOND %g" % tol if over else "",)))
     print("worst relative difference: chain %.1e, model given quadwalk's inputs %.1e, noise "
-          "model %.1e (tolerance %g); %d trial(s) beyond"
-          % (top["chain"], top["model"], top["noise"], tol, bad))
+          "model %.1e, quadwalk's draws %.1e (tolerance %g); %d trial(s) beyond"
+          % (top["chain"], top["model"], top["noise"], top["draws"], tol, bad))
     return bad
 
 
@@ -263,7 +284,7 @@ if __name__ == "__main__":
         draws(args[2], int(args[1]), args[3] if len(args) > 3 else None)
         sys.exit(0)
     if args and args[0] == "--check" and len(args) in (3, 4):
-        sys.exit(1 if check(args[1], args[2], float(args[3]) if len(args) > 3 else 1e-6) else 0)
+        sys.exit(1 if check(args[1], args[2], float(args[3]) if len(args) > 3 else 1e-8) else 0)
     if len(args) != 2 or args[0].startswith("--"):
         sys.exit(USAGE)
     t0 = time.perf_counter()

@@ -192,7 +192,6 @@ def _debounce(runs, p):
 def detect_contacts(foot, rate, t0, p):
     """contacts.cpp detect_contacts: stance while slow AND low, as one margin whose zero
     crossings are interpolated; runs debounced. Returns [(on_s, off_s)], NaN at an edge."""
-    n = foot.shape[0]
     dt = 1.0 / rate
     valid = np.isfinite(foot).all(axis=1)
     if not valid.any():
@@ -744,21 +743,28 @@ def noise_model(raw, filtered, force_N=2.0, marker_m=0.001, plate_drift_N=0.5, m
                 length_m=length_m)
 
 
-def perturb(raw, dog, noise, rng):
-    """uncertainty.cpp perturb_raw_into + perturbed_subject: per force channel a drift ramp
-    (one deviate) and white noise (one per sample), one deviate per finite marker coordinate,
-    then the mass and the three lengths: the same deviates as quadwalk's draw."""
+def deviates_needed(raw):
+    """Normal deviates per draw: per force channel one for the drift and one per sample, one per
+    finite marker coordinate, four for the dog (mass, hindlimb, back, forelimb)."""
+    return 3 * (raw["force"].shape[0] + 1) + int(np.isfinite(raw["markers"]).sum()) + 4
+
+
+def perturb(raw, dog, noise, z):
+    """uncertainty.cpp perturb_raw_into + perturbed_subject with the deviates z
+    (deviates_needed of them), consumed in quadwalk's order: force channel by channel (its
+    drift ramp, then sample by sample), the finite marker coordinates column by column, then
+    the mass and the three lengths."""
     force = raw["force"]
     n = force.shape[0]
     finite = np.isfinite(raw["markers"])
-    z = rng.standard_normal(3 * (n + 1) + int(finite.sum()) + 4)
     zf = z[:3 * (n + 1)].reshape(3, n + 1)
     ramp = (np.arange(n) / (n - 1) - 0.5) if n > 1 else np.zeros(n)
     out = dict(raw)
     out["force"] = force + (noise["force_N"][:, None] * zf[:, 1:]
                             + (noise["plate_drift_N"] * zf[:, :1]) * ramp).T
     markers = raw["markers"].copy()
-    markers[finite] += noise["marker_m"] * z[3 * (n + 1):-4]
+    by_column = markers.T  # a view: boolean indexing then walks column by column
+    by_column[finite.T] += noise["marker_m"] * z[3 * (n + 1):-4]
     out["markers"] = markers
     d = dict(dog)
     d["mass_kg"] = float(dog["mass_kg"]) * (1.0 + noise["mass_rel"] * z[-4])
@@ -766,3 +772,40 @@ def perturb(raw, dog, noise, rng):
     d["back_m"] = float(dog["back_m"]) + noise["length_m"] * z[-2]
     d["forelimb_m"] = float(dog["forelimb_m"]) + noise["length_m"] * z[-1]
     return out, d
+
+
+class QuadwalkStream:
+    """uncertainty.cpp NormalStream (SplitMix64 + Box-Muller) and draw_seed, in pure Python:
+    quadwalk's own deviates, so --check can re-run quadwalk's perturbed draws exactly. (The
+    timed draws use numpy's generator: the same kind and number of deviates.)"""
+    MASK = (1 << 64) - 1
+
+    def __init__(self, seed):
+        self.state, self.spare = seed & self.MASK, None
+
+    def next_u64(self):
+        self.state = (self.state + 0x9E3779B97F4A7C15) & self.MASK
+        z = self.state
+        z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & self.MASK
+        z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & self.MASK
+        return z ^ (z >> 31)
+
+    def uniform(self):
+        return ((self.next_u64() >> 11) + 0.5) * 2.0 ** -53
+
+    def normal(self):
+        if self.spare is not None:
+            x, self.spare = self.spare, None
+            return x
+        r = math.sqrt(-2.0 * math.log(self.uniform()))
+        a = 2.0 * math.pi * self.uniform()
+        self.spare = r * math.sin(a)
+        return r * math.cos(a)
+
+    @classmethod
+    def for_draw(cls, seed, dog, trial, draw):
+        h = 0xCBF29CE484222325
+        for ch in (dog + "/" + trial).encode():
+            h = ((h ^ ch) * 0x100000001B3) & cls.MASK
+        base = cls(h ^ ((seed * 0x9E3779B97F4A7C15) & cls.MASK)).next_u64()
+        return cls(cls((base + draw * 0xD1B54A32D192ED03) & cls.MASK).next_u64())
