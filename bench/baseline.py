@@ -189,7 +189,8 @@ def draws(study_yaml, n, bench_kernels=None):
 # The quantities --check compares, and how (relative difference, except where a value can be
 # near zero).
 CHECKED = ("V_mps", "T_s", "phase_pct", "theta_hind_deg", "froude", "ER", "Ep_amp_obs_J",
-           "Ep_amp_mod_J", "CR", "dE_hind_mod_J", "dE_fore_mod_J")
+           "Ep_amp_mod_J", "CR", "dE_hind_mod_J", "dE_fore_mod_J", "CR_biped", "Ek_amp_J",
+           "plate_mass_kg", "duty_factor_hind", "duty_factor_fore")
 
 
 CHECK_DRAWS = 2  # quadwalk's perturbed draws per trial that --check re-runs

@@ -334,7 +334,23 @@ def run_events(raw, filtered, dog, p=DEFAULTS):
     s = V * T / (4.0 * dog["hindlimb_m"])
     if not s <= 1.0:
         raise ChainError("events: V T / (4 L_hind) > 1")
-    return dict(H1=H1, H2=H2, T=T, phase=100.0 * (F1 - H1) / T, V=V, theta=math.asin(s),
+    # Each foot's duty factor from its complete stride nearest the analysed one (an output of
+    # the stage that no draw quantity reads; quadwalk computes it in every draw too).
+    centre_s = H1 + 0.5 * T
+    duty = {}
+    for f, cs in feet.items():
+        best_df, best_dist, best_on_on = math.nan, math.inf, False
+        for (a_on, a_off), (b_on, b_off) in zip(cs, cs[1:]):
+            for df, c, on_on in (((a_off - a_on) / (b_on - a_on), 0.5 * (a_on + b_on), True),
+                                 ((b_off - b_on) / (b_off - a_off), 0.5 * (a_off + b_off), False)):
+                if not math.isfinite(df):
+                    continue
+                dist = abs(c - centre_s)
+                if dist < best_dist - 1e-12 or (abs(dist - best_dist) <= 1e-12 and on_on
+                                                and not best_on_on):
+                    best_df, best_dist, best_on_on = df, dist, on_on
+        duty[f] = best_df
+    return dict(H1=H1, H2=H2, T=T, phase=100.0 * (F1 - H1) / T, V=V, theta=math.asin(s), duty=duty,
                 froude=V * V / (G * dog["hindlimb_m"]), direction=direction)
 
 
@@ -375,8 +391,10 @@ def run_com(raw, filtered, ev, mass, p=DEFAULTS):
     vz -= vz.mean()
     z = cumulative(vz)
     z -= z.mean()
-    return dict(dt=dt, vx=np.tile(vx, 2), vz=np.tile(vz, 2), z=np.tile(z, 2),
-                plate_mass=plate_mass)
+    # The stride (the step twice, left-right symmetry) with the stage's other outputs.
+    return dict(dt=dt, vx=np.tile(vx, 2), vz=np.tile(vz, 2), z=np.tile(z, 2), ax=np.tile(ax, 2),
+                az=np.tile(az, 2), Fx=np.tile(fx, 2), Fz=np.tile(fz, 2),
+                t=np.arange(2 * n) * dt, plate_mass=plate_mass)
 
 
 def run_energetics(c, mass):
@@ -393,7 +411,9 @@ def run_energetics(c, mass):
     sp, sk, sm = pos(Ep), pos(Ek), pos(Em)
     if not sp + sk > 0.0:
         raise ChainError("energetics: no fluctuation in Ep or Ek")
-    return dict(ER=(sp + sk - sm) / (sp + sk), Ep_amp=np.ptp(Ep), Ek_amp=np.ptp(Ek))
+    P = (np.roll(Em, -1) - np.roll(Em, 1)) / (2.0 * c["dt"])  # Eq. 7, periodic central
+    return dict(ER=(sp + sk - sm) / (sp + sk), Ep_amp=np.ptp(Ep), Ek_amp=np.ptp(Ek),
+                Em_amp=np.ptp(Em), P_com=P)
 
 
 # ---------------------------------------------------------------------------- model
@@ -641,6 +661,14 @@ def run_model(morph, V, T, phase_pct, p=DEFAULTS):
 
     dE_hind, dE_fore = loss(hb, gamma_h), loss(fb, gamma_f)
 
+    # The velocity jump of each contact (its impulse in the model's forces).
+    def velocity(st, E):
+        w = math.sqrt(max(0.0, w2(st, E)))
+        return st[2] * w, st[3] * w
+
+    jumps = [np.subtract(velocity(after, E0), velocity(before, E0))
+             for before, after in ((hb, ha), (fb, fa))]
+
     # The segment tables (theta, t, theta_dot at the nodes); the step time and Eq. 1's phase.
     tables = []
     for k in (0, 1):
@@ -678,7 +706,7 @@ def run_model(morph, V, T, phase_pct, p=DEFAULTS):
     return dict(theta_hind=th, E_total=E0, V_model=g["step"] / t_step, T_model=2.0 * t_step,
                 phase_time=100.0 * tF / (2.0 * t_step), Ep_amp_mod=mg * (max(zmax) - min(zmin)),
                 Ek_amp=ek_hi - ek_lo, Erot_amp=er_hi - er_lo, dE_hind=dE_hind, dE_fore=dE_fore,
-                dE_step=dE_hind + dE_fore, az_min=az_min, az_min_t=az_t)
+                dE_step=dE_hind + dE_fore, az_min=az_min, az_min_t=az_t, jumps=jumps)
 
 
 # ---------------------------------------------------------------------------- the chain
@@ -686,6 +714,12 @@ def morphology(dog):
     return dict(hindlimb_m=float(dog["hindlimb_m"]), forelimb_m=float(dog["forelimb_m"]),
                 back_m=float(dog["back_m"]), mass_kg=float(dog["mass_kg"]),
                 p=DEFAULTS["mass_bias_p"])
+
+
+def _mean_of(a, b):
+    """events_stage.cpp mean_of: the mean of the two feet's values that are known."""
+    known = [x for x in (a, b) if not math.isnan(x)]
+    return sum(known) / len(known) if known else math.nan
 
 
 def chain(raw, dog, p=DEFAULTS):
@@ -703,7 +737,12 @@ def chain(raw, dog, p=DEFAULTS):
              theta_hind_deg=math.degrees(ev["theta"]), V_mps=ev["V"], froude=ev["froude"],
              Ep_amp_obs_J=en["Ep_amp"], Ep_amp_mod_J=mo["Ep_amp_mod"],
              dE_step_mod_J=mo["dE_step"], dE_hind_mod_J=mo["dE_hind"],
-             dE_fore_mod_J=mo["dE_fore"], T_s=ev["T"])
+             dE_fore_mod_J=mo["dE_fore"], T_s=ev["T"],
+             Ek_amp_J=en["Ek_amp"], plate_mass_kg=c["plate_mass"],
+             duty_factor_hind=_mean_of(ev["duty"]["LH"], ev["duty"]["RH"]),
+             duty_factor_fore=_mean_of(ev["duty"]["LF"], ev["duty"]["RF"]),
+             CR_biped=en["Ep_amp"] / (mass * G * float(dog["hindlimb_m"])
+                                      * (1.0 - math.cos(ev["theta"]))))  # Eq. 10
     return q, dict(filtered=filtered, events=ev, com=c, energetics=en, model=mo)
 
 
