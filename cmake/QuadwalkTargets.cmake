@@ -12,13 +12,13 @@ function(quadwalk_warnings target)
 endfunction()
 
 # quadwalk_unity(target): the target's sources compiled four at a time as one translation unit
-# (CMake's unity build), for every library, test program and the command-line front end. The
-# files of one target share heavy headers (Eigen, HDF5, yaml-cpp, googletest, CLI11,
-# nlohmann-json, fmt) whose inline code each file would otherwise compile and optimise again:
-# CI's two builds took a third less CPU (docs/performance.md). Numbers do not depend on it (no
-# -ffast-math or FMA contraction: inlining across files changes no rounding; the golden test and
-# trials.csv agree byte for byte). A name in an anonymous namespace must then be unique within
-# its target. QUADWALK_UNITY_BUILD=OFF builds file by file.
+# (CMake's unity build), for every library, test program and the command-line front end. The files
+# of one target share heavy headers (Eigen, HDF5, yaml-cpp, googletest, CLI11, nlohmann-json, fmt)
+# whose inline code each file would otherwise compile and optimise again: the Release build took
+# about 30 % less CPU (docs/performance.md). Numbers do not depend on it (no -ffast-math or FMA
+# contraction: inlining across files changes no rounding; the golden test and trials.csv agree
+# byte for byte). A name in an anonymous namespace must then be unique within its target.
+# QUADWALK_UNITY_BUILD=OFF builds file by file.
 option(QUADWALK_UNITY_BUILD "compile each target's sources a few per translation unit" ON)
 function(quadwalk_unity target)
   if(QUADWALK_UNITY_BUILD)
