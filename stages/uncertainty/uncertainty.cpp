@@ -201,11 +201,15 @@ std::vector<ProcessingChoice> processing_choices(const UncertaintyParams& p) {
 double quantile(std::vector<double> v, double p) {
   v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
   if (v.empty()) return kNaN;
-  std::sort(v.begin(), v.end());
   const double pos = p * static_cast<double>(v.size() - 1);
   const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+  // Only the two order statistics either side of the position are needed: selected, not sorted
+  // (Fig. 4's bands take 200 quantiles of 1,000 resamples per dog; the same numbers as a sort).
+  const auto at_lo = v.begin() + static_cast<std::ptrdiff_t>(lo);
+  std::nth_element(v.begin(), at_lo, v.end());
+  const double a = *at_lo;
+  const double b = lo + 1 < v.size() ? *std::min_element(at_lo + 1, v.end()) : a;
+  return a + (pos - static_cast<double>(lo)) * (b - a);
 }
 
 Interval measurement_interval(double estimate, const std::vector<double>& draws) {
