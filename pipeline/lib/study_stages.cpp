@@ -121,8 +121,10 @@ const char* study_input_name(StudyInput in) {
   return "?";
 }
 
-StudyRun::StudyRun(const StudySummary& study_summary) : summary(study_summary) {
-  for (const auto& f : summary.trial_files) stamps_.push_back(read_uncertainty_stamp(f));
+StudyRun StudyRun::read(const StudySummary& study_summary) {
+  std::vector<UncertaintyStamp> stamps;
+  for (const auto& f : study_summary.trial_files) stamps.push_back(read_uncertainty_stamp(f));
+  return StudyRun(study_summary, std::move(stamps));
 }
 
 const UncertaintyStamp& StudyRun::uncertainty_stamp(std::size_t i) const {
@@ -371,7 +373,7 @@ std::string study_stage_input_text(const StudyStage& stage, const StudyRun& run,
 StudyStagesResult run_study_stages(const StudySummary& s, const fs::path& out_dir,
                                    const StudyStageOptions& options,
                                    const std::vector<StudyStage>& stages) {
-  StudyRun run(s);
+  StudyRun run = StudyRun::read(s);
   const fs::path dir = output_folder(out_dir, "summary");
   remove_stale_temporaries(dir);
   const fs::path record_file = dir / kStudyProvenanceFile;

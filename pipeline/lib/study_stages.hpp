@@ -13,6 +13,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pipeline/lib/summaries.hpp"
@@ -35,14 +36,18 @@ const char* study_input_name(StudyInput in);
 
 // One run of the study stages over a study: the summary, and what the stages use of the trial
 // files, each read at most once per run. The /uncertainty groups' stamps (input_hash, whether
-// they hold processing variations: two attributes per file) are read on construction, as every
-// run's up-to-date check hashes them; the groups' draws only when a build first asks for them,
+// they hold processing variations: two attributes per file) are read by read(), as every run's
+// up-to-date check hashes them; the groups' draws only when a build first asks for them,
 // so an up-to-date re-run never reads them. The Fig. 4 texts (bootstraps over those draws) are
 // computed once, for the first build that needs them. run_study_stages owns one per run, so
 // nothing computed for one run is seen by the next.
 class StudyRun {
  public:
-  explicit StudyRun(const StudySummary& study_summary);
+  // Reads each trial file's stamp.
+  static StudyRun read(const StudySummary& study_summary);
+  // stamps[i]: trial i's (no I/O).
+  StudyRun(const StudySummary& study_summary, std::vector<UncertaintyStamp> stamps)
+      : summary(study_summary), stamps_(std::move(stamps)) {}
   const StudySummary& summary;
 
   // Trial i's stamp (empty past the end of trial_files).

@@ -277,8 +277,7 @@ Fig4Texts fig4_texts(const StudySummary& s, const TrialUncertainties& u) {
       fits += "," + (cr ? csv_number(fit->coeffs[1] + 2.0 * fit->coeffs[2] * mid) : std::string()) +
               "," + (cr ? csv_number(b.slope_mid.first) : "") + "," +
               (cr ? csv_number(b.slope_mid.second) : "") + "\n";
-      // Without draws the band is the trials' scatter alone: not drawn, Fig. 4 as it was.
-      if (!b.with_draws || !fit) b.band_froude.clear();
+      if (!fit) b.band_froude.clear();  // no fit line to shade under
       for (std::size_t k = 0; k < b.band_froude.size(); ++k) {
         out.bands += csv_text(f.dog) + "," + q + "," + csv_number(b.band_froude[k]) + "," +
                      csv_number(b.band_lo95[k]) + "," + csv_number(b.band_hi95[k]) + "\n";

@@ -11,13 +11,6 @@
 namespace quadwalk {
 namespace {
 
-std::size_t quantity_index(const std::string& quantity) {
-  for (std::size_t q = 0; q < uncertainty::kQuantityCount; ++q) {
-    if (quantity == uncertainty::kQuantities[q].name) return q;
-  }
-  throw std::invalid_argument("no uncertainty quantity '" + quantity + "'");
-}
-
 bool has_processing(const uncertainty::UncertaintyOutput* g) {
   return g && !g->processing_choices.empty();
 }
@@ -108,7 +101,7 @@ std::vector<std::string> tornado_dogs(const StudySummary& s, const TrialUncertai
 
 std::vector<TornadoBar> tornado_bars(const StudySummary& s, const TrialUncertainties& u,
                                      const std::string& dog, const std::string& quantity) {
-  const std::size_t q = quantity_index(quantity);
+  const std::size_t q = uncertainty::quantity_index(quantity);
   std::vector<TornadoBar> bars;
   std::vector<std::vector<double>> sums;  // per bar, per setting: the sum of the changes
   for (std::size_t i = 0; i < s.trials.size(); ++i) {

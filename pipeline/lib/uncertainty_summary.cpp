@@ -52,9 +52,8 @@ std::optional<uncertainty::UncertaintyOutput> read_trial_uncertainty(const fs::p
 
 Table1Bootstrap table1_bootstrap(const StudySummary& s, const TrialUncertainties& u,
                                  const std::string& dog) {
-  const std::size_t theta_q = 3, phase_q = 2;  // kQuantities: theta_hind_deg, phase_pct
-  static_assert(std::string_view(uncertainty::kQuantities[3].name) == "theta_hind_deg");
-  static_assert(std::string_view(uncertainty::kQuantities[2].name) == "phase_pct");
+  constexpr std::size_t theta_q = uncertainty::quantity_index("theta_hind_deg");
+  constexpr std::size_t phase_q = uncertainty::quantity_index("phase_pct");
   std::vector<std::vector<double>> theta, phase;
   for (std::size_t i = 0; i < s.trials.size(); ++i) {
     const TrialSummary& t = s.trials[i];
@@ -74,10 +73,8 @@ FitBootstrap fig4_bootstrap(const StudySummary& s, const TrialUncertainties& u,
                             const std::string& dog, const std::string& quantity, double froude_min,
                             double froude_max) {
   const double froude_mid = 0.5 * (froude_min + froude_max);
-  const std::size_t froude_q = 5, value_q = quantity == "ER" ? 0 : 1;
-  static_assert(std::string_view(uncertainty::kQuantities[5].name) == "froude");
-  static_assert(std::string_view(uncertainty::kQuantities[0].name) == "ER");
-  static_assert(std::string_view(uncertainty::kQuantities[1].name) == "CR");
+  constexpr std::size_t froude_q = uncertainty::quantity_index("froude");
+  const std::size_t value_q = uncertainty::quantity_index(quantity);
   // Per trial: its (Froude, value) pairs, one per finite draw.
   std::vector<std::vector<std::pair<double, double>>> trials;
   bool with_draws = false;
@@ -126,7 +123,9 @@ FitBootstrap fig4_bootstrap(const StudySummary& s, const TrialUncertainties& u,
     for (std::size_t j = 0; j < 3; ++j) c[j].push_back(fit->coeffs[j]);
     if (fit->coeffs[2] < 0) at_max.push_back(-fit->coeffs[1] / (2.0 * fit->coeffs[2]));
     slope.push_back(fit->coeffs[1] + 2.0 * fit->coeffs[2] * froude_mid);
-    for (std::size_t k = 0; k < grid.size(); ++k) at_grid[k].push_back((*fit)(grid[k]));
+    if (with_draws) {
+      for (std::size_t k = 0; k < grid.size(); ++k) at_grid[k].push_back((*fit)(grid[k]));
+    }
   }
   auto ci = [](const std::vector<double>& v) {
     return std::pair{uncertainty::quantile(v, 0.025), uncertainty::quantile(v, 0.975)};
@@ -136,7 +135,7 @@ FitBootstrap fig4_bootstrap(const StudySummary& s, const TrialUncertainties& u,
   // the data answer.
   if (static_cast<double>(at_max.size()) >= 0.975 * out.resamples) out.froude_at_max = ci(at_max);
   out.slope_mid = ci(slope);
-  if (out.resamples > 0) {
+  if (with_draws && out.resamples > 0) {
     out.band_froude = grid;
     for (const auto& values : at_grid) {
       const auto [lo, hi] = ci(values);

@@ -47,8 +47,10 @@ Table1Bootstrap table1_bootstrap(const StudySummary& s, const TrialUncertainties
 struct FitBootstrap {
   std::array<std::pair<double, double>, 3> coeffs;
   std::pair<double, double> froude_at_max, slope_mid;
-  std::vector<double> band_froude, band_lo95, band_hi95;  // empty when no resample was fitted
-  int resamples = 0;                                      // fitted
+  // Empty without draws (the band would be the trials' scatter alone: not drawn, Fig. 4 as it
+  // was) or when no resample was fitted.
+  std::vector<double> band_froude, band_lo95, band_hi95;
+  int resamples = 0;        // fitted
   bool with_draws = false;  // some trial gave its own draws (it has an /uncertainty group)
 };
 FitBootstrap fig4_bootstrap(const StudySummary& s, const TrialUncertainties& u,

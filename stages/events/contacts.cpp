@@ -3,25 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <utility>
+
 #include "stages/common/constants.hpp"
+#include "stages/common/order_statistics.hpp"
 
 namespace quadwalk {
 namespace {
 
-// Linear-interpolated percentile (0-100) of a non-empty sample. Only the two order statistics
-// either side of the position are needed, so they are selected rather than the whole sample
-// sorted: the same two values, in linear rather than n log n time.
+// Linear-interpolated percentile (0-100) of a non-empty sample.
 double percentile(std::vector<double> v, double pct) {
-  const double pos = pct / 100.0 * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  const double w = pos - static_cast<double>(lo);
-  const auto at_lo = v.begin() + static_cast<std::ptrdiff_t>(lo);
-  std::nth_element(v.begin(), at_lo, v.end());
-  const double v_lo = *at_lo;
-  // The next order statistic is the smallest of the values after the lo-th.
-  const double v_hi = hi == lo ? v_lo : *std::min_element(at_lo + 1, v.end());
-  return v_lo + w * (v_hi - v_lo);
+  return interpolated_quantile(std::move(v), pct / 100.0);
 }
 
 // A maximal stretch of one state (stance or swing). An edge is the start of

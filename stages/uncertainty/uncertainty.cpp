@@ -6,11 +6,10 @@
 #include <map>
 #include <utility>
 #include "stages/common/constants.hpp"
+#include "stages/common/order_statistics.hpp"
 
 namespace quadwalk::uncertainty {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::uint64_t fnv1a(std::string_view s, std::uint64_t h) {
   for (const char c : s) {
@@ -51,7 +50,7 @@ double NormalStream::normal() {
     return spare_;
   }
   const double r = std::sqrt(-2.0 * std::log(uniform()));
-  const double a = 2.0 * kPi * uniform();
+  const double a = 2.0 * pi * uniform();
   spare_ = r * std::sin(a);
   has_spare_ = true;
   return r * std::cos(a);
@@ -81,14 +80,14 @@ double robust_sd(std::vector<double> values) {
 
 double residual_variance_fraction(const FilterDesign& design) {
   if (!design.applied || design.rate_hz <= 0 || design.design_cutoff_hz <= 0) return kNaN;
-  const double wc = std::tan(kPi * design.design_cutoff_hz / design.rate_hz);
+  const double wc = std::tan(pi * design.design_cutoff_hz / design.rate_hz);
   const int n = design.order_per_pass;
   // Midpoint rule on 4000 points: the integrand is smooth, error far below 1e-4.
   const int points = 4000;
   double sum = 0.0;
   for (int i = 0; i < points; ++i) {
     const double f = (i + 0.5) / points * design.rate_hz / 2.0;
-    const double w = std::tan(kPi * f / design.rate_hz);
+    const double w = std::tan(pi * f / design.rate_hz);
     // One pass: |H|^2 = 1 / (1 + (w / wc)^(2n)); forward + backward multiply the magnitudes.
     const double h2 = 1.0 / (1.0 + std::pow(w / wc, 2.0 * n));
     const double h_total = design.passes == 2 ? h2 : std::sqrt(h2);
@@ -200,16 +199,7 @@ std::vector<ProcessingChoice> processing_choices(const UncertaintyParams& p) {
 
 double quantile(std::vector<double> v, double p) {
   v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
-  if (v.empty()) return kNaN;
-  const double pos = p * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  // Only the two order statistics either side of the position are needed: selected, not sorted
-  // (Fig. 4's bands take 200 quantiles of 1,000 resamples per dog; the same numbers as a sort).
-  const auto at_lo = v.begin() + static_cast<std::ptrdiff_t>(lo);
-  std::nth_element(v.begin(), at_lo, v.end());
-  const double a = *at_lo;
-  const double b = lo + 1 < v.size() ? *std::min_element(at_lo + 1, v.end()) : a;
-  return a + (pos - static_cast<double>(lo)) * (b - a);
+  return v.empty() ? kNaN : interpolated_quantile(std::move(v), p);
 }
 
 Interval measurement_interval(double estimate, const std::vector<double>& draws) {

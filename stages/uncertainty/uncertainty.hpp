@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,6 +37,14 @@ inline constexpr std::array<Quantity, 9> kQuantities = {{{"ER", "1"},
                                                          {"Ep_amp_mod_J", "J"},
                                                          {"dE_step_mod_J", "J"}}};
 inline constexpr std::size_t kQuantityCount = kQuantities.size();
+// The index of the quantity named `name` in kQuantities; std::invalid_argument for no such
+// name (a compile error where it is evaluated as a constant).
+constexpr std::size_t quantity_index(std::string_view name) {
+  for (std::size_t q = 0; q < kQuantityCount; ++q) {
+    if (name == kQuantities[q].name) return q;
+  }
+  throw std::invalid_argument("no uncertainty quantity '" + std::string(name) + "'");
+}
 
 // Deterministic, portable normal deviates (SplitMix64 + Box-Muller): the same numbers with
 // every compiler and standard library, unlike std::normal_distribution.

@@ -100,7 +100,7 @@ TEST(StudyStages, RegistryDeclaresEveryStudyOutput) {
   EXPECT_EQ(names, (Names{"trials", "table1", "fig4_fits", "fig4", "fig3", "uncertainty", "tornado",
                           "report"}));
   const StudySummary s = synthetic_study("unused");
-  const StudyRun run(s);
+  const StudyRun run = StudyRun::read(s);
   EXPECT_EQ(stage_named(study_stages(), "fig4_fits").outputs(run),
             (Names{"fig4_fits.csv", "fig4_data.csv", "fig4_caption.txt"}));
   EXPECT_EQ(stage_named(study_stages(), "fig4").outputs(run),
@@ -417,7 +417,7 @@ TEST(StudyStages, BandsAndTornadoFollowTheTrialsUncertaintyGroups) {
   const Names tornado_files = {"tornado.csv", "tornado_dog3.gp", "tornado_dog3.png",
                                "tornado_dog3.svg"};
   const StudySummary with = study(true);
-  const StudyRun run(with);
+  const StudyRun run = StudyRun::read(with);
   EXPECT_EQ(stage_named(study_stages(), "fig4_fits").outputs(run),
             (Names{"fig4_fits.csv", "fig4_data.csv", "fig4_caption.txt", "fig4_bands.csv"}));
   EXPECT_EQ(stage_named(study_stages(), "tornado").outputs(run), tornado_files);
@@ -438,7 +438,7 @@ TEST(StudyStages, BandsAndTornadoFollowTheTrialsUncertaintyGroups) {
   EXPECT_TRUE(run_study_stages(with, out.path()).rebuilt.empty());
 
   const StudySummary without = study(false);  // only /uncertainty recomputed, no variations
-  EXPECT_TRUE(stage_named(study_stages(), "tornado").outputs(StudyRun(without)).empty());
+  EXPECT_TRUE(stage_named(study_stages(), "tornado").outputs(StudyRun::read(without)).empty());
   const StudyStagesResult second = run_study_stages(without, out.path());
   EXPECT_EQ(second.rebuilt,
             (Names{"table1", "fig4_fits", "fig4", "uncertainty", "tornado", "report"}));
