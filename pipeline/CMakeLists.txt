@@ -4,6 +4,12 @@ quadwalk_library(quadwalk_pipeline SOURCES ${QUADWALK_PIPELINE_SOURCES}
   DEPS quadwalk_load_stage quadwalk_filter_stage quadwalk_events_stage quadwalk_com_stage
        quadwalk_energetics_stage quadwalk_model_stage quadwalk_simulate quadwalk_uncertainty
        quadwalk_hdf5 yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
+# The build commit (cmake/QuadwalkVersion.cmake): compiled on its own, outside the unity
+# batches, so a new commit recompiles this one file.
+target_sources(quadwalk_pipeline PRIVATE ${QUADWALK_BUILD_COMMIT_SOURCE})
+set_source_files_properties(${QUADWALK_BUILD_COMMIT_SOURCE} PROPERTIES GENERATED ON
+                            SKIP_UNITY_BUILD_INCLUSION ON)
+add_dependencies(quadwalk_pipeline quadwalk_build_commit)
 
 # The binary: one subcommand per file in cli/.
 file(GLOB QUADWALK_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

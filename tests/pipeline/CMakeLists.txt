@@ -15,6 +15,9 @@ quadwalk_test(test_run_lock SOURCES test_run_lock.cpp DEPS quadwalk_pipeline)
 # Each script works in a fresh temporary folder of its own (mktemp -d), removed at exit.
 add_test(NAME cli_trial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trial.sh $<TARGET_FILE:quadwalk>
          ${PROJECT_SOURCE_DIR})
+# The build commit recorded in every result is the tree's at build time (issue 13).
+add_test(NAME build_commit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_commit.sh ${CMAKE_COMMAND}
+         ${PROJECT_SOURCE_DIR}/cmake/QuadwalkBuildCommit.cmake)
 add_test(NAME cli_run_lock COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_lock.sh
          $<TARGET_FILE:quadwalk> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_slurm.sh $<TARGET_FILE:quadwalk>
