@@ -19,3 +19,7 @@ quadwalk_warnings(quadwalk)
 quadwalk_unity(quadwalk)
 # build/quadwalk, as the README says.
 set_target_properties(quadwalk PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# `cmake --install build --prefix DIR` puts the program in DIR/bin; the Python wheel
+# (python/build_backend) installs this component as its `quadwalk` script.
+include(GNUInstallDirs)
+install(TARGETS quadwalk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)

@@ -22,12 +22,9 @@ foreach(f ${QUADWALK_PY_FILES})
 endforeach()
 add_custom_target(quadwalk_python ALL DEPENDS ${_qw_py_out} _quadwalk)
 
-# pip install . (scikit-build-core): into the wheel's quadwalk/ folder.
-if(SKBUILD)
-  install(TARGETS _quadwalk LIBRARY DESTINATION quadwalk)
-  install(FILES ${QUADWALK_PY_FILES} DESTINATION quadwalk)
-endif()
-if(SKBUILD)
-  # quadwalk.run() runs the batch with the program beside the package.
-  install(TARGETS quadwalk RUNTIME DESTINATION quadwalk)
-endif()
+# The wheel's package folder (python/build_backend/quadwalk_backend.py runs `cmake --install
+# --component python`): the extension and the Python files under quadwalk/. Left out of a plain
+# `cmake --install`, which installs the program only: a package folder at PREFIX/quadwalk is
+# of no use outside a wheel.
+install(TARGETS _quadwalk LIBRARY DESTINATION quadwalk COMPONENT python EXCLUDE_FROM_ALL)
+install(FILES ${QUADWALK_PY_FILES} DESTINATION quadwalk COMPONENT python EXCLUDE_FROM_ALL)

@@ -12,6 +12,8 @@ PACKAGES=(build-essential cmake make gcc g++ pkg-config ca-certificates git libe
   nlohmann-json3-dev nettle-dev libyaml-dev gnuplot-nox python3-h5py python3-scipy python3-numpy
   # The Python module (python/, docs/python.md) and its tests and examples.
   pybind11-dev python3-pybind11 python3-dev python3-pandas python3-matplotlib python3-pytest
+  # `pip install .` into a virtual environment (tests/python/test_pip_install.py).
+  python3-pip python3-venv python3-packaging
   slurm-wlm munge
   # scripts/test.sh's sanitizer leg (scripts/sanitize.sh): clang with its sanitizer runtimes
   # and OpenMP, which SUNDIALS' CMake package asks for; lld links its test programs.

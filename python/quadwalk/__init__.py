@@ -213,11 +213,22 @@ def load_trial(path: str | os.PathLike) -> Result:
 
 
 def _cli() -> str:
+    """The `quadwalk` program run() runs: $QUADWALK_EXE, the build tree's (this package at
+    build/python/quadwalk/), the one `pip install` put where the environment keeps scripts
+    (the wheel's script, as its RECORD lists it: venv/bin, ~/.local/bin, ...), else PATH's."""
     exe = os.environ.get("QUADWALK_EXE")
     if exe:
         return exe
     here = os.path.dirname(os.path.abspath(__file__))
-    for cand in (os.path.join(here, "quadwalk"), os.path.join(here, "..", "..", "quadwalk")):
+    cands = [os.path.join(here, "..", "..", "quadwalk")]
+    from importlib.metadata import PackageNotFoundError, distribution
+
+    try:
+        cands += [os.path.normpath(f.locate()) for f in distribution("quadwalk").files or ()
+                  if f.name == "quadwalk"]
+    except PackageNotFoundError:  # not installed by pip (PYTHONPATH=build/python)
+        pass
+    for cand in cands:
         if os.path.isfile(cand) and os.access(cand, os.X_OK):
             return cand
     return "quadwalk"
@@ -226,8 +237,9 @@ def _cli() -> str:
 def run(config: str | os.PathLike, out: str | os.PathLike, jobs: int = 1, force: bool = False,
         figures: bool = True) -> int:
     """The batch, ``quadwalk run CONFIG -o OUT -j JOBS``: the same program, so the same files
-    (worker processes; the binary next to the package, ``$QUADWALK_EXE`` or ``quadwalk`` on
-    PATH). Returns the exit status (0: every trial ok); ConfigError for a bad configuration."""
+    (worker processes; ``$QUADWALK_EXE``, else the build tree's program, else the one pip
+    installed with the package, else ``quadwalk`` on PATH). Returns the exit status (0: every
+    trial ok); ConfigError for a bad configuration."""
     cmd = [_cli(), "run", os.fspath(config), "-o", os.fspath(out), "-j", str(int(jobs)), "-q"]
     if force:
         cmd.append("--force")

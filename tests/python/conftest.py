@@ -2,6 +2,7 @@
 ctest with PYTHONPATH=build/python, QUADWALK_EXE and QUADWALK_SOURCE_DIR set)."""
 
 import json
+import math
 import os
 import subprocess
 from pathlib import Path
@@ -34,6 +35,13 @@ def cli_json(*args, cwd=None):
     p = cli(*args, cwd=cwd)
     assert p.stdout, p.stderr
     return json.loads(p.stdout)
+
+
+def same(a, b) -> bool:
+    """Equal values, NaN equal to NaN / None (an empty field)."""
+    if isinstance(a, float) and math.isnan(a):
+        return b is None or (isinstance(b, float) and math.isnan(b))
+    return a == b
 
 
 @pytest.fixture(scope="session")

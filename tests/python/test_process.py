@@ -1,7 +1,6 @@
 """process(), read_trial(), the Result and to_hdf5 against the CLI (`quadwalk trial --json`,
 the trial file it writes)."""
 
-import math
 import os
 import subprocess
 
@@ -10,14 +9,7 @@ import numpy as np
 import pytest
 
 import quadwalk
-from conftest import SOURCE, bundled_trials, cli_json, dog_file
-
-
-def same(a, b) -> bool:
-    """Equal values, NaN equal to NaN / None (an empty field)."""
-    if isinstance(a, float) and math.isnan(a):
-        return b is None or (isinstance(b, float) and math.isnan(b))
-    return a == b
+from conftest import SOURCE, bundled_trials, cli_json, dog_file, same
 
 
 def test_process_equals_cli_trial_json_on_every_bundled_trial(tmp_path):
