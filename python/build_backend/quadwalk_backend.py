@@ -8,7 +8,8 @@ it; tests/python/test_pip_install.py installs through it.
 
 Config settings (`pip install . --config-settings KEY=VALUE`, `pip wheel` the same):
   build-dir=DIR     the CMake build folder, kept (a second install rebuilds incrementally);
-                    default: a temporary folder, removed afterwards
+                    a folder of its own, configured with the tests off; default: a temporary
+                    folder, removed afterwards
   build-type=TYPE   CMAKE_BUILD_TYPE, default Release
   jobs=N            parallel compile jobs, default $CMAKE_BUILD_PARALLEL_LEVEL or every core
   prebuilt-dir=DIR  a build folder whose _quadwalk module and quadwalk program are already
