@@ -1,9 +1,10 @@
 # Run at every build (cmake -P; the quadwalk_build_commit target of cmake/QuadwalkVersion.cmake):
 # writes OUT, the definition of quadwalk::kBuildCommit, with the commit the source tree ROOT is
-# at now, "-dirty" appended when a tracked file differs from it, "unknown" when ROOT is not a
-# git checkout. Taken at build time, not configure time: a build directory that is only rebuilt
-# after a `git pull` or an edit must not stamp its results with an older commit, since the
-# commit is part of every stage's cache key (code_identity in pipeline/lib/trial_runner.cpp).
+# at now, "-dirty" appended when a tracked file differs from it; outside a git checkout the
+# commit an sdist recorded in ROOT/BUILD_COMMIT, else "unknown". Taken at build time, not
+# configure time: a build directory that is only rebuilt after a `git pull` or an edit must not
+# stamp its results with an older commit, since the commit is part of every stage's cache key
+# (code_identity in pipeline/lib/trial_runner.cpp).
 # OUT is rewritten only when its text changes, so an unchanged tree recompiles nothing.
 if(NOT ROOT OR NOT OUT)
   message(FATAL_ERROR "QuadwalkBuildCommit.cmake: pass -DROOT=<source tree> -DOUT=<file>")
@@ -22,6 +23,12 @@ if(GIT_FOUND AND EXISTS "${ROOT}/.git")
     if(dirty)
       string(APPEND commit "-dirty")
     endif()
+  endif()
+elseif(EXISTS "${ROOT}/BUILD_COMMIT")
+  # An unpacked sdist: the commit it was made from (python/build_backend writes the file).
+  file(STRINGS "${ROOT}/BUILD_COMMIT" recorded LIMIT_COUNT 1 REGEX "^[0-9a-f]+(-dirty)?$")
+  if(recorded)
+    set(commit "${recorded}")
   endif()
 endif()
 set(text "// Generated at build time by cmake/QuadwalkBuildCommit.cmake: do not edit.

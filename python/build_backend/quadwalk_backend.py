@@ -195,14 +195,39 @@ def _source_files():
                   and p.name != "PKG-INFO")
 
 
+def _checkout_commit():
+    """`git rev-parse HEAD` of the source tree, "-dirty" appended when a tracked file differs
+    (as cmake/QuadwalkBuildCommit.cmake computes it); None outside a checkout."""
+    try:
+        head = subprocess.run(["git", "-C", ROOT, "rev-parse", "HEAD"], capture_output=True,
+                              text=True, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain",
+                                "--untracked-files=no"], capture_output=True, text=True,
+                               check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    return (head + ("-dirty" if dirty else "")) if head else None
+
+
 def build_sdist(sdist_directory, config_settings=None):
     project = _project()
     base = f"{_dist_name(project)}-{project['version']}"
+
+    def add_text(tar, name, text):
+        data = text.encode()
+        info = tarfile.TarInfo(f"{base}/{name}")
+        info.size, info.mode = len(data), 0o644
+        tar.addfile(info, io.BytesIO(data))
+
     with tarfile.open(os.path.join(sdist_directory, base + ".tar.gz"), "w:gz") as tar:
         for name in _source_files():
             tar.add(ROOT / name, f"{base}/{name}", recursive=False)
-        pkg_info = _metadata(project).encode()  # PKG-INFO: the sdist format asks for it
-        info = tarfile.TarInfo(f"{base}/PKG-INFO")
-        info.size, info.mode = len(pkg_info), 0o644
-        tar.addfile(info, io.BytesIO(pkg_info))
+        add_text(tar, "PKG-INFO", _metadata(project))  # the sdist format asks for it
+        # An sdist has no .git: the commit it was made from goes with it, so that a program
+        # built from it still records the commit in its results (cmake/QuadwalkBuildCommit.cmake
+        # reads BUILD_COMMIT outside a checkout). An sdist of an unpacked sdist carries the
+        # file over through _source_files.
+        commit = _checkout_commit()
+        if commit:
+            add_text(tar, "BUILD_COMMIT", commit + "\n")
     return base + ".tar.gz"

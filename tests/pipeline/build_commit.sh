@@ -49,4 +49,12 @@ committed "$second"
 rm -rf "$repo/.git"
 run
 committed "unknown"
+
+# An unpacked sdist: the commit it recorded (python/build_backend writes BUILD_COMMIT).
+echo "$second" > "$repo/BUILD_COMMIT"
+run
+committed "$second"
+echo "not a commit" > "$repo/BUILD_COMMIT"
+run
+committed "unknown"
 echo "ok"

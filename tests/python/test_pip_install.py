@@ -128,5 +128,11 @@ def test_sdist_holds_the_sources_and_pkg_info(tmp_path):
             "python/src/module.cpp", "sample_trials/dog1/trial_01/grf.csv"} <= got
     assert not any(n.startswith(("build/", ".git/")) or "__pycache__" in n for n in got)
     tracked = subprocess.run(["git", "-C", SOURCE, "ls-files"], capture_output=True, text=True)
-    if tracked.returncode == 0:  # a checkout: exactly its tracked files
-        assert got == {n for n in tracked.stdout.splitlines() if (SOURCE / n).is_file()} | {"PKG-INFO"}
+    if tracked.returncode == 0:  # a checkout: exactly its tracked files, and its commit
+        assert got == ({n for n in tracked.stdout.splitlines() if (SOURCE / n).is_file()}
+                       | {"PKG-INFO", "BUILD_COMMIT"})
+        head = subprocess.run(["git", "-C", SOURCE, "rev-parse", "HEAD"], capture_output=True,
+                              text=True, check=True).stdout.strip()
+        with tarfile.open(tmp_path / name) as tar:
+            commit = tar.extractfile(f"quadwalk-{VERSION}/BUILD_COMMIT").read().decode()
+        assert commit in (head + "\n", head + "-dirty\n")
