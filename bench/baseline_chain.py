@@ -814,13 +814,34 @@ def perturb(raw, dog, noise, z):
 
 
 class QuadwalkStream:
-    """uncertainty.cpp NormalStream (SplitMix64 + Box-Muller) and draw_seed, in pure Python:
-    quadwalk's own deviates, so --check can re-run quadwalk's perturbed draws exactly. (The
-    timed draws use numpy's generator: the same kind and number of deviates.)"""
+    """uncertainty.cpp NormalStream (SplitMix64 + the 256-layer ziggurat) and draw_seed, in pure
+    Python: quadwalk's own deviates, so --check can re-run quadwalk's perturbed draws exactly.
+    The tables are built by the same closed form in the same order (math's exp, log and erfc
+    are the C library's). (The timed draws use numpy's generator: the same kind and number of
+    deviates.)"""
     MASK = (1 << 64) - 1
+    R = 3.6541528853610088  # the rightmost layer edge of 256 equal-area layers
+    _tables = None
 
     def __init__(self, seed):
-        self.state, self.spare = seed & self.MASK, None
+        self.state = seed & self.MASK
+        if QuadwalkStream._tables is None:
+            QuadwalkStream._tables = self._build()
+
+    @classmethod
+    def _build(cls):
+        r = cls.R
+        fr = math.exp(-0.5 * r * r)
+        v = r * fr + math.sqrt(math.pi / 2.0) * math.erfc(r / math.sqrt(2.0))
+        x = [0.0] * 257
+        f = [0.0] * 257
+        x[0], x[1], f[1], f[256] = v / fr, r, fr, 1.0
+        for i in range(1, 255):
+            x[i + 1] = math.sqrt(-2.0 * math.log(f[i] + v / x[i]))
+            f[i + 1] = math.exp(-0.5 * x[i + 1] * x[i + 1])
+        w = [math.ldexp(x[i], -52) for i in range(256)]
+        k = [int(math.ldexp(x[i + 1] / x[i], 52)) for i in range(256)]
+        return w, k, f
 
     def next_u64(self):
         self.state = (self.state + 0x9E3779B97F4A7C15) & self.MASK
@@ -833,13 +854,21 @@ class QuadwalkStream:
         return ((self.next_u64() >> 11) + 0.5) * 2.0 ** -53
 
     def normal(self):
-        if self.spare is not None:
-            x, self.spare = self.spare, None
-            return x
-        r = math.sqrt(-2.0 * math.log(self.uniform()))
-        a = 2.0 * math.pi * self.uniform()
-        self.spare = r * math.sin(a)
-        return r * math.cos(a)
+        w, k, f = self._tables
+        while True:
+            bits = self.next_u64()
+            i, negative, m = bits & 0xFF, (bits >> 8) & 1, bits >> 12
+            x = m * w[i]
+            if m < k[i]:
+                return -x if negative else x
+            if i == 0:
+                while True:
+                    t = -math.log(self.uniform()) / self.R
+                    y = -math.log(self.uniform())
+                    if y + y > t * t:
+                        return -(self.R + t) if negative else self.R + t
+            if f[i] + self.uniform() * (f[i + 1] - f[i]) < math.exp(-0.5 * x * x):
+                return -x if negative else x
 
     @classmethod
     def for_draw(cls, seed, dog, trial, draw):

@@ -229,7 +229,7 @@ bool MeasurementDraws::draw(long d, Values& out) {
 
 const StageDecl& uncertainty_stage() {
   static const StageDecl decl = [] {
-    StageBuilder<P, U> b("uncertainty", 1,
+    StageBuilder<P, U> b("uncertainty", 2,
                          "Monte Carlo measurement uncertainty and processing sensitivity");
     b.reads({"raw", "filter", "events", "com", "energetics", "model"})
         .reads_dog({"mass_kg", "hindlimb_m", "back_m", "forelimb_m", "markers"})

@@ -46,19 +46,25 @@ constexpr std::size_t quantity_index(std::string_view name) {
   throw std::invalid_argument("no uncertainty quantity '" + std::string(name) + "'");
 }
 
-// Deterministic, portable normal deviates (SplitMix64 + Box-Muller): the same numbers with
-// every compiler and standard library, unlike std::normal_distribution.
+// Deterministic, portable normal deviates: a SplitMix64 stream turned into exact N(0, 1)
+// deviates by the ziggurat method (Marsaglia & Tsang 2000, 256 layers, with the exact wedge and
+// tail tests). The same numbers with every compiler and standard library, unlike
+// std::normal_distribution: the fast path (about 99 % of the deviates) is integer and
+// multiplication only, and the tables are built once from their closed form
+// (docs/stages/uncertainty.md).
 class NormalStream {
  public:
-  explicit NormalStream(std::uint64_t seed) : state_(seed) {}
+  explicit NormalStream(std::uint64_t seed);
   std::uint64_t next_u64();
   double uniform();  // in (0, 1)
   double normal();   // N(0, 1)
 
+  struct Ziggurat;  // the layers' tables (uncertainty.cpp)
+
  private:
+  double tail();  // |z| beyond the base layer's edge, from the exact tail of the normal
   std::uint64_t state_;
-  double spare_ = 0.0;
-  bool has_spare_ = false;
+  const Ziggurat* zig_;
 };
 
 // The seed of draw `draw` of one trial: the configured seed mixed with the dog's and the

@@ -1,10 +1,12 @@
-// The uncertainty core against independent expectations: the random stream's moments, the
-// residual-variance fraction against the real filter run on white noise, the noise estimate on
-// a record of known noise, and the intervals against hand calculations.
+// The uncertainty core against independent expectations: the normal sampler against the normal
+// distribution, the residual-variance fraction against the real filter run on white noise, the
+// noise estimate on a record of known noise, and the intervals against hand calculations.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "stages/common/constants.hpp"
 #include "stages/filter/filter.hpp"
 #include "stages/filter/zero_lag.hpp"
 #include "stages/uncertainty/uncertainty.hpp"
@@ -26,27 +28,116 @@ double sample_sd(const std::vector<double>& v) {
 
 }  // namespace
 
-TEST(NormalStream, DeterministicWithUnitMoments) {
+// The normal sampler (the ziggurat of uncertainty.cpp) against the normal distribution itself:
+// moments, the CDF (Kolmogorov-Smirnov and chi-square, the CDF from std::erfc), the tails, and
+// the stream's numbers for one seed. Each bound is stated in standard errors or as the
+// statistic's 99.9-99.99 % point; the seeds are fixed, so a pass is reproducible.
+namespace {
+
+double normal_cdf(double x) {
+  return 0.5 * std::erfc(-x / std::sqrt(2.0));
+}
+
+std::vector<double> deviates(std::uint64_t seed, std::size_t n) {
+  NormalStream rng(seed);
+  std::vector<double> v(n);
+  for (double& x : v) x = rng.normal();
+  return v;
+}
+
+}  // namespace
+
+TEST(NormalStream, SameSeedSameNumbersOtherSeedOthers) {
   NormalStream a(42), b(42), c(43);
-  std::vector<double> xs;
   bool differs = false;
-  for (int i = 0; i < 200000; ++i) {
+  for (int i = 0; i < 100000; ++i) {
     const double x = a.normal();
-    ASSERT_EQ(x, b.normal());  // same seed, same numbers
+    ASSERT_EQ(x, b.normal());
     differs = differs || x != c.normal();
-    xs.push_back(x);
   }
   EXPECT_TRUE(differs);
+}
+
+// The answer file of the stream: seed 42's first deviates and its first one from the tail
+// beyond r = 3.654 (number 4982), as bench/baseline_chain.py's QuadwalkStream, an independent
+// transcription in Python, computes them. A change of the sampler, the bits it takes or the
+// tables changes these.
+TEST(NormalStream, GoldenValuesOfSeed42) {
+  const std::vector<double> v = deviates(42, 5000);
+  EXPECT_DOUBLE_EQ(v[0], 1.0340455945312261);
+  EXPECT_DOUBLE_EQ(v[1], -0.5309416398358514);
+  EXPECT_DOUBLE_EQ(v[2], -0.5210044294699829);
+  EXPECT_DOUBLE_EQ(v[3], -0.48224381062827776);
+  EXPECT_DOUBLE_EQ(v[4], -0.022860109923580604);
+  EXPECT_DOUBLE_EQ(v[4982], -4.039835898459503);
+  for (std::size_t i = 0; i < 4982; ++i) ASSERT_LT(std::fabs(v[i]), 3.6541528853610088) << i;
+}
+
+TEST(NormalStream, MomentsOfAMillionDeviates) {
+  const std::vector<double> v = deviates(1, 1000000);
+  const double n = static_cast<double>(v.size());
   double mean = 0;
-  for (double x : xs) mean += x;
-  mean /= static_cast<double>(xs.size());
-  // Standard errors: 1/sqrt(n) = 0.0022 for the mean, 1/sqrt(2n) = 0.0016 for the s.d.
-  EXPECT_NEAR(mean, 0.0, 0.01);
-  EXPECT_NEAR(sample_sd(xs), 1.0, 0.008);
-  // The fraction beyond 1.96 s.d.: 5 % for a normal (s.e. 0.05 %).
-  long beyond = 0;
-  for (double x : xs) beyond += std::fabs(x) > 1.96;
-  EXPECT_NEAR(static_cast<double>(beyond) / static_cast<double>(xs.size()), 0.05, 0.003);
+  for (const double x : v) mean += x;
+  mean /= n;
+  double m2 = 0, m3 = 0, m4 = 0;
+  for (const double x : v) {
+    const double d = x - mean, d2 = d * d;
+    m2 += d2;
+    m3 += d2 * d;
+    m4 += d2 * d2;
+  }
+  m2 /= n;
+  m3 /= n;
+  m4 /= n;
+  // Standard errors for a normal sample: mean 1/sqrt(n), variance sqrt(2/n), skewness
+  // sqrt(6/n), excess kurtosis sqrt(24/n); each bound is 5 of them.
+  EXPECT_NEAR(mean, 0.0, 5 * std::sqrt(1 / n));
+  EXPECT_NEAR(m2, 1.0, 5 * std::sqrt(2 / n));
+  EXPECT_NEAR(m3 / std::pow(m2, 1.5), 0.0, 5 * std::sqrt(6 / n));
+  EXPECT_NEAR(m4 / (m2 * m2) - 3.0, 0.0, 5 * std::sqrt(24 / n));
+}
+
+TEST(NormalStream, MatchesTheNormalCdf) {
+  std::vector<double> v = deviates(2, 1000000);
+  const double n = static_cast<double>(v.size());
+  // Chi-square over 162 cells: 0.05 wide from -4 to 4 (160, about 40 of them per strip of the
+  // ziggurat's wedges at the top) and the two tails. With 161 degrees of freedom the 99.99 %
+  // point is 236.4.
+  const double lo = -4.0, width = 0.05;
+  std::vector<double> count(162, 0.0);
+  for (const double x : v) {
+    const double cell = std::floor((x - lo) / width);
+    count[x < lo ? 0 : x >= 4.0 ? 161 : 1 + static_cast<std::size_t>(cell)] += 1;
+  }
+  double chi2 = 0;
+  for (std::size_t c = 0; c < count.size(); ++c) {
+    const double a = c == 0 ? -kInf : lo + width * static_cast<double>(c - 1);
+    const double b = c == 161 ? kInf : lo + width * static_cast<double>(c);
+    const double expected = n * (normal_cdf(b) - normal_cdf(a));
+    chi2 += (count[c] - expected) * (count[c] - expected) / expected;
+  }
+  EXPECT_LT(chi2, 236.4);
+  // Kolmogorov-Smirnov: the 99.9 % point of sqrt(n) D is 1.95.
+  std::sort(v.begin(), v.end());
+  double d = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double cdf = normal_cdf(v[i]);
+    d = std::max({d, static_cast<double>(i + 1) / n - cdf, cdf - static_cast<double>(i) / n});
+  }
+  EXPECT_LT(std::sqrt(n) * d, 1.95);
+}
+
+// The tails, where the ziggurat's base strip hands over to its tail sampler (beyond 3.654):
+// P(|z| > t) = erfc(t / sqrt 2) over ten million deviates, each within 5 binomial s.e.
+TEST(NormalStream, TailProbabilitiesAreTheNormals) {
+  const std::vector<double> v = deviates(3, 10000000);
+  const double n = static_cast<double>(v.size());
+  for (const double t : {1.0, 2.0, 3.0, 3.6541528853610088, 4.0, 4.5}) {
+    const double p = std::erfc(t / std::sqrt(2.0));
+    double beyond = 0;
+    for (const double x : v) beyond += std::fabs(x) > t;
+    EXPECT_NEAR(beyond / n, p, 5 * std::sqrt(p * (1 - p) / n)) << "P(|z| > " << t << ")";
+  }
 }
 
 TEST(DrawSeed, EachDrawDogAndTrialHasItsOwnStream) {
@@ -157,10 +248,25 @@ TEST(PerturbedRaw, AddsTheModelsNoiseAndDriftKeepingGaps) {
   std::vector<double> fz, mk;
   for (Eigen::Index i = 0; i < 50001; ++i) fz.push_back(out.force_N(i, 2));
   for (Eigen::Index i = 0; i < 20000; ++i) mk.push_back(out.markers_m[0](i, 0));
-  // Fz: noise of s.d. 2 about a drift of at most a few N end to end: the s.d. of a ramp of
-  // height h is h / sqrt(12), so the total is sqrt(4 + h^2 / 12).
-  const double h = out.force_N(50000, 2) - out.force_N(0, 2);
-  EXPECT_NEAR(sample_sd(fz), std::sqrt(4.0 + h * h / 12.0), 0.05);
+  // Fz: noise of s.d. 2 about its own drift, a straight line through 0 at the middle. The line
+  // fitted by least squares (x centred, so intercept and slope are independent) leaves the
+  // noise: its s.d. within 5 standard errors (2 / sqrt(2 n) = 0.0063), the line's value at the
+  // middle within 5 of its standard error (2 / sqrt(n) = 0.0089) of 0.
+  const double mid = 25000.0;
+  double sxy = 0, sxx = 0, sy = 0;
+  for (std::size_t i = 0; i < fz.size(); ++i) {
+    const double x = static_cast<double>(i) - mid;
+    sxy += x * fz[i];
+    sxx += x * x;
+    sy += fz[i];
+  }
+  const double at_mid = sy / static_cast<double>(fz.size()), slope = sxy / sxx;
+  std::vector<double> residual;
+  for (std::size_t i = 0; i < fz.size(); ++i) {
+    residual.push_back(fz[i] - at_mid - slope * (static_cast<double>(i) - mid));
+  }
+  EXPECT_NEAR(sample_sd(residual), 2.0, 5 * 2.0 / std::sqrt(2.0 * 50001));
+  EXPECT_NEAR(at_mid, 0.0, 5 * 2.0 / std::sqrt(50001.0));
   EXPECT_NEAR(sample_sd(mk), 0.001, 0.00002);
   EXPECT_TRUE(std::isnan(out.markers_m[0](5, 1)));
 }
