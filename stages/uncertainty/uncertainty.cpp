@@ -32,22 +32,15 @@ double residual_sd(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, Eigen::In
 
 }  // namespace
 
-// The ziggurat's layers: 256 horizontal strips of equal area v under f(x) = exp(-x^2/2), x >= 0.
-// Strip i >= 1 spans [0, x_i] by [f(x_i), f(x_{i+1})] (x_1 = r, x_256 = 0 at the top); strip 0
-// is the base, [0, r] by [0, f(r)] plus the tail beyond r, as wide as a rectangle of area v
-// (x_0 = v / f(r)). A point uniform in a strip that falls left of x_{i+1} lies under the curve
-// (accepted at once); one between x_{i+1} and x_i is accepted when a uniform height in the strip
-// lies under f (the wedge test); one of the base beyond r is replaced by a deviate of the exact
-// tail. Each test is exact, so the deviates are N(0, 1) as far as the tables' doubles are.
-// r is the 256-strip value of Marsaglia & Tsang (2000); v follows from it in closed form, and
-// the strips then close at the top to 1.4e-13 of v.
-struct NormalStream::Ziggurat {
-  static constexpr double r = 3.6541528853610088;
-  std::array<double, 256> w{};         // x_i / 2^52: the strip's width per step of 52 bits
-  std::array<std::uint64_t, 256> k{};  // floor(2^52 x_{i+1} / x_i): below it, under the curve
-  std::array<double, 257> f{};         // f(x_i); f[0] unused (the base has no wedge)
-};
-
+// The ziggurat's layers (NormalStream::Ziggurat): 256 horizontal strips of equal area v under
+// f(x) = exp(-x^2/2), x >= 0. Strip i >= 1 spans [0, x_i] by [f(x_i), f(x_{i+1})] (x_1 = r,
+// x_256 = 0 at the top); strip 0 is the base, [0, r] by [0, f(r)] plus the tail beyond r, as wide
+// as a rectangle of area v (x_0 = v / f(r)). A point uniform in a strip that falls left of
+// x_{i+1} lies under the curve (accepted at once); one between x_{i+1} and x_i is accepted when a
+// uniform height in the strip lies under f (the wedge test); one of the base beyond r is replaced
+// by a deviate of the exact tail. Each test is exact, so the deviates are N(0, 1) as far as the
+// tables' doubles are. r is the 256-strip value of Marsaglia & Tsang (2000); v follows from it in
+// closed form, and the strips then close at the top to 1.4e-13 of v.
 namespace {
 
 const NormalStream::Ziggurat& ziggurat() {
@@ -80,33 +73,24 @@ const NormalStream::Ziggurat& ziggurat() {
 
 NormalStream::NormalStream(std::uint64_t seed) : state_(seed), zig_(&ziggurat()) {}
 
-std::uint64_t NormalStream::next_u64() {
-  std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
 double NormalStream::uniform() {
   // 53 random bits, shifted off 0 so a logarithm of it is finite.
   return (static_cast<double>(next_u64() >> 11) + 0.5) * 0x1.0p-53;
 }
 
-double NormalStream::normal() {
-  const Ziggurat& z = *zig_;
+double NormalStream::beyond_inner(std::size_t i, bool negative, double x) {
   while (true) {
-    // One 64-bit word: the strip from the low 8 bits, the sign from bit 8, and the position
-    // across the strip from the top 52 bits (bits 9-11 unused), so the three are independent.
-    const std::uint64_t bits = next_u64();
-    const std::size_t i = bits & 0xffU;
-    const bool negative = ((bits >> 8) & 1U) != 0;
-    const std::uint64_t m = bits >> 12;
-    const double x = static_cast<double>(m) * z.w[i];
-    if (m < z.k[i]) return negative ? -x : x;
     if (i == 0) return negative ? -tail() : tail();
-    if (z.f[i] + uniform() * (z.f[i + 1] - z.f[i]) < std::exp(-0.5 * x * x)) {
+    if (zig_->f[i] + uniform() * (zig_->f[i + 1] - zig_->f[i]) < std::exp(-0.5 * x * x)) {
       return negative ? -x : x;
     }
+    // Rejected: a new word, as normal() takes it.
+    const std::uint64_t bits = next_u64();
+    i = bits & 0xffU;
+    negative = (bits & 0x100U) != 0;
+    const std::uint64_t m = bits >> 12;
+    x = static_cast<double>(static_cast<std::int64_t>(m)) * zig_->w[i];
+    if (m < zig_->k[i]) return negative ? -x : x;
   }
 }
 

@@ -51,18 +51,43 @@ constexpr std::size_t quantity_index(std::string_view name) {
 // tail tests). The same numbers with every compiler and standard library, unlike
 // std::normal_distribution: the fast path (about 99 % of the deviates) is integer and
 // multiplication only, and the tables are built once from their closed form
-// (docs/stages/uncertainty.md).
+// (docs/stages/uncertainty.md). The fast path is inline: the draw loop takes 12,577 deviates.
 class NormalStream {
  public:
-  explicit NormalStream(std::uint64_t seed);
-  std::uint64_t next_u64();
-  double uniform();  // in (0, 1)
-  double normal();   // N(0, 1)
+  // The layers' tables (built in uncertainty.cpp, which says how).
+  struct Ziggurat {
+    static constexpr double r = 3.6541528853610088;  // the base strip's right edge
+    std::array<double, 256> w{};         // x_i / 2^52: the strip's width per step of 52 bits
+    std::array<std::uint64_t, 256> k{};  // floor(2^52 x_{i+1} / x_i): below it, under the curve
+    std::array<double, 257> f{};         // exp(-x_i^2 / 2); f[0] unused (the base has no wedge)
+  };
 
-  struct Ziggurat;  // the layers' tables (uncertainty.cpp)
+  explicit NormalStream(std::uint64_t seed);
+  std::uint64_t next_u64() {
+    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  double uniform();  // in (0, 1)
+  // N(0, 1). One 64-bit word: the strip from its low 8 bits, the sign from bit 8 and the
+  // position across the strip from its top 52 bits (bits 9-11 unused), so the three are
+  // independent. A point left of the next strip's edge lies under the curve: returned at once.
+  double normal() {
+    const std::uint64_t bits = next_u64();
+    const std::size_t i = bits & 0xffU;
+    const std::uint64_t m = bits >> 12;
+    // m < 2^52: exact as a signed integer, whose conversion is one instruction.
+    const double x = static_cast<double>(static_cast<std::int64_t>(m)) * zig_->w[i];
+    if (m < zig_->k[i]) [[likely]]
+      return (bits & 0x100U) != 0 ? -x : x;
+    return beyond_inner(i, (bits & 0x100U) != 0, x);
+  }
 
  private:
-  double tail();  // |z| beyond the base layer's edge, from the exact tail of the normal
+  // The wedge test of strip i or the tail for the base; a new word when the point is rejected.
+  double beyond_inner(std::size_t i, bool negative, double x);
+  double tail();  // |z| beyond the base strip's edge r, from the exact tail of the normal
   std::uint64_t state_;
   const Ziggurat* zig_;
 };

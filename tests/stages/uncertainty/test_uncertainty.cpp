@@ -128,7 +128,8 @@ TEST(NormalStream, MatchesTheNormalCdf) {
 }
 
 // The tails, where the ziggurat's base strip hands over to its tail sampler (beyond 3.654):
-// P(|z| > t) = erfc(t / sqrt 2) over ten million deviates, each within 5 binomial s.e.
+// P(|z| > t) = erfc(t / sqrt 2) over ten million deviates, each within 5 binomial s.e., and the
+// mean beyond r.
 TEST(NormalStream, TailProbabilitiesAreTheNormals) {
   const std::vector<double> v = deviates(3, 10000000);
   const double n = static_cast<double>(v.size());
@@ -138,6 +139,20 @@ TEST(NormalStream, TailProbabilitiesAreTheNormals) {
     for (const double x : v) beyond += std::fabs(x) > t;
     EXPECT_NEAR(beyond / n, p, 5 * std::sqrt(p * (1 - p) / n)) << "P(|z| > " << t << ")";
   }
+  // The shape of the tail sampler's output: the mean of |z| beyond r is phi(r) / Q(r) = 3.897
+  // (its s.d. there sqrt(1 + r m - m^2) = 0.23, about 2,580 deviates). Returning r + t without
+  // the rejection step would give r + 1/r = 3.928, 6.8 standard errors off.
+  const double r = 3.6541528853610088;
+  const double q = 0.5 * std::erfc(r / std::sqrt(2.0));
+  const double m = std::exp(-0.5 * r * r) / std::sqrt(2.0 * kPi) / q;
+  double sum = 0, count = 0;
+  for (const double x : v) {
+    if (std::fabs(x) > r) {
+      sum += std::fabs(x);
+      count += 1;
+    }
+  }
+  EXPECT_NEAR(sum / count, m, 5 * std::sqrt((1 + r * m - m * m) / count));
 }
 
 TEST(DrawSeed, EachDrawDogAndTrialHasItsOwnStream) {
