@@ -79,19 +79,13 @@ double NormalStream::uniform() {
 }
 
 double NormalStream::beyond_inner(std::size_t i, bool negative, double x) {
-  while (true) {
-    if (i == 0) return negative ? -tail() : tail();
-    if (zig_->f[i] + uniform() * (zig_->f[i + 1] - zig_->f[i]) < std::exp(-0.5 * x * x)) {
-      return negative ? -x : x;
-    }
-    // Rejected: a new word, as normal() takes it.
-    const std::uint64_t bits = next_u64();
-    i = bits & 0xffU;
-    negative = (bits & 0x100U) != 0;
-    const std::uint64_t m = bits >> 12;
-    x = static_cast<double>(static_cast<std::int64_t>(m)) * zig_->w[i];
-    if (m < zig_->k[i]) return negative ? -x : x;
+  if (i == 0) return negative ? -tail() : tail();
+  if (zig_->f[i] + uniform() * (zig_->f[i + 1] - zig_->f[i]) < std::exp(-0.5 * x * x)) {
+    return negative ? -x : x;
   }
+  // Rejected: a new word. The strips cover 1.0067 times the area under the curve, so 0.67 % of
+  // the words end here.
+  return normal();
 }
 
 double NormalStream::tail() {

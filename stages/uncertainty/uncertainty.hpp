@@ -49,7 +49,7 @@ constexpr std::size_t quantity_index(std::string_view name) {
 // Deterministic, portable normal deviates: a SplitMix64 stream turned into exact N(0, 1)
 // deviates by the ziggurat method (Marsaglia & Tsang 2000, 256 layers, with the exact wedge and
 // tail tests). The same numbers with every compiler and standard library, unlike
-// std::normal_distribution: the fast path (about 99 % of the deviates) is integer and
+// std::normal_distribution: the fast path (98.5 % of the words) is integer and
 // multiplication only, and the tables are built once from their closed form
 // (docs/stages/uncertainty.md). The fast path is inline: the draw loop takes 12,577 deviates.
 class NormalStream {
