@@ -28,7 +28,7 @@ WalkingLimit walking_limit(const Morphology& m, double theta_hind_rad, double ph
   double E_lim = kInf;
   for (int k = 0; k < 2; ++k) {
     if (sm.segment_empty(k)) continue;
-    const auto ex = sm.extremes(k, E_star);
+    const auto ex = sm.minimum(k, E_star);  // the lowest energy at which a_z reaches -g
     if (ex[0] < E_lim) {
       E_lim = ex[0];
       w.theta_hind_at_rad = ex[1];

@@ -148,16 +148,20 @@ ModelOutput run_model(const ModelInput& in, const ModelParams& params) {
   out.az_min_mps2 = 1e300;
   for (int k = 0; k < 2; ++k) {
     const double E = L.E_seg[k];
-    const auto ek = sm.extremes(k, [&](const LinkageState& s) {
-      return 0.5 * m * s.dcom.squaredNorm() * sm.thetadot2(s, E);
-    });
-    const auto er = sm.extremes(
-        k, [&](const LinkageState& s) { return 0.5 * I * s.dbeta * s.dbeta * sm.thetadot2(s, E); });
-    const auto az = sm.extremes(k, [&](const LinkageState& s) { return sm.az(s, E); });
-    ek_lo = std::min(ek_lo, ek[0]);
-    ek_hi = std::max(ek_hi, ek[2]);
-    er_lo = std::min(er_lo, er[0]);
-    er_hi = std::max(er_hi, er[2]);
+    if (in.kinetic_amplitudes) {
+      const auto ek = sm.extremes(k, [&](const LinkageState& s) {
+        return 0.5 * m * s.dcom.squaredNorm() * sm.thetadot2(s, E);
+      });
+      const auto er = sm.extremes(k, [&](const LinkageState& s) {
+        return 0.5 * I * s.dbeta * s.dbeta * sm.thetadot2(s, E);
+      });
+      ek_lo = std::min(ek_lo, ek[0]);
+      ek_hi = std::max(ek_hi, ek[2]);
+      er_lo = std::min(er_lo, er[0]);
+      er_hi = std::max(er_hi, er[2]);
+    }
+    // Only the lowest vertical acceleration is wanted (the walking limit's test).
+    const auto az = sm.minimum(k, [&](const LinkageState& s) { return sm.az(s, E); });
     if (az[0] < out.az_min_mps2) {
       out.az_min_mps2 = az[0];
       const auto& T = out.segments[k];
@@ -174,8 +178,8 @@ ModelOutput run_model(const ModelInput& in, const ModelParams& params) {
       out.az_min_t_s = (k == 0 ? 0.0 : tF) + t;
     }
   }
-  out.Ek_amp_J = ek_hi - ek_lo;
-  out.Erot_amp_J = er_hi - er_lo;
+  out.Ek_amp_J = in.kinetic_amplitudes ? ek_hi - ek_lo : kNaN;
+  out.Erot_amp_J = in.kinetic_amplitudes ? er_hi - er_lo : kNaN;
 
   if (in.sample_own_series) {
     out.series = sample_stride(out, uniform_time_base(out.T_model_s, params.sample_rate_hz));

@@ -20,6 +20,10 @@ struct ModelInput {
   // observed stride's time base instead (sample_stride) and turns this off: the series would be
   // computed for nothing.
   bool sample_own_series = true;
+  // Fill Ek_amp_J and Erot_amp_J (each a scan and two golden-section refinements per
+  // segment). Off when nothing reads them: the uncertainty draws, whose quantities do not
+  // include them (StageContext::summary_only); they are then NaN.
+  bool kinetic_amplitudes = true;
 };
 
 enum class Foot { hind, fore };

@@ -218,6 +218,8 @@ const StageDecl& model_stage() {
             min.T_s = gait.T_s;
             min.phase_pct = gait.phase_pct;
             min.sample_own_series = false;  // sampled on the observed time base below
+            // No summary column, flag or warning reads the kinetic amplitudes.
+            min.kinetic_amplitudes = !c.summary_only;
             const model::ModelOutput run = model::run_model(min, p.model);
             // The series feed no summary column, flag or later stage: a draw that wants only
             // the summary (StageContext::summary_only) does not sample them.

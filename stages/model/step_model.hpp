@@ -76,12 +76,24 @@ class StepModel {
   // Extremes of a function of theta over segment k: scan, then golden-section refinement.
   // Returns {min, theta at min, max, theta at max}.
   template <class F>
-  std::array<double, 4> extremes(int k, F&& f) const;
+  std::array<double, 4> extremes(int k, F&& f) const {
+    return search(k, f, true);
+  }
+  // The minimum alone, {min, theta at min}: the same scan, the maximum left unrefined.
+  template <class F>
+  std::array<double, 2> minimum(int k, F&& f) const {
+    const auto r = search(k, f, false);
+    return {r[0], r[1]};
+  }
 
   // Scan nodes of segment k (theta values, states).
   const std::vector<LinkageState>& scan(int k) const { return scan_[k]; }
 
  private:
+  // extremes(): the maximum refined only when refine_max (else r[2], r[3] are the scan's).
+  template <class F>
+  std::array<double, 4> search(int k, F&& f, bool refine_max) const;
+
   Morphology m_;
   ModelParams p_;
   StepGeometry g_;
@@ -99,7 +111,7 @@ class StepModel {
 };
 
 template <class F>
-std::array<double, 4> StepModel::extremes(int k, F&& f) const {
+std::array<double, 4> StepModel::search(int k, F&& f, bool refine_max) const {
   const auto& nodes = scan_[k];
   std::array<double, 4> r{0, 0, 0, 0};
   if (nodes.empty()) return r;
@@ -123,7 +135,7 @@ std::array<double, 4> StepModel::extremes(int k, F&& f) const {
     }
   };
   refine(imin, 1.0, r[0], r[1]);
-  refine(imax, -1.0, r[2], r[3]);
+  if (refine_max) refine(imax, -1.0, r[2], r[3]);
   return r;
 }
 

@@ -130,6 +130,19 @@ TEST(Strategies, EnergyLevelsFollowTheRecoveryPoint) {
   EXPECT_LT(ah.dE_hind_J, im.dE_hind_J);
 }
 
+TEST(StepModelExtremes, MinimumIsTheExtremesMinimum) {
+  const StepModel sm(dog3(), deg(24.8), 13.0, ModelParams{});
+  for (int k = 0; k < 2; ++k) {
+    auto z = [](const LinkageState& s) { return s.com_m.y(); };
+    const auto ex = sm.extremes(k, z);
+    const auto mn = sm.minimum(k, z);
+    EXPECT_EQ(mn[0], ex[0]);
+    EXPECT_EQ(mn[1], ex[1]);
+    // The refined minimum is no higher than any scan node's (the scan brackets it).
+    for (const LinkageState& s : sm.scan(k)) EXPECT_LE(mn[0], s.com_m.y());
+  }
+}
+
 TEST(PhaseInput, TimingPhaseIsMetByTheModel) {
   ModelParams p;
   p.phase_input = PhaseInput::timing;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -65,6 +66,35 @@ TEST(SampleStride, OwnSeriesIsOptionalAndChangesNothingElse) {
   const StrideSeries s = sample_stride(b, a.series.t_s);
   EXPECT_EQ(s.Fz_N, a.series.Fz_N);
   EXPECT_EQ(s.z_m, a.series.z_m);
+}
+
+TEST(MatchedRun, KineticAmplitudesAreOptionalAndChangeNothingElse) {
+  const ModelInput with = input_at(dog3(), 24.8, 13.0, 0.25);
+  ModelInput without = with;
+  without.kinetic_amplitudes = false;
+  const ModelOutput a = run_model(with, ModelParams{});
+  const ModelOutput b = run_model(without, ModelParams{});
+  EXPECT_TRUE(std::isnan(b.Ek_amp_J));
+  EXPECT_TRUE(std::isnan(b.Erot_amp_J));
+  EXPECT_EQ(a.Ep_amp_mod_J, b.Ep_amp_mod_J);
+  EXPECT_EQ(a.E_total_J, b.E_total_J);
+  EXPECT_EQ(a.dE_step_J, b.dE_step_J);
+  EXPECT_EQ(a.az_min_mps2, b.az_min_mps2);
+  EXPECT_EQ(a.az_min_t_s, b.az_min_t_s);
+  EXPECT_EQ(a.phase_time_pct, b.phase_time_pct);
+  EXPECT_EQ(a.series.Ek_J, b.series.Ek_J);
+  // The amplitude on the continuous model (scan and refinement) against the series sampled
+  // densely over the stride: at least the samples' range (an extremum lies between samples),
+  // and no more than a sampling step's worth above it.
+  const double sampled_J = *std::max_element(a.series.Ek_J.begin(), a.series.Ek_J.end()) -
+                           *std::min_element(a.series.Ek_J.begin(), a.series.Ek_J.end());
+  const StrideSeries dense = sample_stride(a, uniform_time_base(a.T_model_s, 20000.0));
+  const double dense_J = *std::max_element(dense.Ek_J.begin(), dense.Ek_J.end()) -
+                         *std::min_element(dense.Ek_J.begin(), dense.Ek_J.end());
+  EXPECT_GT(a.Ek_amp_J, 0.0);
+  EXPECT_GE(a.Ek_amp_J, dense_J - 1e-9);
+  EXPECT_NEAR(a.Ek_amp_J, dense_J, 1e-4 * a.Ek_amp_J);
+  EXPECT_GE(dense_J, sampled_J - 1e-9);
 }
 
 TEST(SampleStride, RepeatsEveryStride) {
