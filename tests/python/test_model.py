@@ -1,6 +1,5 @@
 """model(), limit(), sweep() and params() against the CLI's output."""
 
-import io
 import json
 
 import numpy as np
