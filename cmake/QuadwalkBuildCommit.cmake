@@ -6,8 +6,11 @@
 # stamp its results with an older commit, since the commit is part of every stage's cache key
 # (code_identity in pipeline/lib/trial_runner.cpp).
 # OUT is rewritten only when its text changes, so an unchanged tree recompiles nothing.
-if(NOT ROOT OR NOT OUT)
-  message(FATAL_ERROR "QuadwalkBuildCommit.cmake: pass -DROOT=<source tree> -DOUT=<file>")
+# With -DPRINT=ON instead of OUT it prints the commit alone: the build backend's sdist records
+# it (python/build_backend), so the rule that makes the commit lives only here.
+if(NOT ROOT OR (NOT OUT AND NOT PRINT))
+  message(FATAL_ERROR
+          "QuadwalkBuildCommit.cmake: pass -DROOT=<source tree> and -DOUT=<file> or -DPRINT=ON")
 endif()
 set(commit "unknown")
 find_package(Git QUIET)
@@ -30,6 +33,10 @@ elseif(EXISTS "${ROOT}/BUILD_COMMIT")
   if(recorded)
     set(commit "${recorded}")
   endif()
+endif()
+if(PRINT)
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E echo "${commit}")
+  return()
 endif()
 set(text "// Generated at build time by cmake/QuadwalkBuildCommit.cmake: do not edit.
 #include \"stages/common/version.hpp\"

@@ -99,9 +99,6 @@ FitBootstrap fig4_bootstrap(const StudySummary& s, const TrialUncertainties& u,
   out.froude_at_max = out.slope_mid = {nan, nan};
   if (trials.size() < 3) return out;
   uncertainty::NormalStream rng(uncertainty::draw_seed(1, dog, "fig4_" + quantity, 0));
-  auto pick = [&](std::size_t size) {
-    return std::min(size - 1, static_cast<std::size_t>(rng.uniform() * static_cast<double>(size)));
-  };
   std::array<std::vector<double>, 3> c;
   std::vector<double> at_max, slope;
   const std::vector<double> grid = fig4_grid(froude_min, froude_max);
@@ -109,8 +106,8 @@ FitBootstrap fig4_bootstrap(const StudySummary& s, const TrialUncertainties& u,
   for (int b = 0; b < 1000; ++b) {
     std::vector<double> x, y;
     for (std::size_t k = 0; k < trials.size(); ++k) {
-      const auto& pairs = trials[pick(trials.size())];
-      const auto& p = pairs[pick(pairs.size())];
+      const auto& pairs = trials[rng.index(trials.size())];
+      const auto& p = pairs[rng.index(pairs.size())];
       x.push_back(p.first);
       y.push_back(p.second);
     }

@@ -50,9 +50,10 @@ def _project():
     return dict(project, version=m.group(1))
 
 
-def _dist_name(project):
-    # The wheel/sdist file-name form of the name (PEP 427/625): runs of -_. become _.
-    return re.sub(r"[-_.]+", "_", project["name"]).lower()
+def _dist_base(project):
+    # NAME-VERSION, the name in the wheel/sdist file-name form (PEP 427/625: runs of -_. become _),
+    # which every file and folder name of the distributions starts with.
+    return re.sub(r"[-_.]+", "_", project["name"]).lower() + "-" + project["version"]
 
 
 def _metadata(project):
@@ -129,7 +130,7 @@ def _record_line(arcname, data):
 
 def _write_dist_info(directory, project):
     """The .dist-info folder's METADATA and WHEEL (RECORD is written with the zip)."""
-    name = f"{_dist_name(project)}-{project['version']}.dist-info"
+    name = f"{_dist_base(project)}.dist-info"
     d = Path(directory, name)
     d.mkdir(parents=True, exist_ok=True)
     (d / "METADATA").write_text(_metadata(project))
@@ -158,7 +159,7 @@ def build_wheel(wheel_directory, config_settings=None, metadata_directory=None):
         stage = os.path.join(tmp, "stage")
         _build_and_stage(settings, stage)
         dist_info = _write_dist_info(stage, project)
-        data = f"{_dist_name(project)}-{project['version']}.data"
+        data = f"{_dist_base(project)}.data"
         files = []  # (file in stage, name in the wheel); the dist-info last, as PEP 427 advises
         for path in sorted(Path(stage).rglob("*")):
             rel = path.relative_to(stage).as_posix()
@@ -167,7 +168,7 @@ def build_wheel(wheel_directory, config_settings=None, metadata_directory=None):
                 # PATH (venv/bin), where quadwalk.run() finds it (quadwalk/__init__.py, _cli).
                 files.append((path, f"{data}/scripts/{rel[4:]}" if rel.startswith("bin/") else rel))
         files += [(Path(stage, dist_info, n), f"{dist_info}/{n}") for n in ("METADATA", "WHEEL")]
-        wheel = f"{_dist_name(project)}-{project['version']}-{_tag()}.whl"
+        wheel = f"{_dist_base(project)}-{_tag()}.whl"
         record = io.StringIO()
         rows = csv.writer(record, lineterminator="\n")
         with zipfile.ZipFile(os.path.join(wheel_directory, wheel), "w", zipfile.ZIP_DEFLATED) as z:
@@ -192,26 +193,22 @@ def _source_files():
     skip = re.compile(r"(^|/)(\.git|build|build-[^/]*|out|__pycache__)/")  # as .gitignore
     return sorted(p.relative_to(ROOT).as_posix() for p in ROOT.rglob("*")
                   if p.is_file() and not skip.search(p.relative_to(ROOT).as_posix())
-                  and p.name != "PKG-INFO")
+                  and p.name not in ("PKG-INFO", "BUILD_COMMIT"))  # written by build_sdist
 
 
-def _checkout_commit():
-    """`git rev-parse HEAD` of the source tree, "-dirty" appended when a tracked file differs
-    (as cmake/QuadwalkBuildCommit.cmake computes it); None outside a checkout."""
-    try:
-        head = subprocess.run(["git", "-C", ROOT, "rev-parse", "HEAD"], capture_output=True,
-                              text=True, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain",
-                                "--untracked-files=no"], capture_output=True, text=True,
-                               check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return None
-    return (head + ("-dirty" if dirty else "")) if head else None
+def _build_commit():
+    """The commit the tree is at, as every build stamps it (cmake/QuadwalkBuildCommit.cmake,
+    the one place that says how: "-dirty" for a changed tracked file, an unpacked sdist's
+    recorded commit outside a checkout); None when it is unknown."""
+    out = subprocess.run(["cmake", f"-DROOT={ROOT}", "-DPRINT=ON", "-P",
+                          str(ROOT / "cmake" / "QuadwalkBuildCommit.cmake")],
+                         capture_output=True, text=True, check=True).stdout.strip()
+    return None if out in ("", "unknown") else out
 
 
 def build_sdist(sdist_directory, config_settings=None):
     project = _project()
-    base = f"{_dist_name(project)}-{project['version']}"
+    base = _dist_base(project)
 
     def add_text(tar, name, text):
         data = text.encode()
@@ -225,9 +222,8 @@ def build_sdist(sdist_directory, config_settings=None):
         add_text(tar, "PKG-INFO", _metadata(project))  # the sdist format asks for it
         # An sdist has no .git: the commit it was made from goes with it, so that a program
         # built from it still records the commit in its results (cmake/QuadwalkBuildCommit.cmake
-        # reads BUILD_COMMIT outside a checkout). An sdist of an unpacked sdist carries the
-        # file over through _source_files.
-        commit = _checkout_commit()
+        # reads BUILD_COMMIT outside a checkout, so an sdist of an unpacked sdist keeps it).
+        commit = _build_commit()
         if commit:
             add_text(tar, "BUILD_COMMIT", commit + "\n")
     return base + ".tar.gz"

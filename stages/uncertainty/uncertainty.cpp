@@ -326,16 +326,13 @@ std::pair<double, double> bootstrap_mean_interval(const std::vector<std::vector<
   if (usable.empty()) return {kNaN, kNaN};
   NormalStream rng(seed);
   const std::size_t n = usable.size();
-  auto pick = [&](std::size_t size) {
-    return std::min(size - 1, static_cast<std::size_t>(rng.uniform() * static_cast<double>(size)));
-  };
   std::vector<double> means;
   means.reserve(static_cast<std::size_t>(resamples));
   for (int b = 0; b < resamples; ++b) {
     double sum = 0.0;
     for (std::size_t k = 0; k < n; ++k) {
-      const auto& values = usable[pick(n)];
-      sum += values[pick(values.size())];
+      const auto& values = usable[rng.index(n)];
+      sum += values[rng.index(values.size())];
     }
     means.push_back(sum / static_cast<double>(n));
   }

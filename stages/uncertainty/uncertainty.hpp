@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <stdexcept>
@@ -70,6 +71,10 @@ class NormalStream {
     return z ^ (z >> 31);
   }
   double uniform();  // in (0, 1)
+  // A uniform index in [0, size), size > 0: the bootstraps' resampling.
+  std::size_t index(std::size_t size) {
+    return std::min(size - 1, static_cast<std::size_t>(uniform() * static_cast<double>(size)));
+  }
   // N(0, 1). One 64-bit word: the strip from its low 8 bits, the sign from bit 8 and the
   // position across the strip from its top 52 bits (bits 9-11 unused), so the three are
   // independent. A point left of the next strip's edge lies under the curve: returned at once.

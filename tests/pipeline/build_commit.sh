@@ -32,6 +32,9 @@ run
 echo two > "$repo/a.txt"
 run
 committed "$first-dirty"
+# -DPRINT=ON (the build backend's sdist): the same commit, printed alone.
+printed=$("$cmake_bin" "-DROOT=$repo" -DPRINT=ON -P "$script") || fail "PRINT failed"
+[ "$printed" = "$first-dirty" ] || fail "PRINT gave '$printed', expected $first-dirty"
 
 # Untracked files do not make a tree dirty (a build folder inside the checkout is one).
 git -C "$repo" checkout -q a.txt
