@@ -37,8 +37,7 @@ void write_h5(const std::string& path, const model::ModelOutput& o) {
       // The same layout as a trial file's /model (the compression ratios stay NaN).
       model_stage().write(g, std::any(matched_model(o, o.series)));
     }
-    image = h5::file_image(file);
-    file.close();
+    image = h5::close_to_image(file);
     write_file_atomically(path, image);
   } catch (const H5::Exception& e) {
     throw std::runtime_error("cannot write " + path + ": " + e.getDetailMsg());

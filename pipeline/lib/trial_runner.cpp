@@ -137,8 +137,7 @@ void finish_trial_file(H5::H5File& file, const fs::path& h5_file, const TrialSum
     h5::set_attr(root, "summary_json", summary_json(summary, registry).dump());
     h5::set_attr(root, "run_hash", run_hash);
   }
-  const std::string_view image = h5::file_image(file);
-  file.close();
+  const std::string_view image = h5::close_to_image(file);
   OutputFile out(h5_file);
   out.write(image);
   out.commit();

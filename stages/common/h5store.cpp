@@ -116,6 +116,9 @@ struct ImageBuffer {
   std::size_t capacity = 0;  // bytes allocated
   std::size_t size = 0;      // the driver's end of file: [0, size) is the file's content
   bool in_use = false;
+  // The file built in it. Its access property list cannot tell: HDF5 does not keep the file-image
+  // callbacks in the list H5Fget_access_plist returns.
+  hid_t file = H5I_INVALID_HID;
 };
 thread_local ImageBuffer t_buffer;
 
@@ -150,17 +153,13 @@ herr_t image_free(void*, H5FD_file_image_op_t, void* udata) noexcept {
   auto* b = static_cast<ImageBuffer*>(udata);
   b->in_use = false;  // the memory stays for the next file
   b->size = 0;
+  b->file = H5I_INVALID_HID;
   return 0;
 }
 
 // The thread's buffer when `file` is built in it, else nullptr.
 ImageBuffer* buffer_of(const H5::H5File& file) {
-  const hid_t fapl = H5Fget_access_plist(file.getId());
-  if (fapl < 0) return nullptr;
-  H5FD_file_image_callbacks_t callbacks{};
-  const herr_t got = H5Pget_file_image_callbacks(fapl, &callbacks);
-  H5Pclose(fapl);
-  return got >= 0 && callbacks.udata == &t_buffer ? &t_buffer : nullptr;
+  return t_buffer.in_use && t_buffer.file == file.getId() ? &t_buffer : nullptr;
 }
 
 }  // namespace
@@ -169,9 +168,10 @@ H5::H5File create_in_memory(const std::string& name) {
   H5::FileAccPropList fapl;
   // Small steps: with the kept buffer a step costs no copy, and the driver zeroes each new step,
   // so a large one would touch memory the file never uses.
-  fapl.setCore(64 * 1024, false);  // backing_store = false
+  fapl.setCore(64 * 1024, false);          // backing_store = false
   H5Pset_sieve_buf_size(fapl.getId(), 0);  // as create_file: no zeroed copy per dataset write
-  if (!t_buffer.in_use) {
+  const bool in_buffer = !t_buffer.in_use;
+  if (in_buffer) {
     H5FD_file_image_callbacks_t callbacks = {image_malloc, image_memcpy, image_realloc, image_free,
                                              udata_copy,   udata_free,   &t_buffer};
     if (H5Pset_file_image_callbacks(fapl.getId(), &callbacks) < 0) {
@@ -180,20 +180,28 @@ H5::H5File create_in_memory(const std::string& name) {
     t_buffer.in_use = true;
   }
   try {
-    return H5::H5File(name, H5F_ACC_TRUNC, H5::FileCreatPropList::DEFAULT, fapl);
+    H5::H5File file(name, H5F_ACC_TRUNC, H5::FileCreatPropList::DEFAULT, fapl);
+    if (in_buffer) t_buffer.file = file.getId();
+    return file;
   } catch (const H5::Exception&) {
-    t_buffer.in_use = false;
+    if (in_buffer) t_buffer.in_use = false;
     throw;
   }
 }
 
-std::string_view file_image(H5::H5File& file) {
+std::string_view close_to_image(H5::H5File& file) {
   file.flush(H5F_SCOPE_GLOBAL);
   const ssize_t n = H5Fget_file_image(file.getId(), nullptr, 0);
   if (n < 0) throw H5::FileIException("H5Fget_file_image", "cannot read the in-memory file");
   const auto bytes = static_cast<std::size_t>(n);
-  if (ImageBuffer* b = buffer_of(file); b != nullptr && bytes <= b->size) {
-    // The core driver holds the file as one block from address 0, up to its end of file.
+  // Built in the thread's buffer, with nothing else of it open: closing it really closes it, and
+  // leaves in the buffer the file's last bytes, the superblock marked closed (which is what
+  // HDF5's copy of an open file's image is made to look like). So the bytes are taken from
+  // there, not copied.
+  if (ImageBuffer* b = buffer_of(file);
+      b != nullptr && bytes <= b->size && H5Fget_obj_count(file.getId(), H5F_OBJ_ALL) == 1) {
+    file.close();
+    if (b->in_use) throw std::logic_error("close_to_image: the in-memory file is still open");
     return {reinterpret_cast<const char*>(b->bytes.get()), bytes};
   }
   thread_local std::string copy;  // another file's image (the driver's own memory)
@@ -201,6 +209,7 @@ std::string_view file_image(H5::H5File& file) {
   if (H5Fget_file_image(file.getId(), copy.data(), copy.size()) != n) {
     throw H5::FileIException("H5Fget_file_image", "cannot read the in-memory file");
   }
+  file.close();
   return copy;
 }
 

@@ -24,11 +24,11 @@ H5::H5File create_file(const std::string& path);
 
 // The same, built in memory (HDF5's core driver, no backing store): nothing reaches the disk,
 // so a full disk cannot fail the library half-way through a file (or its clean-up); the caller
-// writes file_image() out whole, with every write checked. `name` only names it in messages.
+// writes close_to_image() out whole, with every write checked. `name` only names it in messages.
 H5::H5File create_in_memory(const std::string& name);
-// The bytes of an in-memory file as a file on disk would hold them (flushed first). The view
-// stays valid until the thread's next call.
-std::string_view file_image(H5::H5File& file);
+// Closes an in-memory file and returns its bytes as a file on disk would hold them. The view
+// stays valid until the thread's next create_in_memory or close_to_image.
+std::string_view close_to_image(H5::H5File& file);
 
 H5::Group create_group(H5::Group& parent, const std::string& name);
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "tests/support/temp_dir.hpp"
@@ -218,12 +219,19 @@ TEST(H5Store, InMemoryFilesOpenTogetherOrInTurnGiveExactImages) {
     H5::Group g = h5::create_group(root, "g");
     h5::write_vector(g, "x_m", v, "m");
   };
-  auto save = [&](H5::H5File& f, const std::string& name) {
-    const std::string_view image = h5::file_image(f);
-    // The same bytes as HDF5's own copy of the image.
-    std::string reference(image.size(), '\0');
-    EXPECT_EQ(H5Fget_file_image(f.getId(), reference.data(), reference.size()),
-              static_cast<ssize_t>(image.size()));
+  // in_place: the file was built in the thread's kept buffer, so its image is that memory
+  // itself (the core driver's, H5Fget_vfd_handle), not a copy of it.
+  auto save = [&](H5::H5File& f, const std::string& name, bool in_place) {
+    // HDF5's own copy of the image, taken while the file is open.
+    f.flush(H5F_SCOPE_GLOBAL);
+    std::string reference(static_cast<std::size_t>(H5Fget_file_image(f.getId(), nullptr, 0)), '\0');
+    ASSERT_EQ(H5Fget_file_image(f.getId(), reference.data(), reference.size()),
+              static_cast<ssize_t>(reference.size()));
+    void* handle = nullptr;
+    ASSERT_GE(H5Fget_vfd_handle(f.getId(), H5P_DEFAULT, &handle), 0);
+    const void* driver_memory = *static_cast<unsigned char**>(handle);
+    const std::string_view image = h5::close_to_image(f);
+    EXPECT_EQ(static_cast<const void*>(image.data()) == driver_memory, in_place) << name;
     EXPECT_TRUE(reference == image) << name;
     std::ofstream(tmp / name, std::ios::binary).write(image.data(), image.size());
   };
@@ -237,16 +245,44 @@ TEST(H5Store, InMemoryFilesOpenTogetherOrInTurnGiveExactImages) {
     H5::H5File fb = h5::create_in_memory("b.h5");
     fill(fa, a);
     fill(fb, b);
-    save(fb, "b.h5");
-    save(fa, "a.h5");
+    save(fb, "b.h5", false);  // the buffer is a's
+    save(fa, "a.h5", true);
   }
   {
     H5::H5File fc = h5::create_in_memory("c.h5");
     fill(fc, c);
-    save(fc, "c.h5");
+    save(fc, "c.h5", true);
   }
   EXPECT_EQ(read_back("a.h5"), a);
   EXPECT_EQ(read_back("b.h5"), b);
   EXPECT_EQ(read_back("c.h5"), c);
   EXPECT_GT(fs::file_size(tmp / "a.h5"), std::uintmax_t{1} << 20);
+}
+
+// A group of the file still open when it is closed to its image: HDF5 keeps the file open for
+// the group, so its last bytes are not in the buffer yet; the image is HDF5's copy instead, and
+// the next file gets the driver's own memory while the buffer is still the first file's.
+TEST(H5Store, InMemoryFileWithAnObjectStillOpenGivesHdf5sCopy) {
+  h5::configure_library();
+  const std::vector<double> v = {1.5, 2.5, 3.5};
+  std::string reference;
+  std::string image;
+  {
+    H5::H5File f = h5::create_in_memory("open.h5");
+    H5::Group root = f.openGroup("/");
+    H5::Group g = h5::create_group(root, "g");
+    h5::write_vector(g, "x_m", v, "m");
+    f.flush(H5F_SCOPE_GLOBAL);
+    reference.resize(static_cast<std::size_t>(H5Fget_file_image(f.getId(), nullptr, 0)));
+    ASSERT_EQ(H5Fget_file_image(f.getId(), reference.data(), reference.size()),
+              static_cast<ssize_t>(reference.size()));
+    image = std::string(h5::close_to_image(f));  // g and root still open
+  }
+  EXPECT_TRUE(image == reference);
+  // Read back from the image: the same values.
+  H5::FileAccPropList fapl;
+  fapl.setCore(64 * 1024, false);
+  H5Pset_file_image(fapl.getId(), image.data(), image.size());
+  const H5::H5File back("open-back.h5", H5F_ACC_RDONLY, H5::FileCreatPropList::DEFAULT, fapl);
+  EXPECT_EQ(h5::read_vector(back.openGroup("g"), "x_m"), v);
 }
