@@ -201,6 +201,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
       for (const auto& r : result.runs) {
         s.trials.push_back(r.summary);
         s.trial_files.push_back(r.h5_file);
+        s.uncertainty_stamps.push_back(r.uncertainty);
       }
       s.fig3_trials = study.fig3_trials;
       StudyStageOptions so;

@@ -38,6 +38,10 @@ std::string encode(const TrialRun& r) {
   j["recomputed"] = r.recomputed;
   j["reused"] = r.reused;
   j["log"] = r.log;
+  if (r.uncertainty) {
+    j["uncertainty"] = {{"input_hash", r.uncertainty->input_hash},
+                        {"processing", r.uncertainty->processing}};
+  }
   return j.dump();
 }
 
@@ -50,6 +54,11 @@ TrialRun decode(const std::string& text) {
   r.recomputed = j.at("recomputed").get<std::vector<std::string>>();
   r.reused = j.at("reused").get<std::vector<std::string>>();
   r.log = j.at("log").get<std::vector<std::string>>();
+  if (j.contains("uncertainty")) {
+    const nlohmann::json& u = j.at("uncertainty");
+    r.uncertainty =
+        UncertaintyStamp{u.at("input_hash").get<std::string>(), u.at("processing").get<bool>()};
+  }
   return r;
 }
 

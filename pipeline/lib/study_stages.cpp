@@ -122,8 +122,13 @@ const char* study_input_name(StudyInput in) {
 }
 
 StudyRun StudyRun::read(const StudySummary& study_summary) {
+  const auto& known = study_summary.uncertainty_stamps;
   std::vector<UncertaintyStamp> stamps;
-  for (const auto& f : study_summary.trial_files) stamps.push_back(read_uncertainty_stamp(f));
+  for (std::size_t i = 0; i < study_summary.trial_files.size(); ++i) {
+    stamps.push_back(i < known.size() && known[i]
+                         ? *known[i]
+                         : read_uncertainty_stamp(study_summary.trial_files[i]));
+  }
   return StudyRun(study_summary, std::move(stamps));
 }
 

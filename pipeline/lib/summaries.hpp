@@ -15,6 +15,7 @@
 #include "pipeline/lib/config.hpp"
 #include "pipeline/lib/fits.hpp"
 #include "pipeline/lib/summary.hpp"
+#include "pipeline/lib/uncertainty_stamp.hpp"
 
 namespace quadwalk {
 
@@ -34,7 +35,10 @@ struct StudySummary {
   std::vector<DogInfo> dogs;                       // in the study's order
   std::vector<TrialSummary> trials;                // in batch order
   std::vector<std::filesystem::path> trial_files;  // OUT/<dog>/<trial>.h5, same order
-  std::vector<std::string> fig3_trials;            // "dog/trial"
+  // Their /uncertainty stamps, where the run that made this summary knows them (TrialRun); a
+  // trial without one (nullopt, or past the end) has its file read for it (StudyRun::read).
+  std::vector<std::optional<UncertaintyStamp>> uncertainty_stamps;
+  std::vector<std::string> fig3_trials;  // "dog/trial"
 };
 
 namespace uncertainty {

@@ -212,6 +212,7 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
         run.summary =
             summary_from_json(nlohmann::json::parse(h5::attr_string(old_root, "summary_json")));
         run.up_to_date = true;
+        run.uncertainty = uncertainty_stamp(*old);
         for (const auto& p : expected) run.reused.push_back(p.stage);
         return run;
       }
@@ -288,8 +289,10 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
   if (!cacheable) return run;  // nothing written: the existing file (if any) is left as it was
   throw_if_interrupted();
   try {
+    const UncertaintyStamp stamp = uncertainty_stamp(*file);  // what the file will hold
     finish_trial_file(*file, run.h5_file, s, registry, run_hash);
     file.reset();
+    run.uncertainty = stamp;
   } catch (const H5::Exception& e) {
     s = failed_row(s,
                    "failed: HDF5: cannot make " + run.h5_file.string() + ": " + e.getDetailMsg());

@@ -18,11 +18,13 @@
 #include <H5Cpp.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "pipeline/lib/config.hpp"
 #include "pipeline/lib/summary.hpp"
+#include "pipeline/lib/uncertainty_stamp.hpp"
 #include "stages/common/provenance.hpp"
 
 namespace quadwalk {
@@ -40,6 +42,9 @@ struct TrialRun {
   std::vector<std::string> recomputed;  // stage groups computed in this run
   std::vector<std::string> reused;      // stage groups taken from the existing file
   std::vector<std::string> log;         // warnings and notes, for the caller to print
+  // The /uncertainty stamp of h5_file, when this run knows what the file holds (it wrote it, or
+  // found it up to date); else nullopt, and whoever needs it reads the file.
+  std::optional<UncertaintyStamp> uncertainty;
 };
 
 // The trial's name: the last component of its folder.

@@ -26,22 +26,6 @@ std::string row(const TrialSummary& t, const char* quantity, const uncertainty::
 
 }  // namespace
 
-UncertaintyStamp read_uncertainty_stamp(const fs::path& h5_file) {
-  const std::string name = uncertainty_stage().name;
-  try {
-    h5::configure_library();
-    const H5::H5File f(h5_file.string(), H5F_ACC_RDONLY);
-    if (!f.nameExists(name)) return {};
-    const H5::Group g = f.openGroup(name);
-    if (!h5::has_attr(g, "input_hash")) return {};
-    return {
-        h5::attr_string(g, "input_hash"),
-        h5::has_attr(g, "processing_choices") && !h5::attr_string(g, "processing_choices").empty()};
-  } catch (const H5::Exception&) {
-    return {};
-  }
-}
-
 std::optional<uncertainty::UncertaintyOutput> read_trial_uncertainty(const fs::path& h5_file) {
   const StageDecl& decl = uncertainty_stage();
   h5::configure_library();

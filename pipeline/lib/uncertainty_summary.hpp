@@ -8,19 +8,11 @@
 #include <string>
 
 #include "pipeline/lib/summaries.hpp"
+#include "pipeline/lib/uncertainty_stamp.hpp"
 #include "stages/uncertainty/uncertainty.hpp"
 
 namespace quadwalk {
 
-// What the study stages' up-to-date check needs of a trial file's /uncertainty group, from two
-// of its attributes (the draws are not read): its input_hash, "" when the file has no group
-// (the analysis was off, the trial failed) or cannot be read; and whether it holds processing
-// variations (processing_choices is not empty).
-struct UncertaintyStamp {
-  std::string input_hash;
-  bool processing = false;
-};
-UncertaintyStamp read_uncertainty_stamp(const std::filesystem::path& h5_file);
 // The group read back through the stage's layout; nullopt when the file has none.
 std::optional<uncertainty::UncertaintyOutput> read_trial_uncertainty(
     const std::filesystem::path& h5_file);

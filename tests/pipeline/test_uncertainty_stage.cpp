@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "pipeline/lib/batch.hpp"
 #include "pipeline/lib/chain.hpp"
 #include "pipeline/lib/trial_runner.hpp"
 #include "pipeline/lib/uncertainty_stage.hpp"
@@ -153,6 +154,43 @@ TEST(UncertaintyStage, DrawsAreDeterministicAndCachedByProvenance) {
 // Only the mass varies: the COM's Ep fluctuation m g z does not depend on it (z = the double
 // integral of (Fz - mean Fz) / m), nor do the kinematics; the model's energies all scale with
 // it at a fixed geometry and speed (Ep, the collision losses, and I = m B^2 p (1 - p) / 3).
+// A run reports the /uncertainty stamp of the file it wrote or found up to date, the one the
+// file holds (the study stages take it from there instead of opening every file again), also
+// through a worker process's report.
+TEST(UncertaintyStage, ARunReportsItsFilesStamp) {
+  const TempDir tmp = TempDir::for_current_test();
+  const DogConfig on = dog3_with(4, true);
+  const TrialRun fresh = process_trial(trial_dir(), on, tmp / "on");
+  ASSERT_EQ(fresh.summary.status, "ok");
+  ASSERT_TRUE(fresh.uncertainty.has_value());
+  const UncertaintyStamp stored = read_uncertainty_stamp(fresh.h5_file);
+  EXPECT_EQ(stored.input_hash, group_hash(fresh.h5_file, "uncertainty"));
+  EXPECT_TRUE(stored.processing);
+  EXPECT_EQ(*fresh.uncertainty, stored);
+  const TrialRun again = process_trial(trial_dir(), on, tmp / "on");
+  EXPECT_TRUE(again.up_to_date);
+  ASSERT_TRUE(again.uncertainty.has_value());
+  EXPECT_EQ(*again.uncertainty, stored);
+  const TrialRun off = process_trial(trial_dir(), dog3(), tmp / "off");
+  ASSERT_TRUE(off.uncertainty.has_value());
+  EXPECT_EQ(*off.uncertainty, UncertaintyStamp{});
+
+  const DogConfig measurement_only = dog3_with(3, false);
+  const std::vector<BatchJob> jobs = {{&measurement_only, trial_dir()},
+                                      {&measurement_only, trial_dir().parent_path() / "trial_02"}};
+  BatchOptions opt;
+  opt.out_dir = tmp / "batch";
+  opt.jobs = 2;
+  const BatchResult r = run_batch(jobs, opt);
+  ASSERT_EQ(r.failed, 0);
+  for (const TrialRun& run : r.runs) {
+    ASSERT_TRUE(run.uncertainty.has_value()) << run.h5_file;
+    EXPECT_EQ(*run.uncertainty, read_uncertainty_stamp(run.h5_file)) << run.h5_file;
+    EXPECT_FALSE(run.uncertainty->processing);
+    EXPECT_FALSE(run.uncertainty->input_hash.empty());
+  }
+}
+
 TEST(UncertaintyStage, MassDrawsScaleOnlyTheModelsEnergies) {
   const TempDir tmp = TempDir::for_current_test();
   DogConfig dog = dog3_with(12, false);
