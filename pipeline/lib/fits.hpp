@@ -13,8 +13,14 @@ struct PolyFit {
   double operator()(double x) const;
 };
 
-// Fit of degree `degree`; nullopt with fewer than degree + 1 points or a
-// singular design (all x equal).
+// The highest degree fit_polynomial fits (Fig. 4 fits quadratics).
+constexpr int kMaxFitDegree = 3;
+// A Cholesky pivot of the normal equations at most this fraction of its diagonal element
+// counts as zero: the design is singular.
+constexpr double kSingularPivot = 1e-12;
+
+// Least-squares fit of degree `degree` (0 to kMaxFitDegree); nullopt with fewer than
+// degree + 1 points or a singular design (fewer than degree + 1 distinct x).
 std::optional<PolyFit> fit_polynomial(const std::vector<double>& x, const std::vector<double>& y,
                                       int degree);
 

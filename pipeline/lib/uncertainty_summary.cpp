@@ -87,15 +87,17 @@ FitBootstrap fig4_bootstrap(const StudySummary& s, const TrialUncertainties& u,
   std::vector<double> at_max, slope;
   const std::vector<double> grid = fig4_grid(froude_min, froude_max);
   std::vector<std::vector<double>> at_grid(grid.size());  // per grid point, each fit's value
+  std::vector<double> x, y, distinct;  // one resample's points
   for (int b = 0; b < 1000; ++b) {
-    std::vector<double> x, y;
+    x.clear();
+    y.clear();
     for (std::size_t k = 0; k < trials.size(); ++k) {
       const auto& pairs = trials[rng.index(trials.size())];
       const auto& p = pairs[rng.index(pairs.size())];
       x.push_back(p.first);
       y.push_back(p.second);
     }
-    std::vector<double> distinct = x;
+    distinct = x;
     std::sort(distinct.begin(), distinct.end());
     if (std::unique(distinct.begin(), distinct.end()) - distinct.begin() < 3) continue;
     const auto fit = fit_polynomial(x, y, 2);

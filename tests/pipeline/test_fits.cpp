@@ -28,9 +28,39 @@ TEST(Fits, LeastSquaresLineByHand) {
   EXPECT_NEAR(fit->r2, 0.75, 1e-12);
 }
 
+// Scattered ER-like points against numpy's least squares, computed by
+//   x = [0.12, 0.18, 0.21, 0.27, 0.33, 0.35, 0.41, 0.48]
+//   y = [0.41, 0.52, 0.58, 0.61, 0.63, 0.60, 0.57, 0.49]
+//   numpy.polyfit(x, y, d)[::-1]   (numpy 1.24, d = 2 and 3), R^2 from numpy.polyval
+TEST(Fits, LeastSquaresAgreeWithNumpyPolyfit) {
+  const std::vector<double> x = {0.12, 0.18, 0.21, 0.27, 0.33, 0.35, 0.41, 0.48};
+  const std::vector<double> y = {0.41, 0.52, 0.58, 0.61, 0.63, 0.60, 0.57, 0.49};
+  const auto quadratic = fit_polynomial(x, y, 2);
+  ASSERT_TRUE(quadratic);
+  const std::vector<double> q = {0.0912360542570494, 3.34859646897959, -5.27792634012654};
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    EXPECT_NEAR(quadratic->coeffs[k], q[k], 1e-11 * std::abs(q[k])) << k;
+  }
+  EXPECT_NEAR(quadratic->r2, 0.977575902792014, 1e-12);
+  const auto cubic = fit_polynomial(x, y, 3);
+  ASSERT_TRUE(cubic);
+  const std::vector<double> c = {-0.0215916626416906, 4.74241097226411, -10.3446588583138,
+                                 5.59179474256792};
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    EXPECT_NEAR(cubic->coeffs[k], c[k], 1e-10 * std::abs(c[k])) << k;
+  }
+  EXPECT_NEAR(cubic->r2, 0.987242486681978, 1e-12);
+}
+
 TEST(Fits, TooFewOrDegeneratePoints) {
   EXPECT_FALSE(fit_polynomial({0.1, 0.2}, {1, 2}, 2));
   EXPECT_FALSE(fit_polynomial({0.2, 0.2, 0.2}, {1, 2, 3}, 2));
+  // Two distinct Froude numbers, repeated: a line fits, a quadratic does not.
+  const std::vector<double> x = {0.2, 0.3, 0.2, 0.3, 0.3}, y = {1, 2, 1.1, 2.1, 1.9};
+  EXPECT_TRUE(fit_polynomial(x, y, 1));
+  EXPECT_FALSE(fit_polynomial(x, y, 2));
+  // Past the highest degree there is no fit, however many points.
+  EXPECT_FALSE(fit_polynomial({0, 1, 2, 3, 4, 5}, {0, 1, 4, 9, 16, 25}, kMaxFitDegree + 1));
 }
 
 TEST(Fits, MeanAndSampleSd) {
