@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <set>
 #include <string_view>
 
@@ -92,25 +93,31 @@ void TrialSummary::set_number(const std::string& column, std::optional<double> v
   }
 }
 
-std::vector<std::string> summary_columns(const Registry& registry) {
-  std::vector<std::string> cols = {"dog", "trial", "status"};
-  std::set<std::string> declared = {"flags"};
+std::vector<SummaryField> summary_layout(const Registry& registry) {
+  std::vector<SummaryField> layout = {{"dog", true}, {"trial", true}, {"status", true}};
+  std::map<std::string, bool> declared = {{"flags", true}};  // name -> text
   for (const StageDecl* s : registry.stages()) {
-    for (const auto& c : s->columns) declared.insert(c.name);
+    for (const auto& c : s->columns) declared.emplace(c.name, c.text);
   }
   std::set<std::string> placed;
   for (const auto& c : contracted_order()) {
-    if (declared.count(c)) {
-      cols.push_back(c);
+    if (const auto it = declared.find(c); it != declared.end()) {
+      layout.push_back({c, it->second});
       placed.insert(c);
     }
   }
   for (const StageDecl* s : registry.stages()) {
     for (const auto& c : s->columns) {
-      if (!placed.count(c.name)) cols.push_back(c.name);
+      if (!placed.count(c.name)) layout.push_back({c.name, declared.at(c.name)});
     }
   }
-  return cols;
+  return layout;
+}
+
+std::vector<std::string> summary_columns(const Registry& registry) {
+  std::vector<std::string> names;
+  for (auto& c : summary_layout(registry)) names.push_back(std::move(c.name));
+  return names;
 }
 
 std::string summary_csv_header(const Registry& registry) {
@@ -121,10 +128,11 @@ std::string summary_csv_header(const Registry& registry) {
 
 std::string summary_csv_row(const TrialSummary& s, const Registry& registry) {
   std::string out = csv_text(s.dog) + "," + csv_text(s.trial) + "," + csv_text(s.status);
-  const auto cols = summary_columns(registry);
-  for (std::size_t i = 3; i < cols.size(); ++i) {
+  const auto layout = summary_layout(registry);
+  for (std::size_t i = 3; i < layout.size(); ++i) {
+    const SummaryField& c = layout[i];
     out += ",";
-    out += is_text_column(registry, cols[i]) ? csv_quoted(s.text(cols[i])) : num(s.number(cols[i]));
+    out += c.text ? csv_quoted(s.text(c.name)) : num(s.number(c.name));
   }
   return out;
 }
@@ -134,12 +142,12 @@ nlohmann::ordered_json summary_json(const TrialSummary& s, const Registry& regis
   j["dog"] = s.dog;
   j["trial"] = s.trial;
   j["status"] = s.status;
-  const auto cols = summary_columns(registry);
-  for (std::size_t i = 3; i < cols.size(); ++i) {
-    const std::string& c = cols[i];
+  const auto layout = summary_layout(registry);
+  for (std::size_t i = 3; i < layout.size(); ++i) {
+    const std::string& c = layout[i].name;
     if (c == "flags") {
       j[c] = s.flags;  // always a string ("" when none)
-    } else if (is_text_column(registry, c)) {
+    } else if (layout[i].text) {
       const std::string t = s.text(c);
       j[c] = t.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(t);
     } else {

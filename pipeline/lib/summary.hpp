@@ -35,6 +35,12 @@ struct TrialSummary {
 // quadwalk has always written in their established order, then any further ones in the
 // registry's stage order.
 std::vector<std::string> summary_columns(const Registry& registry = builtin_registry());
+// The same columns, each with whether it holds text (is_text_column), found once for a row.
+struct SummaryField {
+  std::string name;
+  bool text = false;
+};
+std::vector<SummaryField> summary_layout(const Registry& registry = builtin_registry());
 // The row's fields as CSV text (quoted where needed), in summary_columns() order; numbers with
 // 6 significant digits (%.6g).
 std::string summary_csv_row(const TrialSummary& s, const Registry& registry = builtin_registry());
