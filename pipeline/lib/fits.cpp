@@ -15,15 +15,13 @@ double PolyFit::operator()(double x) const {
   return y;
 }
 
-std::optional<PolyFit> fit_polynomial(const std::vector<double>& x, const std::vector<double>& y,
-                                      int degree) {
+namespace {
+
+// The fit with m coefficients (degree m - 1), m a constant so that its small loops unroll.
+template <int m>
+std::optional<PolyFit> fit_with(const std::vector<double>& x, const std::vector<double>& y) {
   const std::size_t n = x.size();
-  if (degree < 0 || degree > kMaxFitDegree || n != y.size() ||
-      n < static_cast<std::size_t>(degree) + 1) {
-    return std::nullopt;
-  }
-  const int m = degree + 1;
-  constexpr int M = kMaxFitDegree + 1;
+  if (n != y.size() || n < static_cast<std::size_t>(m)) return std::nullopt;
   // Centre and scale x to u = (x - xm) / xs in [-1, 1]. In u the normal equations of a fit of
   // low degree are well conditioned (for points spread over the range, about as well as the
   // design itself is in x), so they are solved directly: a fit is then a few dozen operations,
@@ -31,14 +29,14 @@ std::optional<PolyFit> fit_polynomial(const std::vector<double>& x, const std::v
   const double xm = mean(x);
   double xs = 1e-300;
   for (double v : x) xs = std::max(xs, std::abs(v - xm));
-  auto powers = [&](double xi, std::array<double, M>& phi) {
+  auto powers = [&](double xi, std::array<double, m>& phi) {
     const double u = (xi - xm) / xs;
     double p = 1.0;
     for (int d = 0; d < m; ++d, p *= u) phi[static_cast<std::size_t>(d)] = p;
   };
   // G b = r with G = sum phi phi^T and r = sum y phi, phi = (1, u, ..., u^degree).
-  std::array<std::array<double, M>, M> G{};
-  std::array<double, M> r{}, phi{};
+  std::array<std::array<double, m>, m> G{};
+  std::array<double, m> r{}, phi{};
   for (std::size_t i = 0; i < n; ++i) {
     powers(x[i], phi);
     for (int j = 0; j < m; ++j) {
@@ -58,7 +56,7 @@ std::optional<PolyFit> fit_polynomial(const std::vector<double>& x, const std::v
       G[i][j] /= G[j][j];
     }
   }
-  std::array<double, M> b{};  // in powers of u: L z = r, then L^T b = z
+  std::array<double, m> b{};  // in powers of u: L z = r, then L^T b = z
   for (int j = 0; j < m; ++j) {
     b[j] = r[j];
     for (int k = 0; k < j; ++k) b[j] -= G[j][k] * b[k];
@@ -93,6 +91,25 @@ std::optional<PolyFit> fit_polynomial(const std::vector<double>& x, const std::v
   }
   fit.r2 = ss_tot > 0.0 ? 1.0 - ss_res / ss_tot : 1.0;
   return fit;
+}
+
+}  // namespace
+
+std::optional<PolyFit> fit_polynomial(const std::vector<double>& x, const std::vector<double>& y,
+                                      int degree) {
+  static_assert(kMaxFitDegree == 3, "one case per degree below");
+  switch (degree) {
+    case 0:
+      return fit_with<1>(x, y);
+    case 1:
+      return fit_with<2>(x, y);
+    case 2:
+      return fit_with<3>(x, y);
+    case 3:
+      return fit_with<4>(x, y);
+    default:
+      return std::nullopt;
+  }
 }
 
 double mean(const std::vector<double>& v) {

@@ -183,7 +183,8 @@ std::vector<Fig4Dog> fig4(const StudySummary& s) {
 
 std::string trials_csv(const StudySummary& s) {
   std::string trials = summary_csv_header() + "\n";
-  for (const auto& t : s.trials) trials += summary_csv_row(t) + "\n";
+  const auto layout = summary_layout();
+  for (const auto& t : s.trials) trials += summary_csv_row(t, layout) + "\n";
   return trials;
 }
 

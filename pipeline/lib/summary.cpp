@@ -127,8 +127,11 @@ std::string summary_csv_header(const Registry& registry) {
 }
 
 std::string summary_csv_row(const TrialSummary& s, const Registry& registry) {
+  return summary_csv_row(s, summary_layout(registry));
+}
+
+std::string summary_csv_row(const TrialSummary& s, const std::vector<SummaryField>& layout) {
   std::string out = csv_text(s.dog) + "," + csv_text(s.trial) + "," + csv_text(s.status);
-  const auto layout = summary_layout(registry);
   for (std::size_t i = 3; i < layout.size(); ++i) {
     const SummaryField& c = layout[i];
     out += ",";

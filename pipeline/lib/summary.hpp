@@ -44,6 +44,8 @@ std::vector<SummaryField> summary_layout(const Registry& registry = builtin_regi
 // The row's fields as CSV text (quoted where needed), in summary_columns() order; numbers with
 // 6 significant digits (%.6g).
 std::string summary_csv_row(const TrialSummary& s, const Registry& registry = builtin_registry());
+// The same with the layout given, for many rows of one registry.
+std::string summary_csv_row(const TrialSummary& s, const std::vector<SummaryField>& layout);
 std::string summary_csv_header(const Registry& registry = builtin_registry());
 // True for the text columns (dog, trial, status, flags and the stages' text columns such as
 // direction); the others hold numbers.
