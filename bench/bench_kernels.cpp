@@ -254,9 +254,18 @@ BENCHMARK(BM_TrialChain)->Unit(benchmark::kMillisecond);
 // measurement model, then filter -> events -> com -> energetics -> model (with its energy
 // match) in memory through run_chain and the draw's quantities read from the summary columns:
 // the stage's own draw loop (uncertainty::MeasurementDraws), as pipeline/lib/uncertainty_stage.cpp
-// runs it per draw.
+// runs it per draw. Measured where the program draws: in a process that has just run the trial's
+// chain and written its file (the uncertainty stage comes last in the trial's chain). In a
+// process that has done nothing else, glibc hands the model's freed scan storage back to the
+// system after every draw and each draw pays about a dozen page faults for it again (~0.2 ms
+// here, docs/performance.md); no run of the program is in that state.
 void BM_UncertaintyDraw(benchmark::State& state) {
   const Trial& t = sample_trial();
+  const fs::path out = fs::temp_directory_path() / ("quadwalk_bench_" + std::to_string(::getpid()));
+  if (!process_trial(t.dir, t.dog, out, TrialOptions{.force = true}).summary.ok()) {
+    state.SkipWithError("the trial's chain failed");
+  }
+  fs::remove_all(out);
   UncertaintyParams up;
   const uncertainty::NoiseModel noise = uncertainty::estimate_noise(t.raw, t.filter, up);
   const Registry chain = uncertainty::draw_chain(builtin_registry());
