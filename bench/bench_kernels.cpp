@@ -235,11 +235,16 @@ void BM_LoadTrialFolder(benchmark::State& state) {
 }
 BENCHMARK(BM_LoadTrialFolder)->Unit(benchmark::kMicrosecond);
 
+// Where the benchmarks that write trial files put them (removed by each afterwards).
+fs::path bench_out_dir() {
+  return fs::temp_directory_path() / ("quadwalk_bench_" + std::to_string(::getpid()));
+}
+
 // One trial through every stage (load, filter, events, com, energetics, model) with its HDF5
 // file written and renamed, as `quadwalk run --force` does per trial.
 void BM_TrialChain(benchmark::State& state) {
   const Trial& t = sample_trial();
-  const fs::path out = fs::temp_directory_path() / ("quadwalk_bench_" + std::to_string(::getpid()));
+  const fs::path out = bench_out_dir();
   for (auto _ : state) {
     TrialRun r = process_trial(t.dir, t.dog, out, TrialOptions{.force = true});
     if (!r.summary.ok()) state.SkipWithError(r.summary.status.c_str());
@@ -261,7 +266,7 @@ BENCHMARK(BM_TrialChain)->Unit(benchmark::kMillisecond);
 // here, docs/performance.md); no run of the program is in that state.
 void BM_UncertaintyDraw(benchmark::State& state) {
   const Trial& t = sample_trial();
-  const fs::path out = fs::temp_directory_path() / ("quadwalk_bench_" + std::to_string(::getpid()));
+  const fs::path out = bench_out_dir();
   if (!process_trial(t.dir, t.dog, out, TrialOptions{.force = true}).summary.ok()) {
     state.SkipWithError("the trial's chain failed");
   }

@@ -45,16 +45,6 @@ std::string num(const std::optional<double>& v) {
 
 }  // namespace
 
-bool is_text_column(const Registry& r, const std::string& name) {
-  if (name == "dog" || name == "trial" || name == "status" || name == "flags") return true;
-  for (const StageDecl* s : r.stages()) {
-    for (const auto& c : s->columns) {
-      if (c.name == name) return c.text;
-    }
-  }
-  return false;
-}
-
 std::string csv_quoted(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string out = "\"";

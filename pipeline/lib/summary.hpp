@@ -35,7 +35,8 @@ struct TrialSummary {
 // quadwalk has always written in their established order, then any further ones in the
 // registry's stage order.
 std::vector<std::string> summary_columns(const Registry& registry = builtin_registry());
-// The same columns, each with whether it holds text (is_text_column), found once for a row.
+// The same columns, each with whether it holds text (dog, trial, status, flags and the stages'
+// text columns such as direction) or a number.
 struct SummaryField {
   std::string name;
   bool text = false;
@@ -47,9 +48,6 @@ std::string summary_csv_row(const TrialSummary& s, const Registry& registry = bu
 // The same with the layout given, for many rows of one registry.
 std::string summary_csv_row(const TrialSummary& s, const std::vector<SummaryField>& layout);
 std::string summary_csv_header(const Registry& registry = builtin_registry());
-// True for the text columns (dog, trial, status, flags and the stages' text columns such as
-// direction); the others hold numbers.
-bool is_text_column(const Registry& registry, const std::string& column);
 // A CSV field: quoted when it holds a comma, a quote or a line break (a line break written as a
 // space). For quadwalk's own words (the stages' text columns: direction, flags).
 std::string csv_quoted(const std::string& s);

@@ -299,14 +299,15 @@ Result process(const py::object& trial, const Dog& dog_in, const py::dict& overr
 py::dict summary_dict(const TrialSummary& s) {
   const Registry& registry = builtin_registry();
   py::dict d;
-  const nlohmann::ordered_json row = summary_json(s, registry);
-  for (const auto& [k, v] : row.items()) {
+  const nlohmann::ordered_json row = summary_json(s, registry);  // keys: summary_layout's names
+  for (const SummaryField& f : summary_layout(registry)) {
+    const nlohmann::ordered_json& v = row.at(f.name);
     if (!v.is_null()) {
-      d[py::str(k)] = from_json(v);
-    } else if (is_text_column(registry, k)) {
-      d[py::str(k)] = py::str("");
+      d[py::str(f.name)] = from_json(v);
+    } else if (f.text) {
+      d[py::str(f.name)] = py::str("");
     } else {
-      d[py::str(k)] = py::float_(std::nan(""));
+      d[py::str(f.name)] = py::float_(std::nan(""));
     }
   }
   return d;
@@ -607,8 +608,7 @@ PYBIND11_MODULE(_quadwalk, m) {
   m.def("stage_names", [] { return builtin_registry().names(); });
   m.def("summary_columns", [] {
     std::vector<std::pair<std::string, bool>> out;  // (column, is text)
-    for (const auto& c : summary_columns())
-      out.emplace_back(c, is_text_column(builtin_registry(), c));
+    for (auto& f : summary_layout()) out.emplace_back(std::move(f.name), f.text);
     return out;
   });
   m.def("chain_seconds", &chain_seconds);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 #include "stages/common/constants.hpp"
 #include "stages/common/errors.hpp"
@@ -19,6 +20,15 @@ using testing::input_at;
 
 double mean_first(const std::vector<double>& v, std::size_t n) {
   return std::accumulate(v.begin(), v.begin() + static_cast<long>(n), 0.0) / static_cast<double>(n);
+}
+
+// dog3's matched run with one of the model's optional outputs asked for (the default) and
+// without it.
+std::pair<ModelOutput, ModelOutput> with_and_without(bool ModelInput::*option) {
+  const ModelInput with = input_at(dog3(), 24.8, 13.0, 0.25);
+  ModelInput without = with;
+  without.*option = false;
+  return {run_model(with, ModelParams{}), run_model(without, ModelParams{})};
 }
 
 TEST(UniformTimeBase, FromZeroToThePeriod) {
@@ -49,11 +59,7 @@ TEST(SampleStride, MeanForcesAreWeightAndZeroOverAStride) {
 // Without its own series the run gives the same results (the series is sampled last, from
 // them) and the same samples when the caller asks sample_stride for them.
 TEST(SampleStride, OwnSeriesIsOptionalAndChangesNothingElse) {
-  const ModelInput with = input_at(dog3(), 24.8, 13.0, 0.25);
-  ModelInput without = with;
-  without.sample_own_series = false;
-  const ModelOutput a = run_model(with, ModelParams{});
-  const ModelOutput b = run_model(without, ModelParams{});
+  const auto [a, b] = with_and_without(&ModelInput::sample_own_series);
   EXPECT_FALSE(a.series.t_s.empty());
   EXPECT_TRUE(b.series.t_s.empty());
   EXPECT_EQ(a.Ep_amp_mod_J, b.Ep_amp_mod_J);
@@ -69,11 +75,7 @@ TEST(SampleStride, OwnSeriesIsOptionalAndChangesNothingElse) {
 }
 
 TEST(MatchedRun, KineticAmplitudesAreOptionalAndChangeNothingElse) {
-  const ModelInput with = input_at(dog3(), 24.8, 13.0, 0.25);
-  ModelInput without = with;
-  without.kinetic_amplitudes = false;
-  const ModelOutput a = run_model(with, ModelParams{});
-  const ModelOutput b = run_model(without, ModelParams{});
+  const auto [a, b] = with_and_without(&ModelInput::kinetic_amplitudes);
   EXPECT_TRUE(std::isnan(b.Ek_amp_J));
   EXPECT_TRUE(std::isnan(b.Erot_amp_J));
   EXPECT_EQ(a.Ep_amp_mod_J, b.Ep_amp_mod_J);
