@@ -172,6 +172,11 @@ const Fig4Texts& StudyRun::fig4_texts() {
   return *fig4_texts_;
 }
 
+const std::string& StudyRun::trials_csv() const {
+  if (!trials_csv_) trials_csv_ = quadwalk::trials_csv(summary);
+  return *trials_csv_;
+}
+
 void StudyBuild::put(const std::string& name, const std::string& text) {
   throw_if_interrupted();
   write_file_atomically(dir / name, text);  // a summary is never half-written
@@ -192,7 +197,7 @@ const std::vector<StudyStage>& study_stages() {
        .version = 1,
        .reads = {StudyInput::trial_rows},
        .outputs = fixed({"trials.csv"}),
-       .build = [](StudyBuild& b) { b.put("trials.csv", trials_csv(b.study)); }},
+       .build = [](StudyBuild& b) { b.put("trials.csv", b.run.trials_csv()); }},
       {.name = "table1",
        .version = 2,  // the bootstrap intervals of the means (issue 17)
        .reads = {StudyInput::trial_rows, StudyInput::dogs, StudyInput::uncertainty},
@@ -327,7 +332,7 @@ std::string study_stage_input_text(const StudyStage& stage, const StudyRun& run,
     std::string v;
     switch (in) {
       case StudyInput::trial_rows:
-        v = trials_csv(s);
+        v = run.trials_csv();
         break;
       case StudyInput::dogs: {
         nlohmann::ordered_json dogs = nlohmann::ordered_json::array();

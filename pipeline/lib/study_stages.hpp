@@ -59,12 +59,16 @@ class StudyRun {
   // The passed trials' groups (nullptr: none), read from the files on the first call.
   const TrialUncertainties& uncertainties();
   const Fig4Texts& fig4_texts();
+  // trials.csv's text, made once: the trials stage writes it and the stages that read the trial
+  // rows hash it.
+  const std::string& trials_csv() const;
 
  private:
   std::vector<UncertaintyStamp> stamps_;
   std::vector<std::optional<uncertainty::UncertaintyOutput>> groups_;
   std::optional<TrialUncertainties> uncertainties_;
   std::optional<Fig4Texts> fig4_texts_;
+  mutable std::optional<std::string> trials_csv_;
 };
 
 // What a build function gets: the study, the summary folder, and where it records what it did.

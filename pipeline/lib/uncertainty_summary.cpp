@@ -59,68 +59,92 @@ FitBootstrap fig4_bootstrap(const StudySummary& s, const TrialUncertainties& u,
   const double froude_mid = 0.5 * (froude_min + froude_max);
   constexpr std::size_t froude_q = uncertainty::quantity_index("froude");
   const std::size_t value_q = uncertainty::quantity_index(quantity);
-  // Per trial: its (Froude, value) pairs, one per finite draw.
-  std::vector<std::vector<std::pair<double, double>>> trials;
+  // The trials' (Froude, value) pairs end to end, one per finite draw (or the trial's own
+  // values when it has none): trial k's at [start[k], start[k + 1]) of px, py.
+  std::vector<double> px, py;
+  std::vector<std::size_t> start = {0};
   bool with_draws = false;
   for (std::size_t i = 0; i < s.trials.size(); ++i) {
     const TrialSummary& t = s.trials[i];
     if (t.dog != dog || !t.ok() || !t.number("froude") || !t.number(quantity)) continue;
-    std::vector<std::pair<double, double>> pairs;
     if (const uncertainty::UncertaintyOutput* g = group_of(u, i)) {
       with_draws = true;
       for (std::size_t d = 0; d < g->measurement[froude_q].size(); ++d) {
         const double x = g->measurement[froude_q][d], y = g->measurement[value_q][d];
-        if (std::isfinite(x) && std::isfinite(y)) pairs.emplace_back(x, y);
+        if (std::isfinite(x) && std::isfinite(y)) {
+          px.push_back(x);
+          py.push_back(y);
+        }
       }
     }
-    if (pairs.empty()) pairs.emplace_back(*t.number("froude"), *t.number(quantity));
-    trials.push_back(std::move(pairs));
+    if (px.size() == start.back()) {
+      px.push_back(*t.number("froude"));
+      py.push_back(*t.number(quantity));
+    }
+    start.push_back(px.size());
   }
+  const std::size_t n = start.size() - 1;
   FitBootstrap out;
   out.with_draws = with_draws;
   const double nan = std::nan("");
   out.coeffs.fill({nan, nan});
   out.froude_at_max = out.slope_mid = {nan, nan};
-  if (trials.size() < 3) return out;
+  if (n < 3) return out;
+  constexpr int kResamples = 1000;
   uncertainty::NormalStream rng(uncertainty::draw_seed(1, dog, "fig4_" + quantity, 0));
   std::array<std::vector<double>, 3> c;
   std::vector<double> at_max, slope;
+  for (auto& v : c) v.reserve(kResamples);
+  slope.reserve(kResamples);
   const std::vector<double> grid = fig4_grid(froude_min, froude_max);
-  std::vector<std::vector<double>> at_grid(grid.size());  // per grid point, each fit's value
-  std::vector<double> x, y, distinct;  // one resample's points
-  for (int b = 0; b < 1000; ++b) {
-    x.clear();
-    y.clear();
-    for (std::size_t k = 0; k < trials.size(); ++k) {
-      const auto& pairs = trials[rng.index(trials.size())];
-      const auto& p = pairs[rng.index(pairs.size())];
-      x.push_back(p.first);
-      y.push_back(p.second);
+  std::vector<double> at_grid;  // each fitted resample's values at the grid, one after another
+  QuadraticResampler resampler(px, py);
+  // Pairs with the same Froude number share a class: a resample needs three classes.
+  std::vector<std::size_t> x_class(px.size()), order(px.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return px[a] < px[b]; });
+  for (std::size_t i = 1; i < order.size(); ++i) {
+    x_class[order[i]] = x_class[order[i - 1]] + (px[order[i]] != px[order[i - 1]] ? 1 : 0);
+  }
+  std::vector<int> seen_in(px.size(), -1);  // per class: the last resample that drew it
+  for (int b = 0; b < kResamples; ++b) {
+    resampler.clear();
+    std::size_t classes = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t t = rng.index(n);
+      const std::size_t p = start[t] + rng.index(start[t + 1] - start[t]);
+      resampler.add(p);
+      if (seen_in[x_class[p]] != b) {
+        seen_in[x_class[p]] = b;
+        ++classes;
+      }
     }
-    distinct = x;
-    std::sort(distinct.begin(), distinct.end());
-    if (std::unique(distinct.begin(), distinct.end()) - distinct.begin() < 3) continue;
-    const auto fit = fit_polynomial(x, y, 2);
-    if (!fit) continue;
+    std::array<double, 3> f;
+    if (classes < 3 || !resampler.fit(f)) continue;
     ++out.resamples;
-    for (std::size_t j = 0; j < 3; ++j) c[j].push_back(fit->coeffs[j]);
-    if (fit->coeffs[2] < 0) at_max.push_back(-fit->coeffs[1] / (2.0 * fit->coeffs[2]));
-    slope.push_back(fit->coeffs[1] + 2.0 * fit->coeffs[2] * froude_mid);
+    for (std::size_t j = 0; j < 3; ++j) c[j].push_back(f[j]);
+    if (f[2] < 0) at_max.push_back(-f[1] / (2.0 * f[2]));
+    slope.push_back(f[1] + 2.0 * f[2] * froude_mid);
     if (with_draws) {
-      for (std::size_t k = 0; k < grid.size(); ++k) at_grid[k].push_back((*fit)(grid[k]));
+      for (const double g : grid) at_grid.push_back(polynomial_value(f, g));
     }
   }
-  auto ci = [](const std::vector<double>& v) {
-    return std::pair{uncertainty::quantile(v, 0.025), uncertainty::quantile(v, 0.975)};
+  auto ci = [](std::vector<double> v) {
+    return uncertainty::quantiles(std::move(v), 0.025, 0.975);
   };
-  for (std::size_t j = 0; j < 3; ++j) out.coeffs[j] = ci(c[j]);
+  for (std::size_t j = 0; j < 3; ++j) out.coeffs[j] = ci(std::move(c[j]));
   // Only when (nearly) every resample has a maximum: else "where the maximum is" is no question
   // the data answer.
-  if (static_cast<double>(at_max.size()) >= 0.975 * out.resamples) out.froude_at_max = ci(at_max);
-  out.slope_mid = ci(slope);
+  if (static_cast<double>(at_max.size()) >= 0.975 * out.resamples) {
+    out.froude_at_max = ci(std::move(at_max));
+  }
+  out.slope_mid = ci(std::move(slope));
   if (with_draws && out.resamples > 0) {
     out.band_froude = grid;
-    for (const auto& values : at_grid) {
+    std::vector<double> values(static_cast<std::size_t>(out.resamples));
+    for (std::size_t k = 0; k < grid.size(); ++k) {
+      for (std::size_t r = 0; r < values.size(); ++r) values[r] = at_grid[r * grid.size() + k];
       const auto [lo, hi] = ci(values);
       out.band_lo95.push_back(lo);
       out.band_hi95.push_back(hi);

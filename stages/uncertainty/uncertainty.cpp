@@ -73,11 +73,6 @@ const NormalStream::Ziggurat& ziggurat() {
 
 NormalStream::NormalStream(std::uint64_t seed) : state_(seed), zig_(&ziggurat()) {}
 
-double NormalStream::uniform() {
-  // 53 random bits, shifted off 0 so a logarithm of it is finite.
-  return (static_cast<double>(next_u64() >> 11) + 0.5) * 0x1.0p-53;
-}
-
 double NormalStream::beyond_inner(std::size_t i, bool negative, double x) {
   if (i == 0) return negative ? -tail() : tail();
   if (zig_->f[i] + uniform() * (zig_->f[i + 1] - zig_->f[i]) < std::exp(-0.5 * x * x)) {
@@ -239,9 +234,20 @@ std::vector<ProcessingChoice> processing_choices(const UncertaintyParams& p) {
   };
 }
 
-double quantile(std::vector<double> v, double p) {
+namespace {
+void keep_finite(std::vector<double>& v) {
   v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+}
+}  // namespace
+
+double quantile(std::vector<double> v, double p) {
+  keep_finite(v);
   return v.empty() ? kNaN : interpolated_quantile(std::move(v), p);
+}
+
+std::pair<double, double> quantiles(std::vector<double> v, double p_lo, double p_hi) {
+  keep_finite(v);
+  return v.empty() ? std::pair{kNaN, kNaN} : interpolated_quantiles(std::move(v), p_lo, p_hi);
 }
 
 Interval measurement_interval(double estimate, const std::vector<double>& draws) {
@@ -268,8 +274,9 @@ Interval measurement_interval(double estimate, const std::vector<double>& draws)
   // sits in the draws as far beyond the estimate as the estimate sits beyond the noise-free
   // value. Reflecting the quantiles about the estimate corrects that to first order; for an
   // unbiased, symmetric spread it is the percentile interval (docs/validation.md measured both).
-  r.lo95 = 2.0 * estimate - quantile(draws, 0.975);
-  r.hi95 = 2.0 * estimate - quantile(draws, 0.025);
+  const auto [q025, q975] = quantiles(draws, 0.025, 0.975);
+  r.lo95 = 2.0 * estimate - q975;
+  r.hi95 = 2.0 * estimate - q025;
   return r;
 }
 
@@ -315,28 +322,30 @@ Interval total_interval(const Interval& m, const Interval& p) {
 
 std::pair<double, double> bootstrap_mean_interval(const std::vector<std::vector<double>>& trials,
                                                   std::uint64_t seed, int resamples) {
-  std::vector<std::vector<double>> usable;
+  // The trials with a finite value, their values end to end: trial k's at [start[k],
+  // start[k + 1]).
+  std::vector<double> values;
+  std::vector<std::size_t> start = {0};
   for (const auto& t : trials) {
-    std::vector<double> v;
     for (const double x : t) {
-      if (std::isfinite(x)) v.push_back(x);
+      if (std::isfinite(x)) values.push_back(x);
     }
-    if (!v.empty()) usable.push_back(std::move(v));
+    if (values.size() > start.back()) start.push_back(values.size());
   }
-  if (usable.empty()) return {kNaN, kNaN};
+  const std::size_t n = start.size() - 1;
+  if (n == 0) return {kNaN, kNaN};
   NormalStream rng(seed);
-  const std::size_t n = usable.size();
   std::vector<double> means;
   means.reserve(static_cast<std::size_t>(resamples));
   for (int b = 0; b < resamples; ++b) {
     double sum = 0.0;
     for (std::size_t k = 0; k < n; ++k) {
-      const auto& values = usable[rng.index(n)];
-      sum += values[rng.index(values.size())];
+      const std::size_t t = rng.index(n);
+      sum += values[start[t] + rng.index(start[t + 1] - start[t])];
     }
     means.push_back(sum / static_cast<double>(n));
   }
-  return {quantile(means, 0.025), quantile(std::move(means), 0.975)};
+  return quantiles(std::move(means), 0.025, 0.975);
 }
 
 std::vector<std::string> split_list(const std::string& text) {

@@ -64,15 +64,23 @@ class NormalStream {
   };
 
   explicit NormalStream(std::uint64_t seed);
+  static constexpr std::uint64_t kGolden = 0x9e3779b97f4a7c15ULL;  // SplitMix64's increment
   std::uint64_t next_u64() {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
+    std::uint64_t z = (state_ += kGolden);
     z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
     return z ^ (z >> 31);
   }
-  double uniform();  // in (0, 1)
-  // A uniform index in [0, size), size > 0: the bootstraps' resampling.
+  // In (0, 1): 53 random bits, shifted off 0 so a logarithm of it is finite.
+  double uniform() { return (static_cast<double>(next_u64() >> 11) + 0.5) * 0x1.0p-53; }
+  // A uniform index in [0, size), size > 0: the bootstraps' resampling. Of one value there is
+  // nothing to choose, but the word is still used up (the state advanced as next_u64 does), so
+  // that the stream's later words do not depend on which trials have draws.
   std::size_t index(std::size_t size) {
+    if (size == 1) {
+      state_ += kGolden;
+      return 0;
+    }
     return std::min(size - 1, static_cast<std::size_t>(uniform() * static_cast<double>(size)));
   }
   // N(0, 1). One 64-bit word: the strip from its low 8 bits, the sign from bit 8 and the
@@ -159,6 +167,8 @@ struct Interval {
 // The p-th quantile (0..1) of the finite values, linear between order statistics (numpy's
 // default); NaN when there is none.
 double quantile(std::vector<double> values, double p);
+// quantile(values, p_lo) and quantile(values, p_hi), p_lo <= p_hi, from one copy.
+std::pair<double, double> quantiles(std::vector<double> values, double p_lo, double p_hi);
 // Measurement: the draws' mean and s.d.; lo95/hi95 the basic bootstrap interval
 // [2 estimate - q97.5, 2 estimate - q2.5] of the draws' 2.5/97.5 % quantiles.
 Interval measurement_interval(double estimate, const std::vector<double>& draws);

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <stdexcept>
 
 using namespace quadwalk;
 
@@ -67,4 +70,48 @@ TEST(Fits, MeanAndSampleSd) {
   EXPECT_DOUBLE_EQ(mean({1, 2, 3, 6}), 3.0);
   EXPECT_NEAR(sample_sd({1, 2, 3, 6}), std::sqrt(14.0 / 3.0), 1e-12);
   EXPECT_DOUBLE_EQ(sample_sd({4}), 0.0);
+}
+
+TEST(Fits, ResampledQuadraticsAreTheFitsOfTheResampledPoints) {
+  // The resampler sums each point's precomputed terms in one centring of the whole set; its fit
+  // of a resample (points drawn with repeats) is fit_polynomial's of the same points, to
+  // rounding.
+  const std::vector<double> x = {0.12, 0.18, 0.21, 0.27, 0.33, 0.35, 0.41, 0.48};
+  const std::vector<double> y = {0.41, 0.52, 0.58, 0.61, 0.63, 0.60, 0.57, 0.49};
+  QuadraticResampler r(x, y);
+  const std::vector<std::vector<std::size_t>> resamples = {
+      {0, 1, 2, 3, 4, 5, 6, 7}, {0, 0, 3, 3, 7, 7, 7, 1}, {2, 4, 4, 6}, {5, 6, 7, 7, 7}};
+  for (const auto& pick : resamples) {
+    r.clear();
+    std::vector<double> px, py;
+    for (const std::size_t i : pick) {
+      r.add(i);
+      px.push_back(x[i]);
+      py.push_back(y[i]);
+    }
+    std::array<double, 3> c{};
+    ASSERT_TRUE(r.fit(c));
+    const auto direct = fit_polynomial(px, py, 2);
+    ASSERT_TRUE(direct);
+    for (std::size_t k = 0; k < 3; ++k) {
+      EXPECT_NEAR(c[k], direct->coeffs[k], 1e-9 * std::max(1.0, std::abs(direct->coeffs[k]))) << k;
+    }
+  }
+  // All the points: numpy.polyfit's coefficients (LeastSquaresAgreeWithNumpyPolyfit).
+  r.clear();
+  for (std::size_t i = 0; i < x.size(); ++i) r.add(i);
+  std::array<double, 3> c{};
+  ASSERT_TRUE(r.fit(c));
+  EXPECT_NEAR(c[2], -5.27792634012654, 1e-10);
+  // Two distinct x, however often drawn: singular.
+  r.clear();
+  for (const std::size_t i : {1, 4, 1, 4, 4}) r.add(i);
+  EXPECT_FALSE(r.fit(c));
+  const std::vector<double> two = {0.1, 0.2}, one = {1.0};
+  EXPECT_THROW(QuadraticResampler(two, one), std::invalid_argument);
+}
+
+TEST(Fits, PolynomialValueSumsTheTerms) {
+  EXPECT_DOUBLE_EQ(polynomial_value(std::vector<double>{0.9, -1.5, 2.0}, 0.2), 0.9 - 0.3 + 0.08);
+  EXPECT_DOUBLE_EQ(polynomial_value(std::vector<double>{}, 3.0), 0.0);
 }

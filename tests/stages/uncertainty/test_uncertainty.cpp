@@ -177,6 +177,38 @@ TEST(Quantile, LinearBetweenOrderStatisticsAsNumpy) {
   EXPECT_TRUE(std::isnan(quantile({}, 0.5)));
 }
 
+TEST(Quantile, BothQuantilesFromOneCopyAreEachOnesOwn) {
+  // quantiles(v, lo, hi) selects hi's order statistics first, then lo's among the values
+  // below: for every size, and for positions with the same order statistic (n = 2, where both
+  // 2.5 and 97.5 % fall between the two values), each equals quantile(v, p) bit for bit.
+  NormalStream rng(11);
+  for (const std::size_t n : {1, 2, 3, 5, 40, 41, 1000, 2000}) {
+    std::vector<double> v;
+    for (std::size_t i = 0; i < n; ++i) v.push_back(std::floor(4.0 * rng.normal()));  // ties
+    for (const auto& [lo, hi] : {std::pair{0.025, 0.975}, std::pair{0.5, 0.5}, std::pair{0.0, 1.0},
+                                 std::pair{0.3, 0.31}}) {
+      const auto both = quantiles(v, lo, hi);
+      EXPECT_EQ(both.first, quantile(v, lo)) << n << " " << lo;
+      EXPECT_EQ(both.second, quantile(v, hi)) << n << " " << hi;
+    }
+  }
+  // numpy.quantile([4, 1, 3, 2], [0.025, 0.975]) = [1.075, 3.925]; NaN dropped.
+  EXPECT_EQ(quantiles({4, 1, std::nan(""), 3, 2}, 0.025, 0.975), std::pair(1.075, 3.925));
+  EXPECT_TRUE(std::isnan(quantiles({std::nan("")}, 0.025, 0.975).second));
+}
+
+TEST(NormalStream, AnIndexOfOneUsesUpAWordWithoutDrawingIt) {
+  // index(1) has nothing to choose, yet the stream after it is the stream after one word:
+  // the bootstraps' later picks do not depend on which trials have one value.
+  NormalStream a(21), b(21);
+  EXPECT_EQ(a.index(1), 0U);
+  (void)b.next_u64();
+  EXPECT_EQ(a.next_u64(), b.next_u64());
+  // An index of n is floor(u n) of the word's uniform.
+  NormalStream c(21), d(21);
+  EXPECT_EQ(c.index(7), static_cast<std::size_t>(d.uniform() * 7.0));
+}
+
 TEST(RobustSd, IsTheSdOfNormalDataAndIgnoresAFewOutliers) {
   NormalStream rng(7);
   std::vector<double> v;
