@@ -199,14 +199,17 @@ const std::vector<StudyStage>& study_stages() {
        .outputs = fixed({"trials.csv"}),
        .build = [](StudyBuild& b) { b.put("trials.csv", b.run.trials_csv()); }},
       {.name = "table1",
-       .version = 2,  // the bootstrap intervals of the means (issue 17)
+       // 2: the bootstrap intervals of the means (issue 17); 3: only with the analysis on
+       .version = 3,
        .reads = {StudyInput::trial_rows, StudyInput::dogs, StudyInput::uncertainty},
        .outputs = fixed({"table1.csv"}),
        .build =
            [](StudyBuild& b) { b.put("table1.csv", table1_csv(b.study, b.run.uncertainties())); }},
       // fig4_bands.csv only when some trial has draws (docs/stages/uncertainty.md).
       {.name = "fig4_fits",
-       .version = 3,  // 2: the bootstrap intervals of the fits; 3: their bands (issue 17)
+       // 2: the bootstrap intervals of the fits; 3: their bands (issue 17); 4: the intervals
+       // only with the analysis on
+       .version = 4,
        .reads = {StudyInput::trial_rows, StudyInput::dogs, StudyInput::uncertainty},
        .outputs =
            [](const StudyRun& r) {

@@ -205,7 +205,8 @@ std::string table1_csv(const StudySummary& s, const TrialUncertainties& u) {
       "theta_hind_sd_deg,phase_mean_pct,phase_sd_pct,theta_hind_lo95_deg,theta_hind_hi95_deg,"
       "phase_lo95_pct,phase_hi95_pct\n";
   for (const auto& r : table1(s)) {
-    const Table1Bootstrap b = table1_bootstrap(s, u, r.dog.id);
+    const Table1Bootstrap b =
+        dog_has_draws(s, u, r.dog.id) ? table1_bootstrap(s, u, r.dog.id) : Table1Bootstrap{};
     t1 += csv_text(r.dog.id) + "," + csv_text(r.dog.breed) + "," + csv_text(r.dog.sex) + "," +
           exact(r.dog.mass_kg) + "," + exact(r.dog.hindlimb_m) + "," + exact(r.dog.back_m) + "," +
           exact(r.dog.forelimb_m) + "," + std::to_string(r.n_trials) + "," +
@@ -249,6 +250,7 @@ Fig4Texts fig4_texts(const StudySummary& s, const TrialUncertainties& u) {
   std::string plot_data, plot_cmds, band_cmds;
   std::size_t colour = 0;
   for (const auto& f : f4) {
+    const bool draws = dog_has_draws(s, u, f.dog);  // the dog's uncertainty analysis is on
     // The fit's row, and its band's rows when the dog's trials have draws; returns the band.
     auto fit_row = [&](const char* q, const std::optional<PolyFit>& fit,
                        const std::vector<double>& x) {
@@ -266,7 +268,7 @@ Fig4Texts fig4_texts(const StudySummary& s, const TrialUncertainties& u) {
       // The bootstrap intervals (trials resampled with their own draws; uncertainty_summary.hpp).
       const double x_min = x.empty() ? 0.0 : *lo, x_max = x.empty() ? 0.0 : *hi;
       const double mid = 0.5 * (x_min + x_max);
-      FitBootstrap b = fig4_bootstrap(s, u, f.dog, q, x_min, x_max);
+      FitBootstrap b = draws ? fig4_bootstrap(s, u, f.dog, q, x_min, x_max) : FitBootstrap{};
       for (const auto& [clo, chi] : b.coeffs) fits += "," + csv_number(clo) + "," + csv_number(chi);
       const bool er = std::string(q) == "ER";
       const bool has_max = er && fit && fit->coeffs[2] < 0;

@@ -34,6 +34,13 @@ std::optional<uncertainty::UncertaintyOutput> read_trial_uncertainty(const fs::p
   return std::any_cast<uncertainty::UncertaintyOutput>(decl.read(f.openGroup(decl.name)));
 }
 
+bool dog_has_draws(const StudySummary& s, const TrialUncertainties& u, const std::string& dog) {
+  for (std::size_t i = 0; i < s.trials.size(); ++i) {
+    if (s.trials[i].dog == dog && s.trials[i].ok() && group_of(u, i)) return true;
+  }
+  return false;
+}
+
 Table1Bootstrap table1_bootstrap(const StudySummary& s, const TrialUncertainties& u,
                                  const std::string& dog) {
   constexpr std::size_t theta_q = uncertainty::quantity_index("theta_hind_deg");
@@ -86,9 +93,6 @@ FitBootstrap fig4_bootstrap(const StudySummary& s, const TrialUncertainties& u,
   const std::size_t n = start.size() - 1;
   FitBootstrap out;
   out.with_draws = with_draws;
-  const double nan = std::nan("");
-  out.coeffs.fill({nan, nan});
-  out.froude_at_max = out.slope_mid = {nan, nan};
   if (n < 3) return out;
   constexpr int kResamples = 1000;
   uncertainty::NormalStream rng(uncertainty::draw_seed(1, dog, "fig4_" + quantity, 0));

@@ -4,8 +4,11 @@
 
 #include <array>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "pipeline/lib/summaries.hpp"
 #include "pipeline/lib/uncertainty_stamp.hpp"
@@ -17,11 +20,20 @@ namespace quadwalk {
 std::optional<uncertainty::UncertaintyOutput> read_trial_uncertainty(
     const std::filesystem::path& h5_file);
 
+// An interval not computed (its CSV fields empty).
+inline constexpr std::pair<double, double> kNoInterval = {std::numeric_limits<double>::quiet_NaN(),
+                                                          std::numeric_limits<double>::quiet_NaN()};
+
+// Whether a passed trial of `dog` has an /uncertainty group: the dog's uncertainty analysis is
+// on. Table 1's and Fig. 4's bootstraps are part of that analysis (issue 17: a run without it
+// costs what it cost before it), so without it their intervals are left empty.
+bool dog_has_draws(const StudySummary& s, const TrialUncertainties& u, const std::string& dog);
+
 // Table 1's bootstrap columns of one dog: the 95 % intervals of its mean theta_hind and phase
 // (uncertainty::bootstrap_mean_interval over its passed trials, each with its own draws when
 // its file has an /uncertainty group).
 struct Table1Bootstrap {
-  std::pair<double, double> theta_hind_deg, phase_pct;
+  std::pair<double, double> theta_hind_deg = kNoInterval, phase_pct = kNoInterval;
 };
 Table1Bootstrap table1_bootstrap(const StudySummary& s, const TrialUncertainties& u,
                                  const std::string& dog);
@@ -37,8 +49,8 @@ Table1Bootstrap table1_bootstrap(const StudySummary& s, const TrialUncertainties
 // 2.5/97.5 % quantiles of the resampled fits' values there. Resamples with fewer than three
 // distinct Froude numbers are skipped.
 struct FitBootstrap {
-  std::array<std::pair<double, double>, 3> coeffs;
-  std::pair<double, double> froude_at_max, slope_mid;
+  std::array<std::pair<double, double>, 3> coeffs = {kNoInterval, kNoInterval, kNoInterval};
+  std::pair<double, double> froude_at_max = kNoInterval, slope_mid = kNoInterval;
   // Empty without draws (the band would be the trials' scatter alone: not drawn, Fig. 4 as it
   // was) or when no resample was fitted.
   std::vector<double> band_froude, band_lo95, band_hi95;

@@ -136,14 +136,11 @@ TEST(StudyRun, TablesMatchIndependentValuesAndBrokenTrialFails) {
   EXPECT_NEAR(std::stod(t1[1][9]), sd(theta), 1e-4);
   EXPECT_NEAR(std::stod(t1[1][10]), (phase[0] + phase[1]) / 2, 1e-4);
   EXPECT_NEAR(std::stod(t1[1][11]), sd(phase), 1e-4);
-  // The bootstrap interval of the mean of two trials (no draws): the means of resamples of
-  // {a, b} are a, (a + b) / 2 or b, so its ends are the two trials' values.
+  // The bootstrap intervals of the means belong to the uncertainty analysis (off here): the
+  // columns are there, empty.
   EXPECT_EQ(t1[0][12], "theta_hind_lo95_deg");
-  EXPECT_NEAR(std::stod(t1[1][12]), std::min(theta[0], theta[1]), 1e-4);
-  EXPECT_NEAR(std::stod(t1[1][13]), std::max(theta[0], theta[1]), 1e-4);
-  EXPECT_NEAR(std::stod(t1[1][14]), std::min(phase[0], phase[1]), 1e-4);
-  EXPECT_NEAR(std::stod(t1[1][15]), std::max(phase[0], phase[1]), 1e-4);
   EXPECT_EQ(t1[0][15], "phase_hi95_pct");
+  for (std::size_t c = 12; c <= 15; ++c) EXPECT_EQ(t1[1][c], "") << c;
   EXPECT_EQ(t1[2][7], "1");  // dogB: only the good trial counts
 
   for (const char* f : {"fig4_fits.csv", "fig4_data.csv", "fig4_caption.txt", "report.html",

@@ -207,13 +207,15 @@ TEST(StudyStages, VersionChangeRebuildsTheStageAndTheStagesAfterIt) {
   const StudySummary s = synthetic_study(out.path());
   run_study_stages(s, out.path(), tables_only());
   std::vector<StudyStage> bumped = study_stages();
+  int table1_version = 0;
   for (auto& st : bumped) {
-    if (st.name == "table1") st.version = 3;
+    if (st.name == "table1") table1_version = ++st.version;
   }
+  ASSERT_GT(table1_version, 1);
   // The report comes after table1 (it embeds Table 1).
   EXPECT_EQ(run_study_stages(s, out.path(), tables_only(), bumped).rebuilt,
             (Names{"table1", "report"}));
-  EXPECT_EQ(records(out.path())["stages"]["table1"]["version"], 3);
+  EXPECT_EQ(records(out.path())["stages"]["table1"]["version"], table1_version);
   EXPECT_TRUE(run_study_stages(s, out.path(), tables_only(), bumped).rebuilt.empty());
 
   std::vector<StudyStage> fits_bumped = study_stages();
@@ -221,7 +223,7 @@ TEST(StudyStages, VersionChangeRebuildsTheStageAndTheStagesAfterIt) {
     if (st.name == "fig4_fits") st.version = 7;
   }
   EXPECT_EQ(run_study_stages(s, out.path(), tables_only(), fits_bumped).rebuilt,
-            (Names{"table1", "fig4_fits", "report"}));  // table1 back at version 2
+            (Names{"table1", "fig4_fits", "report"}));  // table1 back at its own version
 }
 
 TEST(StudyStages, FailedStageRecordsNoHashAndIsRetried) {

@@ -134,7 +134,17 @@ TEST(Fig4Bands, WrittenAndDrawnOnlyWithDraws) {
   ASSERT_NE(band, std::string::npos) << with.gnuplot_body;
   EXPECT_LT(band, with.gnuplot_body.find("with points"));
   EXPECT_NE(with.caption.find("fig4_bands.csv"), std::string::npos);
-  EXPECT_EQ(with.fits, none.fits);  // one draw per trial: the same resamples as the values
+  // The fits' intervals come with the analysis: without draws the fields are empty; with them
+  // (one draw per trial, on the exact quadratic 0.1 + 4 Fr - 8 Fr^2) every resample's fit is
+  // the quadratic itself, so each interval is the coefficient twice, and the maximum at
+  // Fr = 4 / 16 = 0.25.
+  EXPECT_NE(none.fits.find("\ndogA,ER,true,6,0.1,4,-8,1,0.1,0.35,,,,,,,0.25,,,,,\n"),
+            std::string::npos)
+      << none.fits;
+  EXPECT_NE(
+      with.fits.find("\ndogA,ER,true,6,0.1,4,-8,1,0.1,0.35,0.1,0.1,4,4,-8,-8,0.25,0.25,0.25,"),
+      std::string::npos)
+      << with.fits;
 }
 
 namespace {
