@@ -17,7 +17,7 @@ trials, on the same machine, in the same invocation. Needs the bench build:
 
 compares two quadwalk binaries instead (e.g. the last release's build and the current one,
 both built the same way): the whole study with -j N and with -j 1 (fresh output folders,
-figures off), a re-run with every trial up to date, and, when each binary has a
+figures off), a re-run with every trial up to date (-j N, then -j 1), and, when each binary has a
 bench/bench_kernels beside it, one trial's chain in process (BM_TrialChain). The two binaries'
 runs alternate (old, new, old, new, ...) so that the shared host's load hits both alike; prints
 each side's median, the ratio new / old of the medians with the range of the per-pair ratios,
@@ -83,10 +83,11 @@ def old_vs_new():
            " ".join("%.2f" % x for x in os.getloadavg())), flush=True)
     verdicts = []
 
-    def line(what, t_old, t_new, note=""):
+    def line(what, t_old, t_new, note="", verdict=True):
         r = statistics.median(t_new) / statistics.median(t_old)
         pairs = sorted(n / o for o, n in zip(t_old, t_new))
-        verdicts.append((what, r))
+        if verdict:
+            verdicts.append((what, r))
         print("%-44s old %8.4f s   new %8.4f s   new/old %5.3f (pairs %.3f-%.3f)  %s" %
               (what, statistics.median(t_old), statistics.median(t_new), r, pairs[0], pairs[-1],
                note), flush=True)
@@ -115,7 +116,9 @@ def old_vs_new():
     def both(what, measured):
         w_old, w_new, c_old, c_new, outs = measured
         line(what + ", wall", w_old, w_new)
-        line(what + ", CPU", c_old, c_new, "(user + system of the run and the workers it reaped)")
+        # Not in the verdict: a binary that leaves its workers unreaped shows only part of its CPU.
+        line(what + ", CPU", c_old, c_new, "(user + system of the run and the workers it reaped)",
+             verdict=False)
         return outs
 
     def study(j):
@@ -129,6 +132,8 @@ def old_vs_new():
     both("study -j 1, empty output folder", alternate(study(1), True))
     # The outputs of the last -j 1 runs stay: every trial is up to date for these.
     both("study -j %d, every trial up to date" % args.jobs, alternate(study(args.jobs), False))
+    # The same in one process: without the workers' start-up (their first-touch page faults).
+    both("study -j 1, every trial up to date", alternate(study(1), False))
     benches = [os.path.join(os.path.dirname(q), "bench", "bench_kernels") for q in (old, new)]
     if all(os.access(b, os.X_OK) for b in benches):
         t_old, t_new = [], []
@@ -141,9 +146,9 @@ def old_vs_new():
     for name, same in identical.items():
         print("summary/%s: %s" % (name, {True: "byte-identical", False: "DIFFERENT",
                                           None: "missing"}[same]))
-    worst = max(r for _, r in verdicts)
-    print("slowest ratio new/old: %.3f (%s)" % (worst, "within 15%" if worst <= 1.15
-                                                   else "MORE than 15% slower"))
+    what, worst = max(verdicts, key=lambda v: v[1])
+    print("slowest wall ratio new/old: %.3f, %s (%s)" %
+          (worst, what, "within 15%" if worst <= 1.15 else "MORE than 15% slower"))
     shutil.rmtree(tmp, ignore_errors=True)
 
 
