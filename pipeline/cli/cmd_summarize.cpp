@@ -78,8 +78,7 @@ void add_summarize_command(CLI::App& app, int& exit_code) {
         throw ConfigError("", "--study", "study file '" + name_only + "' not found");
       }
     }
-    const RunLock lock =
-        lock_out_dir(out, "quadwalk summarize " + opt->out_dir, opt->wait, false);
+    const RunLock lock = lock_out_dir(out, "quadwalk summarize " + opt->out_dir, opt->wait, false);
     CollectedStudy collected = collect_study(out, record ? &*record : nullptr);
     for (const auto& w : collected.warnings) std::cerr << "quadwalk: warning: " << w << "\n";
     StudySummary& s = collected.summary;
@@ -110,10 +109,10 @@ void add_summarize_command(CLI::App& app, int& exit_code) {
     for (const auto& t : s.trials) failed += t.ok() ? 0 : 1;
     std::cerr << "quadwalk: " << s.trials.size() << " trials (" << failed
               << " failed) summarised in " << (out / "summary").string() << "\n";
-    const int missing_code =
-        record ? report_without_result(collected.missing, record->trials.size(),
-                                       record->config_file, out)
-               : 0;
+    const int missing_code = record
+                                 ? report_without_result(collected.missing, record->trials.size(),
+                                                         record->config_file, out)
+                                 : 0;
     exit_code = built.errors.empty() ? missing_code : 1;
   });
 }
