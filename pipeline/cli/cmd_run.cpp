@@ -50,6 +50,9 @@ RunLock lock_out_dir(const std::filesystem::path& out, const std::string& comman
               << describe(h) << "\n";
   };
   RunLock lock = RunLock::acquire(out, command, lo);
+  // A process killed while it took the lock (or wrote the study record) leaves its temporary in
+  // OUT itself, where no trial or summary folder's clean-up looks: removed here, under the lock.
+  remove_stale_temporaries(out);
   if (lock.taken_over() && !quiet) {
     std::cerr << "quadwalk: took over " << lock.file().string() << " from "
               << describe(*lock.taken_over()) << " (that process is gone)\n";

@@ -46,10 +46,17 @@ wait "$waiter" || fail "the waiter exited $?: $(cat "$out/w.txt")"
 # The lock of a dead process of this host is taken over, and said so.
 sh -c 'exit 0' & dead=$!; wait $dead
 write_lock "$dead" 123 "$host"
+# A process killed between writing its lock's temporary and linking it leaves the temporary in
+# OUT: the next run on the OUT removes it; a live process's stays.
+echo x > "$out/o/quadwalk.lock.tmp-$host-$dead"
+echo x > "$out/o/quadwalk.lock.tmp-$host-$$"
 "$bin" run "$dog" -o "$out/o" --no-figures > /dev/null 2> "$out/t.txt" || fail "takeover: $(cat "$out/t.txt")"
 grep -qF "quadwalk: took over $out/o/quadwalk.lock from pid $dead on host $host" "$out/t.txt" ||
   fail "takeover message: $(cat "$out/t.txt")"
 [ ! -e "$out/o/quadwalk.lock" ] || fail "the run left its lock"
+[ ! -e "$out/o/quadwalk.lock.tmp-$host-$dead" ] || fail "a dead process's lock temporary was left"
+[ -e "$out/o/quadwalk.lock.tmp-$host-$$" ] || fail "a live process's lock temporary was removed"
+rm "$out/o/quadwalk.lock.tmp-$host-$$"
 
 # Another host's lock is never taken over; the message says what to do.
 write_lock 1 5 "elsewhere-$host"
