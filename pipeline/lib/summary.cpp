@@ -131,11 +131,15 @@ std::string summary_csv_row(const TrialSummary& s, const std::vector<SummaryFiel
 }
 
 nlohmann::ordered_json summary_json(const TrialSummary& s, const Registry& registry) {
+  return summary_json(s, summary_layout(registry));
+}
+
+nlohmann::ordered_json summary_json(const TrialSummary& s,
+                                    const std::vector<SummaryField>& layout) {
   nlohmann::ordered_json j;
   j["dog"] = s.dog;
   j["trial"] = s.trial;
   j["status"] = s.status;
-  const auto layout = summary_layout(registry);
   for (std::size_t i = 3; i < layout.size(); ++i) {
     const std::string& c = layout[i].name;
     if (c == "flags") {

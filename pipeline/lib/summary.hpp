@@ -59,6 +59,8 @@ std::string csv_text(const std::string& s);
 // Keys = summary_columns(); empty fields are null.
 nlohmann::ordered_json summary_json(const TrialSummary& s,
                                     const Registry& registry = builtin_registry());
+// The same with the layout given (its keys are the layout's names, in its order).
+nlohmann::ordered_json summary_json(const TrialSummary& s, const std::vector<SummaryField>& layout);
 // Inverse of summary_json (missing keys left empty; numbers and texts by their JSON type).
 TrialSummary summary_from_json(const nlohmann::json& j);
 

@@ -297,10 +297,10 @@ Result process(const py::object& trial, const Dog& dog_in, const py::dict& overr
 
 // The summary row as trials.csv has it: numbers as floats (NaN when empty), texts as str.
 py::dict summary_dict(const TrialSummary& s) {
-  const Registry& registry = builtin_registry();
+  const std::vector<SummaryField> layout = summary_layout();
   py::dict d;
-  const nlohmann::ordered_json row = summary_json(s, registry);  // keys: summary_layout's names
-  for (const SummaryField& f : summary_layout(registry)) {
+  const nlohmann::ordered_json row = summary_json(s, layout);
+  for (const SummaryField& f : layout) {
     const nlohmann::ordered_json& v = row.at(f.name);
     if (!v.is_null()) {
       d[py::str(f.name)] = from_json(v);

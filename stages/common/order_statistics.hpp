@@ -12,20 +12,9 @@
 
 namespace quadwalk {
 
-// p in [0, 1]; `v` non-empty (its order is changed, hence taken by value).
-inline double interpolated_quantile(std::vector<double> v, double p) {
-  const double pos = p * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const auto at_lo = v.begin() + static_cast<std::ptrdiff_t>(lo);
-  std::nth_element(v.begin(), at_lo, v.end());
-  const double a = *at_lo;
-  const double b = lo + 1 < v.size() ? *std::min_element(at_lo + 1, v.end()) : a;
-  return a + (pos - static_cast<double>(lo)) * (b - a);
-}
-
-// Two quantiles p_lo <= p_hi of `v` (non-empty), each exactly as interpolated_quantile gives
-// it, from one copy: p_hi's order statistics are selected first, which leaves the smaller
-// values before them, among which p_lo's are then selected. The bootstraps' 95 % intervals.
+// The quantiles p_lo <= p_hi of `v` (non-empty; its order is changed, hence taken by value),
+// from one copy: p_hi's order statistics are selected first, which leaves the smaller values
+// before them, among which p_lo's are then selected. The bootstraps' 95 % intervals.
 inline std::pair<double, double> interpolated_quantiles(std::vector<double> v, double p_lo,
                                                         double p_hi) {
   const std::size_t n = v.size();
@@ -48,6 +37,11 @@ inline std::pair<double, double> interpolated_quantiles(std::vector<double> v, d
   }
   return {a_lo + (pos_lo - static_cast<double>(k_lo)) * (b_lo - a_lo),
           a_hi + (pos_hi - static_cast<double>(k_hi)) * (b_hi - a_hi)};
+}
+
+// One quantile, p in [0, 1]: one selection (the second one above never runs).
+inline double interpolated_quantile(std::vector<double> v, double p) {
+  return interpolated_quantiles(std::move(v), p, p).first;
 }
 
 }  // namespace quadwalk
