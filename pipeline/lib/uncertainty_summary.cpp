@@ -116,8 +116,7 @@ FitBootstrap fig4_bootstrap(const StudySummary& s, const TrialUncertainties& u,
     resampler.clear();
     std::size_t classes = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t t = rng.index(n);
-      const std::size_t p = start[t] + rng.index(start[t + 1] - start[t]);
+      const std::size_t p = uncertainty::pick_grouped(rng, start);
       resampler.add(p);
       if (seen_in[x_class[p]] != b) {
         seen_in[x_class[p]] = b;

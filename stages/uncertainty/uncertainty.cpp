@@ -339,10 +339,7 @@ std::pair<double, double> bootstrap_mean_interval(const std::vector<std::vector<
   means.reserve(static_cast<std::size_t>(resamples));
   for (int b = 0; b < resamples; ++b) {
     double sum = 0.0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t t = rng.index(n);
-      sum += values[start[t] + rng.index(start[t + 1] - start[t])];
-    }
+    for (std::size_t k = 0; k < n; ++k) sum += values[pick_grouped(rng, start)];
     means.push_back(sum / static_cast<double>(n));
   }
   return quantiles(std::move(means), 0.025, 0.975);

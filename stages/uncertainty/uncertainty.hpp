@@ -105,6 +105,14 @@ class NormalStream {
   const Ziggurat* zig_;
 };
 
+// The bootstraps' resampling pick over groups of samples laid end to end, group k's at
+// [start[k], start[k + 1]) (start.front() == 0, no group empty): a group at random, then one of
+// its samples at random. Returns the sample's index.
+inline std::size_t pick_grouped(NormalStream& rng, const std::vector<std::size_t>& start) {
+  const std::size_t g = rng.index(start.size() - 1);
+  return start[g] + rng.index(start[g + 1] - start[g]);
+}
+
 // The seed of draw `draw` of one trial: the configured seed mixed with the dog's and the
 // trial's names (FNV-1a), so trials get independent streams whatever order they run in.
 std::uint64_t draw_seed(long seed, std::string_view dog, std::string_view trial, long draw);

@@ -151,9 +151,6 @@ TEST(UncertaintyStage, DrawsAreDeterministicAndCachedByProvenance) {
   EXPECT_EQ(root_attr(d.h5_file, "run_hash"), root_attr(plain.h5_file, "run_hash"));
 }
 
-// Only the mass varies: the COM's Ep fluctuation m g z does not depend on it (z = the double
-// integral of (Fz - mean Fz) / m), nor do the kinematics; the model's energies all scale with
-// it at a fixed geometry and speed (Ep, the collision losses, and I = m B^2 p (1 - p) / 3).
 // A run reports the /uncertainty stamp of the file it wrote or found up to date, the one the
 // file holds (the study stages take it from there instead of opening every file again), also
 // through a worker process's report.
@@ -191,6 +188,9 @@ TEST(UncertaintyStage, ARunReportsItsFilesStamp) {
   }
 }
 
+// Only the mass varies: the COM's Ep fluctuation m g z does not depend on it (z = the double
+// integral of (Fz - mean Fz) / m), nor do the kinematics; the model's energies all scale with
+// it at a fixed geometry and speed (Ep, the collision losses, and I = m B^2 p (1 - p) / 3).
 TEST(UncertaintyStage, MassDrawsScaleOnlyTheModelsEnergies) {
   const TempDir tmp = TempDir::for_current_test();
   DogConfig dog = dog3_with(12, false);
