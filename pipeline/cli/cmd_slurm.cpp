@@ -13,13 +13,13 @@
 #include <cctype>
 #include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <iostream>
 #include <regex>
 #include <stdexcept>
 
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/lib/batch.hpp"
+#include "pipeline/lib/output_file.hpp"
 #include "stages/common/errors.hpp"
 #include "stages/common/version.hpp"
 
@@ -213,20 +213,15 @@ std::string summary_text(const SlurmJob& j) {
          "exit \"$status\"\n";
 }
 
-// Written whole, then renamed: a submission never reads half a script.
+// Written whole through an OutputFile, then renamed: a submission never reads half a script,
+// and a killed writer's temporary is named like every other output's.
 void write_script(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.string() + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) {
-      throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
-    }
-  }
-  fs::permissions(tmp, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
+  OutputFile out(file);
+  out.write(text);
+  fs::permissions(out.temporary(),
+                  fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                   fs::perm_options::add);
-  fs::rename(tmp, file);
+  out.commit();
 }
 
 // Runs `sbatch --parsable ARGS...` and returns the job id it prints ("id" or "id;cluster").

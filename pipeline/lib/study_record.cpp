@@ -1,12 +1,8 @@
 #include "pipeline/lib/study_record.hpp"
 
 #include <H5Cpp.h>
-#include <stdlib.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <map>
 #include <set>
@@ -15,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pipeline/lib/output_file.hpp"
 #include "pipeline/lib/trial_runner.hpp"
 #include "stages/common/errors.hpp"
 #include "stages/common/h5store.hpp"
@@ -115,29 +112,12 @@ void write_study_record(const fs::path& out_dir, const StudyRecord& record) {
   if (ec) {
     throw std::runtime_error("cannot create " + file.parent_path().string() + ": " + ec.message());
   }
-  // A temporary of its own (mkstemp: created exclusively, unpredictable name), then renamed:
-  // two shards starting together each replace the record whole.
-  std::string tmp = file.string() + ".tmp-XXXXXX";
-  const int fd = ::mkstemp(tmp.data());
-  if (fd < 0)
-    throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(errno));
-  std::size_t done = 0;
-  int err = 0;
-  while (done < text.size()) {
-    const ssize_t k = ::write(fd, text.data() + done, text.size() - done);
-    if (k < 0 && errno == EINTR) continue;
-    if (k <= 0) {
-      err = k < 0 ? errno : EIO;
-      break;
-    }
-    done += static_cast<std::size_t>(k);
-  }
-  if (::close(fd) != 0 && err == 0) err = errno;
-  if (err == 0 && ::rename(tmp.c_str(), file.c_str()) != 0) err = errno;
-  if (err != 0) {
-    ::unlink(tmp.c_str());
-    throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(err));
-  }
+  // Written like every other output (a temporary named by host and pid, then renamed: two
+  // shards starting together each replace the record whole); a temporary left by a writer
+  // killed here is removed by the next run or shard on this host (shards take no lock, so the
+  // clean-up is here, not under the run's lock).
+  remove_stale_temporaries(file.parent_path());
+  write_file_atomically(file, text);
 }
 
 std::optional<StudyRecord> read_study_record(const fs::path& out_dir) {

@@ -50,6 +50,9 @@ write_lock "$dead" 123 "$host"
 # OUT: the next run on the OUT removes it; a live process's stays.
 echo x > "$out/o/quadwalk.lock.tmp-$host-$dead"
 echo x > "$out/o/quadwalk.lock.tmp-$host-$$"
+# Likewise the study record's temporary in OUT/.quadwalk (a run killed while writing it).
+echo x > "$out/o/.quadwalk/study.json.tmp-$host-$dead-0123456789abcdef"
+echo x > "$out/o/.quadwalk/study.json.tmp-$host-$$-0123456789abcdef"
 "$bin" run "$dog" -o "$out/o" --no-figures > /dev/null 2> "$out/t.txt" || fail "takeover: $(cat "$out/t.txt")"
 grep -qF "quadwalk: took over $out/o/quadwalk.lock from pid $dead on host $host" "$out/t.txt" ||
   fail "takeover message: $(cat "$out/t.txt")"
@@ -57,6 +60,11 @@ grep -qF "quadwalk: took over $out/o/quadwalk.lock from pid $dead on host $host"
 [ ! -e "$out/o/quadwalk.lock.tmp-$host-$dead" ] || fail "a dead process's lock temporary was left"
 [ -e "$out/o/quadwalk.lock.tmp-$host-$$" ] || fail "a live process's lock temporary was removed"
 rm "$out/o/quadwalk.lock.tmp-$host-$$"
+[ ! -e "$out/o/.quadwalk/study.json.tmp-$host-$dead-0123456789abcdef" ] ||
+  fail "a dead process's study-record temporary was left"
+[ -e "$out/o/.quadwalk/study.json.tmp-$host-$$-0123456789abcdef" ] ||
+  fail "a live process's study-record temporary was removed"
+rm "$out/o/.quadwalk/study.json.tmp-$host-$$-0123456789abcdef"
 
 # Another host's lock is never taken over; the message says what to do.
 write_lock 1 5 "elsewhere-$host"
