@@ -44,7 +44,7 @@ int root(sunrealtype, N_Vector y, sunrealtype* gout, void* user) {
     return 0;
   }
   try {
-    gout[0] = eval_linkage(*P.m, P.spec->hind_foot_m, P.spec->fore_foot_m, th).phi_rad -
+    gout[0] = eval_linkage(*P.m, P.spec->hind_foot_m, P.spec->fore_foot_m, th).phi_rad() -
               P.spec->end_angle_rad;
   } catch (const NumericsError&) {
     return -1;

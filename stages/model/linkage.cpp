@@ -12,9 +12,6 @@ namespace {
 Eigen::Vector2d unit(double a) {
   return {std::sin(a), std::cos(a)};
 }  // from vertical
-Eigen::Vector2d dunit(double a) {
-  return {std::cos(a), -std::sin(a)};
-}  // d(unit)/da
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
@@ -56,23 +53,27 @@ LinkageState eval_linkage(const Morphology& m, double hind_foot_m, double fore_f
   const double Lh = m.hindlimb_m, Lf = m.forelimb_m, B = m.back_m;
   LinkageState s;
   s.theta_rad = theta_rad;
-  const Eigen::Vector2d H = Eigen::Vector2d(hind_foot_m, 0.0) + Lh * unit(theta_rad);
-  const Eigen::Vector2d H1 = Lh * dunit(theta_rad);
-  const Eigen::Vector2d H2 = -Lh * unit(theta_rad);
+  s.fore_foot_m = fore_foot_m;
+  const Eigen::Vector2d uh = unit(theta_rad);
+  const Eigen::Vector2d H = Eigen::Vector2d(hind_foot_m, 0.0) + Lh * uh;
+  const Eigen::Vector2d H1 = Lh * Eigen::Vector2d(uh.y(), -uh.x());  // Lh dunit(theta)
+  const Eigen::Vector2d H2 = -Lh * uh;
   const Eigen::Vector2d F(fore_foot_m, 0.0);
 
   // Fore angle: |F + Lf u(phi) - H| = B with w = H - F = |w| u(alpha) gives
-  // cos(phi - alpha) = (Lf^2 + |w|^2 - B^2) / (2 Lf |w|); the shoulder ahead of the hip is
-  // the root phi = alpha + acos(.).
+  // cos(phi - alpha) = c = (Lf^2 + |w|^2 - B^2) / (2 Lf |w|); the shoulder ahead of the hip is
+  // the root phi = alpha + acos(c). Its direction u(phi) is u(alpha) = w / |w| turned by that
+  // angle, whose cosine is c and sine sqrt((1 - c)(1 + c)): no angle is needed.
   const Eigen::Vector2d w = H - F;
   const double wn = w.norm();
   require(wn > 1e-12, "linkage degenerate: hip over the fore foot");
   const double c = (Lf * Lf + wn * wn - B * B) / (2.0 * Lf * wn);
   require(std::abs(c) <= 1.0,
           "the 4-bar linkage cannot close (legs, back and foot spacing incompatible)");
-  const double alpha = std::atan2(w.x(), w.y());
-  const double phi = alpha + std::acos(c);
-  const Eigen::Vector2d u = unit(phi), uf = dunit(phi);
+  const double sn = std::sqrt((1.0 - c) * (1.0 + c));
+  const Eigen::Vector2d ua = w / wn;  // (sin alpha, cos alpha)
+  const Eigen::Vector2d u(ua.x() * c + ua.y() * sn, ua.y() * c - ua.x() * sn);
+  const Eigen::Vector2d uf(u.y(), -u.x());  // dunit(phi)
   const Eigen::Vector2d S = F + Lf * u;
   const Eigen::Vector2d d = S - H;
 
@@ -84,18 +85,25 @@ LinkageState eval_linkage(const Morphology& m, double hind_foot_m, double fore_f
   const double phi2 = (-d1.dot(d1) + Lf * phi1 * phi1 * d.dot(u) + d.dot(H2)) / den;
   const Eigen::Vector2d d2 = Lf * (uf * phi2 - u * phi1 * phi1) - H2;
 
-  s.phi_rad = phi;
   s.dphi = phi1;
   s.hip_m = H;
   s.shoulder_m = S;
   s.com_m = H + m.p * d;
   s.dcom = H1 + m.p * d1;
   s.d2com = H2 + m.p * d2;
-  s.beta_rad = std::atan2(d.y(), d.x());
   const double B2 = d.squaredNorm();
   s.dbeta = cross(d, d1) / B2;
   s.d2beta = cross(d, d2) / B2;
   return s;
+}
+
+double LinkageState::phi_rad() const {
+  return std::atan2(shoulder_m.x() - fore_foot_m, shoulder_m.y());
+}
+
+double LinkageState::beta_rad() const {
+  const Eigen::Vector2d d = shoulder_m - hip_m;
+  return std::atan2(d.y(), d.x());
 }
 
 StepGeometry step_geometry(const Morphology& m, double theta_hind_rad, double phase_pct) {

@@ -33,12 +33,19 @@ double body_inertia_kgm2(const Morphology& m);
 // The linkage and its first and second derivatives with respect to theta, for one pair of
 // stance feet. All positions in metres in the frame where the ground is z = 0.
 struct LinkageState {
-  double theta_rad = 0;  // hind leg angle
-  double phi_rad = 0;    // fore leg angle
-  double dphi = 0;       // d(phi)/d(theta)
+  double theta_rad = 0;    // hind leg angle
+  double fore_foot_m = 0;  // x of the fore foot the state was closed on
+  double dphi = 0;         // d(phi)/d(theta)
   Eigen::Vector2d hip_m{0, 0}, shoulder_m{0, 0};
   Eigen::Vector2d com_m{0, 0}, dcom{0, 0}, d2com{0, 0};  // r, dr/dtheta, d2r/dtheta2
-  double beta_rad = 0, dbeta = 0, d2beta = 0;            // back pitch (shoulder up > 0)
+  double dbeta = 0, d2beta = 0;                          // of the back pitch beta
+
+  // The two angles, from the positions when asked: the closure itself needs neither (it works
+  // with the fore leg's direction, without an inverse trigonometric call), and the model's
+  // scans evaluate the linkage about a thousand times per run for positions and derivatives
+  // alone.
+  double phi_rad() const;   // fore leg angle from the vertical (the shoulder ahead of the foot > 0)
+  double beta_rad() const;  // back pitch (shoulder up > 0)
 };
 
 // Closes the linkage at hind angle theta with the hind foot at x = hind_foot_m and the fore

@@ -215,16 +215,22 @@ StrideSeries sample_stride(const ModelOutput& out, const std::vector<double>& t)
                   &s.az_mps2, &s.Fx_N, &s.Fz_N, &s.Ep_J, &s.Ek_J, &s.Erot_J, &s.body_angle_rad}) {
     v->resize(n);
   }
+  // A sample at a contact instant belongs to what starts there (the next stride, step or
+  // segment). The observed stride's time base puts a sample at the second hind contact whenever
+  // the stride spans an even number of sample intervals, and the instants are sums of computed
+  // durations: "at" means within 1e-9 of the stride, far below any sampling interval, so that
+  // the last bit of a duration does not decide on which side of a contact the sample falls.
+  const double at = 1e-9 * T;
   for (std::size_t i = 0; i < n; ++i) {
-    const double kstride = std::floor(t[i] / T);
+    const double kstride = std::floor((t[i] + at) / T);
     double tau = t[i] - kstride * T;
     int step = 0;
-    if (tau >= t_step) {
+    if (tau >= t_step - at) {
       step = 1;
       tau -= t_step;
     }
     tau = std::clamp(tau, 0.0, t_step);
-    const int k = (tau < tF) ? 0 : 1;
+    const int k = (tau < tF - at) ? 0 : 1;
     const SegmentTable& tb = seg[k];
     const double ts = std::clamp(k == 0 ? tau : tau - tF, 0.0, tb.duration_s);
     // theta(t) by cubic Hermite interpolation of the table, with the exact rates at its nodes.
@@ -257,7 +263,7 @@ StrideSeries sample_stride(const ModelOutput& out, const std::vector<double>& t)
     s.Ep_J[i] = mg * st.com_m.y();
     s.Ek_J[i] = 0.5 * m * (s.vx_mps[i] * s.vx_mps[i] + s.vz_mps[i] * s.vz_mps[i]);
     s.Erot_J[i] = 0.5 * I * st.dbeta * st.dbeta * w2;
-    s.body_angle_rad[i] = st.beta_rad;
+    s.body_angle_rad[i] = st.beta_rad();
   }
   // Contact impulses: each (and its images in other strides) into the sample whose interval,
   // half-way to its neighbours, holds it.

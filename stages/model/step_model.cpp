@@ -71,7 +71,7 @@ StepModel::StepModel(const Morphology& m, double theta_hind_rad, double phase_pc
         const LinkageState cur = state(k, nodes[j]);
         node_z_[k].push_back(cur.com_m.y());
         node_M_[k].push_back(M(cur));
-        const double dbeta = cur.beta_rad - prev.beta_rad;
+        const double dbeta = cur.beta_rad() - prev.beta_rad();
         inc_num_[k].push_back(m.mass_kg * (cur.com_m - prev.com_m).squaredNorm() +
                               I_ * dbeta * dbeta);
         const double zmid = 0.5 * (cur.com_m.y() + prev.com_m.y());

@@ -25,7 +25,29 @@ TEST(Linkage, ClosesWithLegAndBackLengths) {
     EXPECT_GT(s.shoulder_m.y(), 0.0);
     // COM at fraction p from hip to shoulder.
     EXPECT_NEAR((s.com_m - s.hip_m).norm(), m.p * m.back_m, 1e-12);
-    EXPECT_NEAR(std::sin(s.phi_rad), (s.shoulder_m.x() - 0.55) / m.forelimb_m, 1e-12);
+    EXPECT_NEAR(std::sin(s.phi_rad()), (s.shoulder_m.x() - 0.55) / m.forelimb_m, 1e-12);
+  }
+}
+
+// The closure turns w / |w| by acos(c) without computing an angle; the angle form it replaced,
+// phi = alpha + acos(c) with alpha the direction of w = H - F from the vertical, evaluated here
+// with the trigonometric functions, must give the same shoulder and fore leg angle.
+TEST(Linkage, FootDirectionMatchesTheAngleForm) {
+  const Morphology m = dog3();
+  for (const double gap : {0.45, 0.55, 0.62}) {
+    for (double th = -0.4; th <= 0.4; th += 0.025) {
+      const LinkageState s = eval_linkage(m, 0.0, gap, th);
+      const double Hx = m.hindlimb_m * std::sin(th), Hz = m.hindlimb_m * std::cos(th);
+      const double wx = Hx - gap, wz = Hz, wn = std::hypot(wx, wz);
+      const double c =
+          (m.forelimb_m * m.forelimb_m + wn * wn - m.back_m * m.back_m) / (2.0 * m.forelimb_m * wn);
+      const double phi = std::atan2(wx, wz) + std::acos(c);
+      EXPECT_NEAR(s.phi_rad(), phi, 1e-13) << "theta " << th << ", gap " << gap;
+      EXPECT_NEAR(s.shoulder_m.x(), gap + m.forelimb_m * std::sin(phi), 1e-14);
+      EXPECT_NEAR(s.shoulder_m.y(), m.forelimb_m * std::cos(phi), 1e-14);
+      const Eigen::Vector2d d = s.shoulder_m - s.hip_m;
+      EXPECT_NEAR(s.beta_rad(), std::atan2(d.y(), d.x()), 1e-15);
+    }
   }
 }
 
@@ -42,9 +64,9 @@ TEST(Linkage, AnalyticDerivativesMatchFiniteDifferences) {
     EXPECT_NEAR(s.dcom.y(), d1.y(), 1e-8);
     EXPECT_NEAR(s.d2com.x(), d2.x(), 1e-4);
     EXPECT_NEAR(s.d2com.y(), d2.y(), 1e-4);
-    EXPECT_NEAR(s.dphi, (b.phi_rad - a.phi_rad) / (2 * h), 1e-8);
-    EXPECT_NEAR(s.dbeta, (b.beta_rad - a.beta_rad) / (2 * h), 1e-8);
-    EXPECT_NEAR(s.d2beta, (b.beta_rad - 2 * s.beta_rad + a.beta_rad) / (h * h), 1e-4);
+    EXPECT_NEAR(s.dphi, (b.phi_rad() - a.phi_rad()) / (2 * h), 1e-8);
+    EXPECT_NEAR(s.dbeta, (b.beta_rad() - a.beta_rad()) / (2 * h), 1e-8);
+    EXPECT_NEAR(s.d2beta, (b.beta_rad() - 2 * s.beta_rad() + a.beta_rad()) / (h * h), 1e-4);
   }
 }
 
@@ -82,16 +104,16 @@ TEST(StepGeometry, ForeSweepMatchesHindStep) {
   EXPECT_NEAR(2 * m.forelimb_m * std::sin(g.theta_fore_rad), g.step_m, 1e-14);
   // The fore leg is at theta_fore* at hind contact and reaches +theta_fore at theta_contact.
   const LinkageState s0 = eval_linkage(m, 0.0, g.foot_gap_m, -g.theta_hind_rad);
-  EXPECT_NEAR(s0.phi_rad, g.theta_fore_star_rad, 1e-12);
+  EXPECT_NEAR(s0.phi_rad(), g.theta_fore_star_rad, 1e-12);
   const LinkageState sc = eval_linkage(m, 0.0, g.foot_gap_m, g.theta_contact_rad);
-  EXPECT_NEAR(sc.phi_rad, g.theta_fore_rad, 1e-12);
+  EXPECT_NEAR(sc.phi_rad(), g.theta_fore_rad, 1e-12);
   // ... where the next fore foot, a step ahead, takes over at -theta_fore at the same shoulder.
   const LinkageState sn = eval_linkage(m, 0.0, g.foot_gap_m + g.step_m, g.theta_contact_rad);
-  EXPECT_NEAR(sn.phi_rad, -g.theta_fore_rad, 1e-12);
+  EXPECT_NEAR(sn.phi_rad(), -g.theta_fore_rad, 1e-12);
   EXPECT_NEAR((sn.com_m - sc.com_m).norm(), 0.0, 1e-12);
   // The step closes: at +theta_hind the configuration is the start shifted by one step.
   const LinkageState se = eval_linkage(m, 0.0, g.foot_gap_m + g.step_m, g.theta_hind_rad);
-  EXPECT_NEAR(se.phi_rad, g.theta_fore_star_rad, 1e-12);
+  EXPECT_NEAR(se.phi_rad(), g.theta_fore_star_rad, 1e-12);
   EXPECT_NEAR(se.com_m.x() - s0.com_m.x(), g.step_m, 1e-12);
   EXPECT_NEAR(se.com_m.y(), s0.com_m.y(), 1e-12);
 }

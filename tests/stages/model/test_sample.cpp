@@ -56,6 +56,36 @@ TEST(SampleStride, MeanForcesAreWeightAndZeroOverAStride) {
   }
 }
 
+// A sample at a contact instant is the state after the contact, whichever side of the
+// computed instant its time falls by the last bit: at the second hind contact the hind leg has
+// swung back to -theta_hind (Eq. 2's sweep starts again), at the fore contact the fore foot has
+// changed (the COM velocity jumps there), and at the stride's end the next stride has begun.
+TEST(SampleStride, ASampleAtAContactIsTheStateAfterIt) {
+  ModelParams p;
+  p.strategy = Strategy::after_fore;
+  const ModelOutput o = run_model(input_at(dog3(), 24.8, 13.0, 0.25), p);
+  const double tF = o.segments[0].duration_s;
+  const double t_step = tF + o.segments[1].duration_s;
+  const double T = 2.0 * t_step;
+  const double th = o.geometry.theta_hind_rad;
+  auto at = [&](double t) { return sample_stride(o, {t}); };
+  for (const double t : {t_step, std::nextafter(t_step, 0.0), std::nextafter(t_step, 1.0)}) {
+    EXPECT_NEAR(at(t).hind_angle_rad[0], -th, 1e-12) << t - t_step;
+  }
+  // Well before the contact the leg is still near +theta_hind.
+  EXPECT_GT(at(t_step - 1e-4 * T).hind_angle_rad[0], th - 1e-2);
+  // After the fore contact vx has jumped; a sample at the instant has the jumped value.
+  const double vx_after = at(tF + 1e-7 * T).vx_mps[0];
+  const double vx_before = at(tF - 1e-7 * T).vx_mps[0];
+  ASSERT_GT(std::abs(vx_after - vx_before), 1e-3);
+  for (const double t : {tF, std::nextafter(tF, 0.0), std::nextafter(tF, 1.0)}) {
+    EXPECT_NEAR(at(t).vx_mps[0], vx_after, 1e-4) << t - tF;
+  }
+  for (const double t : {T, std::nextafter(T, 0.0), std::nextafter(T, 10.0)}) {
+    EXPECT_NEAR(at(t).hind_angle_rad[0], -th, 1e-12) << t - T;
+  }
+}
+
 // Without its own series the run gives the same results (the series is sampled last, from
 // them) and the same samples when the caller asks sample_stride for them.
 TEST(SampleStride, OwnSeriesIsOptionalAndChangesNothingElse) {
