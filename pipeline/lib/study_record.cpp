@@ -107,11 +107,8 @@ void write_study_record(const fs::path& out_dir, const StudyRecord& record) {
   const std::string text = j.dump(2) + "\n";
 
   const fs::path file = study_record_file(out_dir);
-  std::error_code ec;
-  fs::create_directories(file.parent_path(), ec);
-  if (ec) {
-    throw std::runtime_error("cannot create " + file.parent_path().string() + ": " + ec.message());
-  }
+  // Its folder made like a dog's: a link planted there that leads outside OUT is refused.
+  output_folder(out_dir, file.parent_path().filename().string());
   // Written like every other output (a temporary named by host and pid, then renamed: two
   // shards starting together each replace the record whole); a temporary left by a writer
   // killed here is removed by the next run or shard on this host (shards take no lock, so the

@@ -134,7 +134,7 @@ TEST(SafetyFiles, PlantedLinksAreReplacedAndTheirTargetsOutsideAreUnchanged) {
 TEST(SafetyFiles, OutputFoldersThatLinkOutsideOutAreRefusedBeforeAnyWork) {
   const TempDir tmp = TempDir::for_current_test();
   const fs::path study = make_study(tmp.path(), "dogA", {"trial_01"});
-  for (const std::string sub : {"dogA", "summary"}) {
+  for (const std::string sub : {"dogA", "summary", ".quadwalk"}) {
     const fs::path out = tmp / ("out_" + sub);
     const fs::path elsewhere = tmp / ("elsewhere_" + sub);
     fs::create_directories(out);
