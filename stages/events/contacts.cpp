@@ -74,12 +74,19 @@ FootContacts detect_contacts(const Eigen::MatrixXd& foot_m, double rate_hz, doub
   const double dt = 1.0 / rate_hz;
   auto time_of = [&](Eigen::Index i) { return t0_s + static_cast<double>(i) * dt; };
 
+  // Column by column (the matrix is column-major): x, y and z of sample i are x[i], y[i], z[i].
+  const double* x = foot_m.col(0).data();
+  const double* y = foot_m.col(1).data();
+  const double* z = foot_m.col(2).data();
   std::vector<char> valid(static_cast<std::size_t>(n), 0);
   std::vector<double> heights;
+  heights.reserve(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i) {
-    if (foot_m.row(i).allFinite()) {
+    bool finite = true;
+    for (Eigen::Index c = 0; c < foot_m.cols(); ++c) finite = finite && std::isfinite(foot_m(i, c));
+    if (finite) {
       valid[static_cast<std::size_t>(i)] = 1;
-      heights.push_back(foot_m(i, 2));
+      heights.push_back(z[i]);
     }
   }
   out.valid_samples = static_cast<long>(heights.size());
@@ -98,18 +105,21 @@ FootContacts detect_contacts(const Eigen::MatrixXd& foot_m, double rate_hz, doub
     if (!is_valid(i)) continue;
     const bool prev = is_valid(i - 1);
     const bool next = is_valid(i + 1);
-    Eigen::Vector2d v;
+    double vx, vy;
     if (prev && next) {  // central difference where both neighbours exist
-      v = (foot_m.row(i + 1).head<2>() - foot_m.row(i - 1).head<2>()).transpose() / (2.0 * dt);
+      vx = (x[i + 1] - x[i - 1]) / (2.0 * dt);
+      vy = (y[i + 1] - y[i - 1]) / (2.0 * dt);
     } else if (next) {  // one-sided at the edge of a gap or of the record
-      v = (foot_m.row(i + 1).head<2>() - foot_m.row(i).head<2>()).transpose() / dt;
+      vx = (x[i + 1] - x[i]) / dt;
+      vy = (y[i + 1] - y[i]) / dt;
     } else if (prev) {
-      v = (foot_m.row(i).head<2>() - foot_m.row(i - 1).head<2>()).transpose() / dt;
+      vx = (x[i] - x[i - 1]) / dt;
+      vy = (y[i] - y[i - 1]) / dt;
     } else {
       continue;  // an isolated sample has no speed
     }
-    const double speed_term = v.norm() / p.contact_speed_mps;
-    const double height_term = (foot_m(i, 2) - z_stance) / p.contact_height_m;
+    const double speed_term = std::sqrt(vx * vx + vy * vy) / p.contact_speed_mps;
+    const double height_term = (z[i] - z_stance) / p.contact_height_m;
     margin[static_cast<std::size_t>(i)] = std::max(speed_term, height_term) - 1.0;
   }
 
