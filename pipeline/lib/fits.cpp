@@ -22,12 +22,6 @@ double PolyFit::operator()(double x) const {
 
 namespace {
 
-double mean_of(std::span<const double> v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return v.empty() ? std::nan("") : s / static_cast<double>(v.size());
-}
-
 // The least-squares fit with m coefficients (degree m - 1), m a constant so that its small
 // loops unroll, in the centred and scaled abscissa u = (x - xm) / xs: b in powers of u.
 template <int m>
@@ -79,7 +73,7 @@ bool solve_in_u(std::span<const double> x, std::span<const double> y, FitInU<m>&
   // In u in [-1, 1] the normal equations of a fit of low degree are well conditioned (for
   // points spread over the range, about as well as the design itself is in x), so they are
   // solved directly: a fit is a few dozen operations.
-  f.xm = mean_of(x);
+  f.xm = mean(x);
   f.xs = 1e-300;
   for (double v : x) f.xs = std::max(f.xs, std::abs(v - f.xm));
   // G b = r with G = sum phi phi^T and r = sum y phi.
@@ -119,7 +113,7 @@ std::optional<PolyFit> fit_with(const std::vector<double>& x, const std::vector<
   fit.n = static_cast<int>(x.size());
   fit.coeffs.resize(static_cast<std::size_t>(m));
   coefficients_in_x<m>(f, fit.coeffs);
-  const double ym = mean_of(y);
+  const double ym = mean(y);
   double ss_res = 0.0, ss_tot = 0.0;
   for (std::size_t i = 0; i < x.size(); ++i) {
     const std::array<double, m> phi = f.phi(x[i]);
@@ -137,7 +131,7 @@ std::optional<PolyFit> fit_with(const std::vector<double>& x, const std::vector<
 QuadraticResampler::QuadraticResampler(std::span<const double> x, std::span<const double> y) {
   if (x.size() != y.size())
     throw std::invalid_argument("QuadraticResampler: x and y differ in size");
-  xm_ = mean_of(x);
+  xm_ = mean(x);
   for (double v : x) xs_ = std::max(xs_, std::abs(v - xm_));
   terms_.reserve(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) {
@@ -178,8 +172,10 @@ std::optional<PolyFit> fit_polynomial(const std::vector<double>& x, const std::v
   }
 }
 
-double mean(const std::vector<double>& v) {
-  return mean_of(v);
+double mean(std::span<const double> v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return v.empty() ? std::nan("") : s / static_cast<double>(v.size());
 }
 
 double sample_sd(const std::vector<double>& v) {

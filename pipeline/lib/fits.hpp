@@ -53,7 +53,7 @@ class QuadraticResampler {
 double polynomial_value(std::span<const double> coeffs, double x);
 
 // Sample mean and standard deviation (n - 1 in the denominator; 0 for n = 1).
-double mean(const std::vector<double>& v);
+double mean(std::span<const double> v);
 double sample_sd(const std::vector<double>& v);
 
 }  // namespace quadwalk

@@ -108,12 +108,12 @@ void write_study_record(const fs::path& out_dir, const StudyRecord& record) {
 
   const fs::path file = study_record_file(out_dir);
   // Its folder made like a dog's: a link planted there that leads outside OUT is refused.
-  output_folder(out_dir, file.parent_path().filename().string());
+  const fs::path dir = output_folder(out_dir, file.parent_path().filename().string());
   // Written like every other output (a temporary named by host and pid, then renamed: two
   // shards starting together each replace the record whole); a temporary left by a writer
   // killed here is removed by the next run or shard on this host (shards take no lock, so the
   // clean-up is here, not under the run's lock).
-  remove_stale_temporaries(file.parent_path());
+  remove_stale_temporaries(dir);
   write_file_atomically(file, text);
 }
 

@@ -240,14 +240,13 @@ void keep_finite(std::vector<double>& v) {
 }
 }  // namespace
 
-double quantile(std::vector<double> v, double p) {
-  keep_finite(v);
-  return v.empty() ? kNaN : interpolated_quantile(std::move(v), p);
-}
-
 std::pair<double, double> quantiles(std::vector<double> v, double p_lo, double p_hi) {
   keep_finite(v);
   return v.empty() ? std::pair{kNaN, kNaN} : interpolated_quantiles(std::move(v), p_lo, p_hi);
+}
+
+double quantile(std::vector<double> v, double p) {
+  return quantiles(std::move(v), p, p).first;
 }
 
 Interval measurement_interval(double estimate, const std::vector<double>& draws) {

@@ -67,7 +67,7 @@ TEST(Fits, TooFewOrDegeneratePoints) {
 }
 
 TEST(Fits, MeanAndSampleSd) {
-  EXPECT_DOUBLE_EQ(mean({1, 2, 3, 6}), 3.0);
+  EXPECT_DOUBLE_EQ(mean(std::vector<double>{1, 2, 3, 6}), 3.0);
   EXPECT_NEAR(sample_sd({1, 2, 3, 6}), std::sqrt(14.0 / 3.0), 1e-12);
   EXPECT_DOUBLE_EQ(sample_sd({4}), 0.0);
 }
