@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstring>
 #include <deque>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -286,8 +287,25 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
     return result;
   }
 
+  // The leading trials whose files are up to date are reported from here, one after the other
+  // as -j 1 would: the check is a hash of the inputs and a read of one attribute, and a study
+  // with nothing to compute then starts no worker at all (a worker's start-up, the fork and its
+  // first use of memory, costs more than the check). Workers take over from the first trial
+  // that needs work, to the end, up to date or not: a resumed study is current up to where it
+  // stopped, a changed setting makes the first trial stale already.
+  std::size_t next = 0;  // the next job never handed out
+  while (!options.force && next < jobs.size()) {
+    throw_if_interrupted();
+    std::optional<TrialRun> current =
+        up_to_date_run(jobs[next].trial_dir, *jobs[next].dog, options.out_dir / jobs[next].dog->id);
+    if (!current) break;
+    finish(next, std::move(*current));
+    ++next;
+  }
+  if (next == jobs.size()) return result;
+
   const std::size_t n_workers =
-      std::min(jobs.size(), static_cast<std::size_t>(std::max(1, options.jobs)));
+      std::min(jobs.size() - next, static_cast<std::size_t>(std::max(1, options.jobs)));
 
   const ScopedIgnoreSigpipe ignore_sigpipe;
   std::vector<fs::path> out_dirs;
@@ -296,7 +314,6 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
     if (std::find(out_dirs.begin(), out_dirs.end(), d) == out_dirs.end()) out_dirs.push_back(d);
   }
 
-  std::size_t next = 0;               // the next job never handed out
   std::vector<std::size_t> requeued;  // jobs given back: their worker never started them
   auto jobs_left = [&] { return !requeued.empty() || next < jobs.size(); };
   auto take_job = [&]() -> std::size_t {
@@ -365,6 +382,7 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
     ::close(job_pipe[0]);
     ::close(result_pipe[1]);
     workers.push_back(Worker{pid, job_pipe[1], result_pipe[0], {}, {}});
+    ++result.workers_started;
     return true;
   };
 

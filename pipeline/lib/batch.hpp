@@ -29,6 +29,7 @@ struct BatchOptions {
 struct BatchResult {
   std::vector<TrialRun> runs;  // one per job, in job order
   int failed = 0;
+  int workers_started = 0;  // worker processes forked (none for -j 1 or nothing to compute)
 };
 
 // Every trial of the study, dogs in the study's order, trials sorted by

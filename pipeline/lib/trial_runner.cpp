@@ -84,6 +84,23 @@ bool group_fresh(const H5::H5File& file, const Provenance& expected) {
   return h5::has_attr(g, "input_hash") && h5::attr_string(g, "input_hash") == expected.input_hash;
 }
 
+// When the file's stored run_hash is the one `expected` gives, `run` becomes the run the file
+// stands for (its summary row and /uncertainty stamp, every stage reused) and true is returned;
+// else `run` is left as it was.
+bool stored_run_if_current(const H5::H5File& file, const std::vector<Provenance>& expected,
+                           TrialRun& run) {
+  const H5::Group root = file.openGroup("/");
+  if (!h5::has_attr(root, "run_hash") ||
+      h5::attr_string(root, "run_hash") != run_hash_of(expected)) {
+    return false;
+  }
+  run.summary = summary_from_json(nlohmann::json::parse(h5::attr_string(root, "summary_json")));
+  run.up_to_date = true;
+  run.uncertainty = uncertainty_stamp(file);
+  for (const auto& p : expected) run.reused.push_back(p.stage);
+  return true;
+}
+
 // The row of a failed trial: its names and the reason, no numbers.
 TrialSummary failed_row(const TrialSummary& s, const std::string& status) {
   TrialSummary failed;
@@ -207,15 +224,7 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
   if (!options.force && fs::exists(run.h5_file, ec)) {
     try {
       old.emplace(run.h5_file.string(), H5F_ACC_RDONLY);
-      const H5::Group old_root = old->openGroup("/");
-      if (h5::has_attr(old_root, "run_hash") && h5::attr_string(old_root, "run_hash") == run_hash) {
-        run.summary =
-            summary_from_json(nlohmann::json::parse(h5::attr_string(old_root, "summary_json")));
-        run.up_to_date = true;
-        run.uncertainty = uncertainty_stamp(*old);
-        for (const auto& p : expected) run.reused.push_back(p.stage);
-        return run;
-      }
+      if (stored_run_if_current(*old, expected, run)) return run;
       for (std::size_t i = 0; i < expected.size(); ++i) fresh[i] = group_fresh(*old, expected[i]);
     } catch (const H5::Exception&) {
       old.reset();  // unreadable: recompute everything
@@ -301,6 +310,30 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
     s = failed_row(s, std::string("failed: ") + e.what());
   }
   return run;
+}
+
+std::optional<TrialRun> up_to_date_run(const fs::path& trial_dir, const DogConfig& dog,
+                                       const fs::path& out_dir) {
+  TrialRun run;
+  run.summary.dog = dog.id;
+  run.summary.trial = trial_name(trial_dir);
+  for (const std::string* name : {&run.summary.dog, &run.summary.trial}) {
+    if (!unsafe_name_reason(*name).empty()) return std::nullopt;  // process_trial says why
+  }
+  run.h5_file = out_dir / (run.summary.trial + ".h5");
+  std::error_code ec;
+  if (!fs::is_regular_file(run.h5_file, ec)) return std::nullopt;
+  // Any fault (an input gone, the file unreadable) is process_trial's to report.
+  try {
+    h5::configure_library();
+    FileCache files;
+    const std::vector<Provenance> expected = expected_provenance(trial_dir, dog, files);
+    const H5::H5File old(run.h5_file.string(), H5F_ACC_RDONLY);
+    if (stored_run_if_current(old, expected, run)) return run;
+  } catch (const std::exception&) {
+  } catch (const H5::Exception&) {
+  }
+  return std::nullopt;
 }
 
 }  // namespace quadwalk

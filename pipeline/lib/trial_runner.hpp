@@ -70,6 +70,14 @@ std::vector<Provenance> expected_provenance(const std::filesystem::path& trial_d
 TrialRun process_trial(const std::filesystem::path& trial_dir, const DogConfig& dog,
                        const std::filesystem::path& out_dir, const TrialOptions& options = {});
 
+// The run process_trial would report for a trial whose file out_dir/<trial>.h5 is up to date
+// (its run hash matches these inputs, settings and code): the stored summary row, nothing
+// computed or written. nullopt when there is no such file, it is stale, or anything cannot be
+// read (process_trial then computes the trial and reports any fault). What lets a batch whose
+// trials are all current start no worker process.
+std::optional<TrialRun> up_to_date_run(const std::filesystem::path& trial_dir, const DogConfig& dog,
+                                       const std::filesystem::path& out_dir);
+
 // The pieces of a trial file, shared by process_trial and the Python module's to_hdf5 so both
 // write the same file. start_trial_file: an in-memory file with the root attributes (dog,
 // trial, morphology, versions); write_stage_group: one stage's group with its provenance;

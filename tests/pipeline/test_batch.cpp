@@ -1,7 +1,8 @@
 // The batch's worker processes (pipeline/lib/batch.cpp): every job gets exactly one result, in
 // job order, whatever the number of workers; a worker killed in the middle of a trial costs
 // that trial only (reported as the worker's crash), a new worker takes the jobs left, and the
-// next run gives the lost trial its result; no worker outlives its batch.
+// next run gives the lost trial its result; no worker outlives its batch; trials found up to
+// date before any worker is needed cost none.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -128,6 +129,55 @@ TEST(Batch, NoWorkerOutlivesItsBatch) {
   EXPECT_EQ(::waitpid(-1, nullptr, WNOHANG), -1) << "after a throwing callback: a child is left";
   EXPECT_EQ(errno, ECHILD);
   fs::remove_all(root);
+}
+
+// The leading up-to-date trials are reported by the batch's own process: a study with nothing
+// to compute starts no worker; one whose last file is gone starts one, for that trial; one
+// whose first file is gone hands every trial to workers (those after it still up to date).
+// Every row is the same as the first run's.
+TEST(Batch, LeadingUpToDateTrialsNeedNoWorker) {
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path root = make_study(tmp, 5);
+  const StudyConfig study = load_run_config(root / "study.yaml");
+  const std::vector<BatchJob> jobs = study_jobs(study);
+  ASSERT_EQ(jobs.size(), 5u);
+  BatchOptions opt;
+  opt.out_dir = root / "out";
+  opt.jobs = 2;
+  auto rows = [](const BatchResult& r) {
+    std::vector<std::string> out;
+    for (const auto& run : r.runs) out.push_back(summary_json(run.summary).dump());
+    return out;
+  };
+  const BatchResult first = run_batch(jobs, opt);
+  ASSERT_EQ(first.failed, 0);
+  EXPECT_EQ(first.workers_started, 2);
+
+  const BatchResult current = run_batch(jobs, opt);
+  EXPECT_EQ(current.workers_started, 0);
+  for (const auto& run : current.runs) EXPECT_TRUE(run.up_to_date) << run.summary.trial;
+  EXPECT_EQ(rows(current), rows(first));
+
+  fs::remove(first.runs[4].h5_file);
+  const BatchResult last_gone = run_batch(jobs, opt);
+  EXPECT_EQ(last_gone.workers_started, 1);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_TRUE(last_gone.runs[i].up_to_date) << i;
+  EXPECT_FALSE(last_gone.runs[4].up_to_date);
+  EXPECT_TRUE(fs::exists(first.runs[4].h5_file));
+  EXPECT_EQ(rows(last_gone), rows(first));
+
+  fs::remove(first.runs[0].h5_file);
+  const BatchResult first_gone = run_batch(jobs, opt);
+  EXPECT_EQ(first_gone.workers_started, 2);
+  EXPECT_FALSE(first_gone.runs[0].up_to_date);
+  for (std::size_t i = 1; i < 5; ++i) EXPECT_TRUE(first_gone.runs[i].up_to_date) << i;
+  EXPECT_EQ(rows(first_gone), rows(first));
+
+  opt.force = true;
+  const BatchResult forced = run_batch(jobs, opt);
+  EXPECT_EQ(forced.workers_started, 2);
+  for (const auto& run : forced.runs) EXPECT_FALSE(run.up_to_date) << run.summary.trial;
+  EXPECT_EQ(rows(forced), rows(first));
 }
 
 TEST(Batch, AWorkerKilledMidTrialCostsThatTrialOnlyAndTheNextRunRecomputesIt) {
