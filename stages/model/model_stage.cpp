@@ -168,7 +168,7 @@ const StageDecl& model_stage() {
                       "fraction of the back length from hip to the COM (p)", Range::open(0, 1));
   mass_bias.top_level = true;
   static const StageDecl decl =
-      StageBuilder<P, M>("model", 7,
+      StageBuilder<P, M>("model", 8,
                          "the matched stiff-limbed 4-bar linkage model, collision losses "
                          "(Eqs 4-6), CR (Eq. 9) and CR_biped (Eq. 10)")
           .reads({"events", "com", "energetics"})

@@ -52,7 +52,7 @@ struct ModelParams {
   double sample_rate_hz = 1000.0;
   // Points per segment for the scans that locate extrema (amplitudes, minimum a_z); each
   // extremum is then refined by golden-section search on the continuous model.
-  int scan_points = 400;
+  int scan_points = 64;
 
   // One sentence per problem; empty when valid.
   std::vector<std::string> validate() const;

@@ -62,6 +62,7 @@ StepModel::StepModel(const Morphology& m, double theta_hind_rad, double phase_pc
         nodes.push_back(b[k]);
       }
       LinkageState prev = state(k, nodes[0]);
+      double prev_beta = prev.beta_rad();  // each node's body angle taken once
       node_z_[k].reserve(nodes.size());
       node_M_[k].reserve(nodes.size());
       node_z_[k].push_back(prev.com_m.y());
@@ -69,15 +70,17 @@ StepModel::StepModel(const Morphology& m, double theta_hind_rad, double phase_pc
       double zmax = -kInf;
       for (std::size_t j = 1; j < nodes.size(); ++j) {
         const LinkageState cur = state(k, nodes[j]);
+        const double cur_beta = cur.beta_rad();
         node_z_[k].push_back(cur.com_m.y());
         node_M_[k].push_back(M(cur));
-        const double dbeta = cur.beta_rad() - prev.beta_rad();
+        const double dbeta = cur_beta - prev_beta;
         inc_num_[k].push_back(m.mass_kg * (cur.com_m - prev.com_m).squaredNorm() +
                               I_ * dbeta * dbeta);
         const double zmid = 0.5 * (cur.com_m.y() + prev.com_m.y());
         inc_zmid_[k].push_back(zmid);
         zmax = std::max(zmax, mg * zmid);
         prev = cur;
+        prev_beta = cur_beta;
       }
       inc_zmid_max_[k] = zmax / mg;
     }

@@ -73,7 +73,14 @@ const NormalStream::Ziggurat& ziggurat() {
 
 NormalStream::NormalStream(std::uint64_t seed) : state_(seed), zig_(&ziggurat()) {}
 
-double NormalStream::beyond_inner(std::size_t i, bool negative, double x) {
+NormalStream::Slow NormalStream::beyond_inner(const Ziggurat* zig, std::uint64_t state,
+                                              std::size_t i, bool negative, double x) {
+  NormalStream s(state, zig);
+  const double z = s.wedge_or_tail(i, negative, x);
+  return {z, s.state_};
+}
+
+double NormalStream::wedge_or_tail(std::size_t i, bool negative, double x) {
   if (i == 0) return negative ? -tail() : tail();
   if (zig_->f[i] + uniform() * (zig_->f[i + 1] - zig_->f[i]) < std::exp(-0.5 * x * x)) {
     return negative ? -x : x;
@@ -175,7 +182,10 @@ Raw perturbed_raw(const Raw& raw, const NoiseModel& model, NormalStream& rng) {
   return out;
 }
 
-void perturb_raw_into(const Raw& raw, const NoiseModel& model, NormalStream& rng, Raw& out) {
+void perturb_raw_into(const Raw& raw, const NoiseModel& model, NormalStream& stream, Raw& out) {
+  // A local copy of the stream, given back at the end: its state stays in a register through
+  // the loops (the caller's could be anywhere in memory).
+  NormalStream rng = stream;
   out = raw;  // copy-assignment: same-sized matrices and strings keep their storage
   Eigen::MatrixXd& f = out.force_N;
   const Eigen::Index n = f.rows();
@@ -196,6 +206,7 @@ void perturb_raw_into(const Raw& raw, const NoiseModel& model, NormalStream& rng
       }
     }
   }
+  stream = rng;
 }
 
 Subject perturbed_subject(const Subject& dog, const NoiseModel& model, NormalStream& rng) {

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -93,13 +94,27 @@ class NormalStream {
     // m < 2^52: exact as a signed integer, whose conversion is one instruction.
     const double x = static_cast<double>(static_cast<std::int64_t>(m)) * zig_->w[i];
     if (m < zig_->k[i]) [[likely]]
-      return (bits & 0x100U) != 0 ? -x : x;
-    return beyond_inner(i, (bits & 0x100U) != 0, x);
+      // The sign bit set from bit 8 without a branch (a coin flip the processor cannot
+      // predict): the same value as (bits & 0x100) ? -x : x.
+      return std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) ^ ((bits & 0x100U) << 55));
+    // The state goes to the slow path and comes back by value: the stream's address is not
+    // passed on, so a loop over a local NormalStream keeps its state in a register.
+    const Slow r = beyond_inner(zig_, state_, i, (bits & 0x100U) != 0, x);
+    state_ = r.state;
+    return r.z;
   }
 
  private:
-  // The wedge test of strip i or the tail for the base; a new word when the point is rejected.
-  double beyond_inner(std::size_t i, bool negative, double x);
+  struct Slow {
+    double z;
+    std::uint64_t state;
+  };
+  NormalStream(std::uint64_t state, const Ziggurat* zig) : state_(state), zig_(zig) {}
+  // The wedge test of strip i or the tail for the base, from the stream at `state`; a new word
+  // when the point is rejected. The deviate and the state after it.
+  static Slow beyond_inner(const Ziggurat* zig, std::uint64_t state, std::size_t i, bool negative,
+                           double x);
+  double wedge_or_tail(std::size_t i, bool negative, double x);
   double tail();  // |z| beyond the base strip's edge r, from the exact tail of the normal
   std::uint64_t state_;
   const Ziggurat* zig_;

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iostream>
+#include <string>
 
 #include "stages/model/model.hpp"
 #include "stages/model/step_model.hpp"
@@ -140,6 +142,46 @@ TEST(StepModelExtremes, MinimumIsTheExtremesMinimum) {
     EXPECT_EQ(mn[1], ex[1]);
     // The refined minimum is no higher than any scan node's (the scan brackets it).
     for (const LinkageState& s : sm.scan(k)) EXPECT_LE(mn[0], s.com_m.y());
+  }
+}
+
+// The default scan (64 points per segment) only has to bracket each extremum for the
+// golden-section search: it finds the extrema a scan of 4000 points finds, for the COM height,
+// a_z and the kinetic energy, over hind angles 10-35 deg, phases 0-40 % and two fore legs.
+TEST(StepModelExtremes, TheDefaultScanFindsWhatADenseScanFinds) {
+  ModelParams dense;
+  dense.scan_points = 4000;
+  ASSERT_EQ(ModelParams{}.scan_points, 64);
+  for (const double fore_m : {0.47, 0.52}) {
+    Morphology m = dog3();
+    m.forelimb_m = fore_m;
+    for (const double theta_deg : {10.0, 24.8, 35.0}) {
+      for (const double phase : {0.0, 5.0, 13.0, 25.0, 40.0}) {
+        const StepModel a(m, deg(theta_deg), phase, ModelParams{});
+        const StepModel b(m, deg(theta_deg), phase, dense);
+        const ModelInput in = input_at(m, theta_deg, phase, 0.25);
+        const double E = a.solve_energy(0.5 * in.T_s, Strategy::immediate);
+        const std::string where = "fore " + std::to_string(fore_m) + " m, theta " +
+                                  std::to_string(theta_deg) + ", phase " + std::to_string(phase);
+        for (int k = 0; k < 2; ++k) {
+          auto z = [](const LinkageState& s) { return s.com_m.y(); };
+          auto az = [&](const LinkageState& s) { return a.az(s, E); };
+          auto ek = [&](const LinkageState& s) { return s.dcom.squaredNorm() * a.thetadot2(s, E); };
+          const std::array<std::array<double, 4>, 3> got{a.extremes(k, z), a.extremes(k, az),
+                                                         a.extremes(k, ek)};
+          const std::array<std::array<double, 4>, 3> want{b.extremes(k, z), b.extremes(k, az),
+                                                          b.extremes(k, ek)};
+          for (std::size_t f = 0; f < got.size(); ++f) {
+            for (const std::size_t v : {0u, 2u}) {
+              EXPECT_NEAR(got[f][v], want[f][v], 1e-12 * (1.0 + std::abs(want[f][v])))
+                  << where << ", segment " << k << ", function " << f;
+              EXPECT_NEAR(got[f][v + 1], want[f][v + 1], 1e-6)
+                  << where << ", segment " << k << ", function " << f << ": its angle";
+            }
+          }
+        }
+      }
+    }
   }
 }
 
