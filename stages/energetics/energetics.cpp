@@ -8,11 +8,13 @@
 
 namespace quadwalk {
 
+// The stride is periodic: sample n follows sample n - 1 as sample 0 does. The wrap is written
+// out at the ends rather than taken modulo n at every sample (an integer division each).
 double sum_positive_increments(const std::vector<double>& s) {
   double sum = 0.0;
   const std::size_t n = s.size();
   for (std::size_t k = 0; k < n; ++k) {
-    const double d = s[(k + 1) % n] - s[k];
+    const double d = (k + 1 < n ? s[k + 1] : s[0]) - s[k];
     if (d > 0.0) sum += d;
   }
   return sum;
@@ -22,9 +24,10 @@ std::vector<double> com_power_W(const std::vector<double>& Em_J, double dt_s) {
   const std::size_t n = Em_J.size();
   std::vector<double> p(n, 0.0);
   if (n < 3) return p;
-  for (std::size_t k = 0; k < n; ++k) {
-    p[k] = (Em_J[(k + 1) % n] - Em_J[(k + n - 1) % n]) / (2.0 * dt_s);
-  }
+  const double two_dt = 2.0 * dt_s;
+  p[0] = (Em_J[1] - Em_J[n - 1]) / two_dt;
+  for (std::size_t k = 1; k + 1 < n; ++k) p[k] = (Em_J[k + 1] - Em_J[k - 1]) / two_dt;
+  p[n - 1] = (Em_J[0] - Em_J[n - 2]) / two_dt;
   return p;
 }
 

@@ -101,25 +101,29 @@ FootContacts detect_contacts(const Eigen::MatrixXd& foot_m, double rate_hz, doub
   auto is_valid = [&](Eigen::Index i) {
     return i >= 0 && i < n && valid[static_cast<std::size_t>(i)] != 0;
   };
+  // Multiplications by these reciprocals, not divisions: four divisions a sample made the
+  // loop wait on the divider (events stage version 4; the margins move by an ulp).
+  const double per_2dt = 1.0 / (2.0 * dt), per_dt = 1.0 / dt;
+  const double per_speed = 1.0 / p.contact_speed_mps, per_height = 1.0 / p.contact_height_m;
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!is_valid(i)) continue;
     const bool prev = is_valid(i - 1);
     const bool next = is_valid(i + 1);
     double vx, vy;
     if (prev && next) {  // central difference where both neighbours exist
-      vx = (x[i + 1] - x[i - 1]) / (2.0 * dt);
-      vy = (y[i + 1] - y[i - 1]) / (2.0 * dt);
+      vx = (x[i + 1] - x[i - 1]) * per_2dt;
+      vy = (y[i + 1] - y[i - 1]) * per_2dt;
     } else if (next) {  // one-sided at the edge of a gap or of the record
-      vx = (x[i + 1] - x[i]) / dt;
-      vy = (y[i + 1] - y[i]) / dt;
+      vx = (x[i + 1] - x[i]) * per_dt;
+      vy = (y[i + 1] - y[i]) * per_dt;
     } else if (prev) {
-      vx = (x[i] - x[i - 1]) / dt;
-      vy = (y[i] - y[i - 1]) / dt;
+      vx = (x[i] - x[i - 1]) * per_dt;
+      vy = (y[i] - y[i - 1]) * per_dt;
     } else {
       continue;  // an isolated sample has no speed
     }
-    const double speed_term = std::sqrt(vx * vx + vy * vy) / p.contact_speed_mps;
-    const double height_term = (z[i] - z_stance) / p.contact_height_m;
+    const double speed_term = std::sqrt(vx * vx + vy * vy) * per_speed;
+    const double height_term = (z[i] - z_stance) * per_height;
     margin[static_cast<std::size_t>(i)] = std::max(speed_term, height_term) - 1.0;
   }
 

@@ -97,7 +97,7 @@ const StageDecl& events_stage() {
   using P = EventsParams;
   using G = Gait;
   static const StageDecl decl =
-      StageBuilder<P, G>("events", 3,
+      StageBuilder<P, G>("events", 4,
                          "foot contacts, analysed step, limb phase (Eq. 1), speed, theta_hind "
                          "(Eq. 2), Froude number")
           .reads({"raw", "filter"})

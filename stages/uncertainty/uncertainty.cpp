@@ -189,14 +189,21 @@ void perturb_raw_into(const Raw& raw, const NoiseModel& model, NormalStream& str
   out = raw;  // copy-assignment: same-sized matrices and strings keep their storage
   Eigen::MatrixXd& f = out.force_N;
   const Eigen::Index n = f.rows();
+  // The drift is a ramp from -d/2 to +d/2 over the record: d times this shape, the same for
+  // every channel (one division per sample, not one per sample and channel).
+  std::vector<double> shape(static_cast<std::size_t>(n), 0.0);
+  if (n > 1) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      shape[static_cast<std::size_t>(i)] =
+          static_cast<double>(i) / static_cast<double>(n - 1) - 0.5;
+    }
+  }
   for (Eigen::Index c = 0; c < f.cols() && c < 3; ++c) {
     const double sd = model.force_N[static_cast<std::size_t>(c)];
-    // The drift: a ramp from -d/2 to +d/2 over the record.
     const double d = model.plate_drift_N * rng.normal();
+    double* column = f.col(c).data();
     for (Eigen::Index i = 0; i < n; ++i) {
-      const double ramp =
-          n > 1 ? d * (static_cast<double>(i) / static_cast<double>(n - 1) - 0.5) : 0;
-      f(i, c) += sd * rng.normal() + ramp;
+      column[i] += sd * rng.normal() + d * shape[static_cast<std::size_t>(i)];
     }
   }
   for (auto& m : out.markers_m) {
