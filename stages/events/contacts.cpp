@@ -131,6 +131,7 @@ FootContacts detect_contacts(const Eigen::MatrixXd& foot_m, double rate_hz, doub
   // max_gap_s ends the current run at an edge and starts a new one.
   std::vector<Run> runs;
   Eigen::Index last = -1;
+  double evidence = 0.0;  // of the run being built, stored into it when it ends
   for (Eigen::Index i = 0; i < n; ++i) {
     const double m = margin[static_cast<std::size_t>(i)];
     if (std::isnan(m)) continue;
@@ -140,21 +141,26 @@ FootContacts detect_contacts(const Eigen::MatrixXd& foot_m, double rate_hz, doub
       if (!runs.empty()) {
         runs.back().end_s = time_of(last);
         runs.back().end_edge = true;
+        runs.back().evidence = evidence;
       }
       runs.push_back({stance, time_of(i), time_of(i), true, false, 0.0});
+      evidence = 0.0;
     } else if (stance != runs.back().stance) {
       const double m_last = margin[static_cast<std::size_t>(last)];
       const double frac = m_last / (m_last - m);  // zero crossing of the margin
       const double t_cross = time_of(last) + frac * (time_of(i) - time_of(last));
       runs.back().end_s = t_cross;
+      runs.back().evidence = evidence;
       runs.push_back({stance, t_cross, t_cross, false, false, 0.0});
+      evidence = 0.0;
     }
-    runs.back().evidence += std::abs(m) * dt;
+    evidence += std::abs(m) * dt;
     last = i;
   }
   if (runs.empty()) return out;
   runs.back().end_s = time_of(last);
   runs.back().end_edge = true;
+  runs.back().evidence = evidence;
 
   // Debounce each stretch between long gaps on its own: an edge is a hard
   // boundary that a merge must not cross.
