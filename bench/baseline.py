@@ -14,8 +14,8 @@
 The chain itself is bench/baseline_chain.py: the same algorithm as quadwalk's stages with the
 same default settings (filter with its gap fills and the pre-warped Winter correction, contact
 detection with its margin, crossings and debounce, COM with the drift constraints, energetics,
-the 4-bar model with 125 increments per theta_hind, 400-point scans with golden-section
-refinement of every extremum, the energy match to |V_model / V - 1| <= 1e-9, the collisions),
+the 4-bar model with 125 increments per theta_hind, 64-point scans with golden-section
+refinement of the extrema a run reads, the energy match to |V_model / V - 1| <= 1e-9, the collisions),
 vectorised wherever numpy can; --check proves that it computes what quadwalk computes. One HDF5
 file per trial (h5py) and trials.csv + table1.csv. A baseline for speed: quadwalk is the
 implementation to trust.
@@ -167,7 +167,7 @@ def draws(study_yaml, n, bench_kernels=None):
     for _ in range(n):
         t0 = time.process_time()
         try:
-            bc.chain(*bc.perturb(raw, dog, noise, rng.standard_normal(count)))
+            bc.chain(*bc.perturb(raw, dog, noise, rng.standard_normal(count)), summary_only=True)
         except bc.ChainError:  # the draw's trial fails: NaN in quadwalk, counted here
             failed += 1
         times.append(time.process_time() - t0)
@@ -254,7 +254,7 @@ def check(quadwalk, study_yaml, tol):
                 s = bc.QuadwalkStream.for_draw(seed, dog["id"], trial, d)
                 z = np.array([s.normal() for _ in range(bc.deviates_needed(raw))])
                 try:
-                    qd, _ = bc.chain(*bc.perturb(raw, dog, nm, z))
+                    qd, _ = bc.chain(*bc.perturb(raw, dog, nm, z), summary_only=True)
                 except bc.ChainError:  # quadwalk's failed draws are NaN
                     qd = {k: math.nan for k in drawn.dtype.names}
                 for k in drawn.dtype.names:

@@ -30,7 +30,7 @@ DEFAULTS = dict(
     min_stance_s=0.05, min_swing_s=0.05, max_gap_s=0.1, force_margin_s=0.1,
     min_travel_m=0.05,  # events
     mass_tolerance=0.10,  # com
-    increments_per_theta=125, speed_rel_tol=1e-9, scan_points=400, mass_bias_p=0.6,  # model
+    increments_per_theta=125, speed_rel_tol=1e-9, scan_points=64, mass_bias_p=0.6,  # model
 )
 
 ROLES = ("trunk", "LH", "RH", "LF", "RF")
@@ -505,9 +505,11 @@ def step_geometry(morph, th, phase_pct):
     return dict(theta_hind=th, theta_fore=tf, phase_geom=ph, step=step, gap=gap, tc=tc)
 
 
-def run_model(morph, V, T, phase_pct, p=DEFAULTS):
+def run_model(morph, V, T, phase_pct, p=DEFAULTS, summary_only=False):
     """model.cpp run_model with step_model.cpp's StepModel (increments integrator, immediate
-    strategy, geometric phase input): the matched run and what its summary reads."""
+    strategy, geometric phase input): the matched run and what its summary reads. With
+    summary_only (quadwalk's StageContext::summary_only, the uncertainty draws) the kinetic
+    amplitudes are not located (NaN), as quadwalk's draws do not."""
     m = morph["mass_kg"]
     for k in ("hindlimb_m", "forelimb_m", "back_m", "mass_kg"):
         if not (morph[k] > 0.0 and math.isfinite(morph[k])):
@@ -537,14 +539,15 @@ def run_model(morph, V, T, phase_pct, p=DEFAULTS):
         dM = 2.0 * m * (st[2] * st[4] + st[3] * st[5]) + 2.0 * I * st[7] * st[8]
         return st[5] * ww + st[3] * (-(mg * st[3] + 0.5 * dM * ww) / Mgen(st))
 
-    def extremes(k, theta, scan, f):
+    def extremes(k, theta, scan, f, refine_max=True):
         """StepModel::extremes: the scan's min and max, each refined by golden section on the
-        continuous model unless it is an end point (a contact, exact already)."""
+        continuous model unless it is an end point (a contact, exact already); the maximum
+        left unrefined without refine_max (StepModel::minimum)."""
         v = f(scan)
         out = []
         for i, sign in ((int(np.argmin(v)), 1.0), (int(np.argmax(v)), -1.0)):
             val, at = float(v[i]), float(theta[i])
-            if 0 < i < len(v) - 1:
+            if 0 < i < len(v) - 1 and (sign > 0 or refine_max):
                 x = golden_min(lambda t: sign * f(state(k, t)), theta[i - 1], theta[i + 1], 1e-10)
                 fx = f(state(k, x))
                 if sign * fx < sign * val:
@@ -690,12 +693,13 @@ def run_model(morph, V, T, phase_pct, p=DEFAULTS):
     az_t = 0.0
     for k in (0, 1):
         theta, scan = scans[k]
-        ek = extremes(k, theta, scan,
-                      lambda st: 0.5 * m * (st[2] * st[2] + st[3] * st[3]) * w2(st, E0))
-        er = extremes(k, theta, scan, lambda st: 0.5 * I * st[7] * st[7] * w2(st, E0))
-        a = extremes(k, theta, scan, lambda st: az(st, E0))
-        ek_lo, ek_hi = min(ek_lo, ek[0]), max(ek_hi, ek[2])
-        er_lo, er_hi = min(er_lo, er[0]), max(er_hi, er[2])
+        if not summary_only:
+            ek = extremes(k, theta, scan,
+                          lambda st: 0.5 * m * (st[2] * st[2] + st[3] * st[3]) * w2(st, E0))
+            er = extremes(k, theta, scan, lambda st: 0.5 * I * st[7] * st[7] * w2(st, E0))
+            ek_lo, ek_hi = min(ek_lo, ek[0]), max(ek_hi, ek[2])
+            er_lo, er_hi = min(er_lo, er[0]), max(er_hi, er[2])
+        a = extremes(k, theta, scan, lambda st: az(st, E0), refine_max=False)
         if a[0] < az_min:
             az_min = a[0]
             theta_t, t_t = tables[k][0], tables[k][1]
@@ -705,8 +709,10 @@ def run_model(morph, V, T, phase_pct, p=DEFAULTS):
                                   "does not transcribe quadwalk's walking-limit scan")
     return dict(theta_hind=th, E_total=E0, V_model=g["step"] / t_step, T_model=2.0 * t_step,
                 phase_time=100.0 * tF / (2.0 * t_step), Ep_amp_mod=mg * (max(zmax) - min(zmin)),
-                Ek_amp=ek_hi - ek_lo, Erot_amp=er_hi - er_lo, dE_hind=dE_hind, dE_fore=dE_fore,
-                dE_step=dE_hind + dE_fore, az_min=az_min, az_min_t=az_t, jumps=jumps)
+                Ek_amp=math.nan if summary_only else ek_hi - ek_lo,
+                Erot_amp=math.nan if summary_only else er_hi - er_lo,
+                dE_hind=dE_hind, dE_fore=dE_fore, dE_step=dE_hind + dE_fore, az_min=az_min,
+                az_min_t=az_t, jumps=jumps)
 
 
 # ---------------------------------------------------------------------------- the chain
@@ -722,15 +728,16 @@ def _mean_of(a, b):
     return sum(known) / len(known) if known else math.nan
 
 
-def chain(raw, dog, p=DEFAULTS):
+def chain(raw, dog, p=DEFAULTS, summary_only=False):
     """filter -> events -> com -> energetics -> model on a record in memory; the nine
-    quantities of the uncertainty draws (uncertainty.hpp kQuantities) and the stages' outputs."""
+    quantities of the uncertainty draws (uncertainty.hpp kQuantities) and the stages' outputs.
+    summary_only: what a draw computes (run_model's)."""
     filtered = run_filter(raw, p)
     ev = run_events(raw, filtered, dog, p)
     mass = float(dog["mass_kg"])
     c = run_com(raw, filtered, ev, mass, p)
     en = run_energetics(c, mass)
-    mo = run_model(morphology(dog), ev["V"], ev["T"], ev["phase"], p)
+    mo = run_model(morphology(dog), ev["V"], ev["T"], ev["phase"], p, summary_only)
     if not mo["Ep_amp_mod"] > 0.0:
         raise ChainError("model: Ep amplitude must be positive for CR")
     q = dict(ER=en["ER"], CR=en["Ep_amp"] / mo["Ep_amp_mod"], phase_pct=ev["phase"],
