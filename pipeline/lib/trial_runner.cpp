@@ -84,14 +84,13 @@ bool group_fresh(const H5::H5File& file, const Provenance& expected) {
   return h5::has_attr(g, "input_hash") && h5::attr_string(g, "input_hash") == expected.input_hash;
 }
 
-// When the file's stored run_hash is the one `expected` gives, `run` becomes the run the file
-// stands for (its summary row and /uncertainty stamp, every stage reused) and true is returned;
-// else `run` is left as it was.
+// When the file's stored run_hash is `run_hash` (run_hash_of(expected)), `run` becomes the run
+// the file stands for (its summary row and /uncertainty stamp, every stage reused) and true is
+// returned; else `run` is left as it was.
 bool stored_run_if_current(const H5::H5File& file, const std::vector<Provenance>& expected,
-                           TrialRun& run) {
+                           const std::string& run_hash, TrialRun& run) {
   const H5::Group root = file.openGroup("/");
-  if (!h5::has_attr(root, "run_hash") ||
-      h5::attr_string(root, "run_hash") != run_hash_of(expected)) {
+  if (!h5::has_attr(root, "run_hash") || h5::attr_string(root, "run_hash") != run_hash) {
     return false;
   }
   run.summary = summary_from_json(nlohmann::json::parse(h5::attr_string(root, "summary_json")));
@@ -224,7 +223,7 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
   if (!options.force && fs::exists(run.h5_file, ec)) {
     try {
       old.emplace(run.h5_file.string(), H5F_ACC_RDONLY);
-      if (stored_run_if_current(*old, expected, run)) return run;
+      if (stored_run_if_current(*old, expected, run_hash, run)) return run;
       for (std::size_t i = 0; i < expected.size(); ++i) fresh[i] = group_fresh(*old, expected[i]);
     } catch (const H5::Exception&) {
       old.reset();  // unreadable: recompute everything
@@ -329,7 +328,7 @@ std::optional<TrialRun> up_to_date_run(const fs::path& trial_dir, const DogConfi
     FileCache files;
     const std::vector<Provenance> expected = expected_provenance(trial_dir, dog, files);
     const H5::H5File old(run.h5_file.string(), H5F_ACC_RDONLY);
-    if (stored_run_if_current(old, expected, run)) return run;
+    if (stored_run_if_current(old, expected, run_hash_of(expected), run)) return run;
   } catch (const std::exception&) {
   } catch (const H5::Exception&) {
   }

@@ -67,6 +67,13 @@ std::vector<pid_t> child_processes() {
   return out;
 }
 
+// The batch's summary rows, in job order, as text.
+std::vector<std::string> rows_of(const BatchResult& r) {
+  std::vector<std::string> out;
+  for (const auto& run : r.runs) out.push_back(summary_json(run.summary).dump());
+  return out;
+}
+
 TEST(Batch, EveryJobGetsOneResultInJobOrderForAnyNumberOfWorkers) {
   const TempDir tmp = TempDir::for_current_test();
   const fs::path root = make_study(tmp, 7);
@@ -89,8 +96,7 @@ TEST(Batch, EveryJobGetsOneResultInJobOrderForAnyNumberOfWorkers) {
       EXPECT_EQ(r.runs[i].summary.trial, trial_name(jobs[i].trial_dir)) << "-j " << j;
       EXPECT_TRUE(fs::exists(r.runs[i].h5_file)) << r.runs[i].h5_file;
     }
-    std::vector<std::string> rows;
-    for (const auto& run : r.runs) rows.push_back(summary_json(run.summary).dump());
+    const std::vector<std::string> rows = rows_of(r);
     if (reference.empty()) reference = rows;
     EXPECT_EQ(rows, reference) << "-j " << j << " gave other results than -j 1";
   }
@@ -144,11 +150,6 @@ TEST(Batch, LeadingUpToDateTrialsNeedNoWorker) {
   BatchOptions opt;
   opt.out_dir = root / "out";
   opt.jobs = 2;
-  auto rows = [](const BatchResult& r) {
-    std::vector<std::string> out;
-    for (const auto& run : r.runs) out.push_back(summary_json(run.summary).dump());
-    return out;
-  };
   const BatchResult first = run_batch(jobs, opt);
   ASSERT_EQ(first.failed, 0);
   EXPECT_EQ(first.workers_started, 2);
@@ -156,7 +157,7 @@ TEST(Batch, LeadingUpToDateTrialsNeedNoWorker) {
   const BatchResult current = run_batch(jobs, opt);
   EXPECT_EQ(current.workers_started, 0);
   for (const auto& run : current.runs) EXPECT_TRUE(run.up_to_date) << run.summary.trial;
-  EXPECT_EQ(rows(current), rows(first));
+  EXPECT_EQ(rows_of(current), rows_of(first));
 
   fs::remove(first.runs[4].h5_file);
   const BatchResult last_gone = run_batch(jobs, opt);
@@ -164,20 +165,20 @@ TEST(Batch, LeadingUpToDateTrialsNeedNoWorker) {
   for (std::size_t i = 0; i < 4; ++i) EXPECT_TRUE(last_gone.runs[i].up_to_date) << i;
   EXPECT_FALSE(last_gone.runs[4].up_to_date);
   EXPECT_TRUE(fs::exists(first.runs[4].h5_file));
-  EXPECT_EQ(rows(last_gone), rows(first));
+  EXPECT_EQ(rows_of(last_gone), rows_of(first));
 
   fs::remove(first.runs[0].h5_file);
   const BatchResult first_gone = run_batch(jobs, opt);
   EXPECT_EQ(first_gone.workers_started, 2);
   EXPECT_FALSE(first_gone.runs[0].up_to_date);
   for (std::size_t i = 1; i < 5; ++i) EXPECT_TRUE(first_gone.runs[i].up_to_date) << i;
-  EXPECT_EQ(rows(first_gone), rows(first));
+  EXPECT_EQ(rows_of(first_gone), rows_of(first));
 
   opt.force = true;
   const BatchResult forced = run_batch(jobs, opt);
   EXPECT_EQ(forced.workers_started, 2);
   for (const auto& run : forced.runs) EXPECT_FALSE(run.up_to_date) << run.summary.trial;
-  EXPECT_EQ(rows(forced), rows(first));
+  EXPECT_EQ(rows_of(forced), rows_of(first));
 }
 
 TEST(Batch, AWorkerKilledMidTrialCostsThatTrialOnlyAndTheNextRunRecomputesIt) {
