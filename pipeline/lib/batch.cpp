@@ -256,7 +256,7 @@ std::vector<BatchJob> jobs_without_result(const std::vector<BatchJob>& jobs,
   std::vector<BatchJob> out;
   for (const BatchJob& job : jobs) {
     std::error_code ec;
-    const fs::path file = out_dir / job.dog->id / (trial_name(job.trial_dir) + ".h5");
+    const fs::path file = study_trial_file(out_dir, job.dog->id, trial_name(job.trial_dir));
     if (!fs::is_regular_file(file, ec)) out.push_back(job);
   }
   return out;

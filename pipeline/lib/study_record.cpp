@@ -166,7 +166,9 @@ CollectedStudy collect_study(const fs::path& out_dir, const StudyRecord* record)
   for (const auto& dir : dog_dirs) {
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(dir, ec)) {
-      if (e.path().extension() == ".h5" && e.is_regular_file(ec)) files.push_back(e.path());
+      if (e.path().extension() == kTrialFileExtension && e.is_regular_file(ec)) {
+        files.push_back(e.path());
+      }
     }
     std::sort(files.begin(), files.end());
     for (const auto& f : files) {
@@ -185,7 +187,7 @@ CollectedStudy collect_study(const fs::path& out_dir, const StudyRecord* record)
                              "') is no safe folder name");
         continue;
       }
-      const fs::path own = out_dir / dog / (trial + ".h5");
+      const fs::path own = study_trial_file(out_dir, dog, trial);
       if (dir.filename() != dog || f.filename() != own.filename()) {
         c.warnings.push_back("skipped " + f.string() + ": it holds the trial " + dog + "/" + trial +
                              ", whose file is " + own.string() +
@@ -218,7 +220,7 @@ CollectedStudy collect_study(const fs::path& out_dir, const StudyRecord* record)
         TrialSummary t;
         t.dog = name.substr(0, slash);
         t.trial = name.substr(slash + 1);
-        const fs::path f = out_dir / t.dog / (t.trial + ".h5");
+        const fs::path f = study_trial_file(out_dir, t.dog, t.trial);
         t.status = "failed: no readable trial file " + f.string() +
                    " (not run yet, or its shard has not finished)";
         s.trials.push_back(t);

@@ -33,7 +33,7 @@ std::string folder_hash(const fs::path& dir, FileCache& cache) {
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
     if (!e.is_regular_file() || name.empty() || name[0] == '.') continue;
-    if (e.path().extension() == ".h5") continue;
+    if (e.path().extension() == kTrialFileExtension) continue;
     files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());
@@ -184,6 +184,15 @@ std::string trial_name(const fs::path& trial_dir) {
   return p.filename().string();
 }
 
+fs::path trial_file(const fs::path& dog_dir, const std::string& trial) {
+  return dog_dir / (trial + kTrialFileExtension);
+}
+
+fs::path study_trial_file(const fs::path& out_dir, const std::string& dog,
+                          const std::string& trial) {
+  return trial_file(out_dir / dog, trial);
+}
+
 TrialSummary read_trial_summary(const fs::path& h5_file) {
   h5::configure_library();
   const H5::H5File f(h5_file.string(), H5F_ACC_RDONLY);
@@ -212,7 +221,7 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
   throw_if_interrupted();
   std::error_code ec;
   fs::create_directories(out_dir, ec);
-  run.h5_file = out_dir / (s.trial + ".h5");
+  run.h5_file = trial_file(out_dir, s.trial);
   FileCache files;  // each input read and hashed once, for the provenance and the loader
   const std::vector<Provenance> expected = expected_provenance(trial_dir, dog, files);
   const std::string run_hash = run_hash_of(expected);
@@ -319,7 +328,7 @@ std::optional<TrialRun> up_to_date_run(const fs::path& trial_dir, const DogConfi
   for (const std::string* name : {&run.summary.dog, &run.summary.trial}) {
     if (!unsafe_name_reason(*name).empty()) return std::nullopt;  // process_trial says why
   }
-  run.h5_file = out_dir / (run.summary.trial + ".h5");
+  run.h5_file = trial_file(out_dir, run.summary.trial);
   std::error_code ec;
   if (!fs::is_regular_file(run.h5_file, ec)) return std::nullopt;
   // Any fault (an input gone, the file unreadable) is process_trial's to report.

@@ -37,7 +37,7 @@ struct TrialOptions {
 
 struct TrialRun {
   TrialSummary summary;
-  std::filesystem::path h5_file;        // OUT/<trial>.h5, complete or absent
+  std::filesystem::path h5_file;        // trial_file(): complete or absent
   bool up_to_date = false;              // nothing recomputed, file untouched
   std::vector<std::string> recomputed;  // stage groups computed in this run
   std::vector<std::string> reused;      // stage groups taken from the existing file
@@ -49,6 +49,14 @@ struct TrialRun {
 
 // The trial's name: the last component of its folder.
 std::string trial_name(const std::filesystem::path& trial_dir);
+
+// Where a trial's results live: DOG_DIR/<trial>.h5, where a study run's DOG_DIR is OUT/<dog>
+// (study_trial_file). The one place that names a trial file; kTrialFileExtension tells a trial
+// file from an input in a folder listing.
+inline constexpr const char* kTrialFileExtension = ".h5";
+std::filesystem::path trial_file(const std::filesystem::path& dog_dir, const std::string& trial);
+std::filesystem::path study_trial_file(const std::filesystem::path& out_dir, const std::string& dog,
+                                       const std::string& trial);
 
 // What every result depends on besides its inputs and settings: "quadwalk <version> <commit>"
 // (stages/common/version.hpp). Part of every stage's input hash, so an upgrade recomputes.

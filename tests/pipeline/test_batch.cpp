@@ -95,6 +95,9 @@ TEST(Batch, EveryJobGetsOneResultInJobOrderForAnyNumberOfWorkers) {
       EXPECT_EQ(reported.count(i), 1u) << "-j " << j << " job " << i;
       EXPECT_EQ(r.runs[i].summary.trial, trial_name(jobs[i].trial_dir)) << "-j " << j;
       EXPECT_TRUE(fs::exists(r.runs[i].h5_file)) << r.runs[i].h5_file;
+      // The trial format's place for it: OUT/<dog>/<trial>.h5.
+      EXPECT_EQ(r.runs[i].h5_file,
+                opt.out_dir / jobs[i].dog->id / (trial_name(jobs[i].trial_dir) + ".h5"));
     }
     const std::vector<std::string> rows = rows_of(r);
     if (reference.empty()) reference = rows;
