@@ -6,7 +6,9 @@
 //     no arithmetic to speak of);
 //   - COM integration (run_com) and energetics (run_energetics) of a real sample trial;
 //   - loading a trial folder, and one trial's full stage chain in process
-//     (process_trial with --force semantics, HDF5 file written), start-up excluded.
+//     (process_trial with --force semantics, HDF5 file written), start-up excluded;
+//   - one child process started and waited for by run_process (`true`): what each of the
+//     figures' gnuplot calls costs quadwalk beyond gnuplot's own time.
 // Run: build-bench/bench/bench_kernels [--benchmark_filter=...]
 
 #include <benchmark/benchmark.h>
@@ -21,6 +23,7 @@
 
 #include "pipeline/lib/chain.hpp"
 #include "pipeline/lib/config.hpp"
+#include "pipeline/lib/subprocess.hpp"
 #include "pipeline/lib/trial_runner.hpp"
 #include "pipeline/lib/uncertainty_stage.hpp"
 #include "stages/com/com.hpp"
@@ -288,6 +291,16 @@ void BM_UncertaintyDraw(benchmark::State& state) {
   state.SetLabel(t.dog.id + "/" + trial_name(t.dir) + ", perturb + 5 stages in memory");
 }
 BENCHMARK(BM_UncertaintyDraw)->Unit(benchmark::kMicrosecond);
+
+// run_process on a child that exits at once: ends when the child does (a pidfd in the poll
+// set), not at the end of run_process's 50 ms poll slice.
+void BM_RunProcess(benchmark::State& state) {
+  for (auto _ : state) {
+    const ProcessResult r = run_process({"true"});
+    if (!r.ok()) state.SkipWithError("`true` failed");
+  }
+}
+BENCHMARK(BM_RunProcess)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

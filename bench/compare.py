@@ -17,7 +17,8 @@ trials, on the same machine, in the same invocation. Needs the bench build:
 
 compares two quadwalk binaries instead (e.g. the last release's build and the current one,
 both built the same way): the whole study with -j N and with -j 1 (fresh output folders,
-figures off), a re-run with every trial up to date (-j N, then -j 1), and, when each binary has a
+figures off), the whole study with -j N and every figure drawn (the README's main job), a
+re-run with every trial up to date (-j N, then -j 1), and, when each binary has a
 bench/bench_kernels beside it, one trial's chain in process (BM_TrialChain). The two binaries'
 runs alternate (old, new, old, new, ...) so that the shared host's load hits both alike; prints
 each side's median, the ratio new / old of the medians with the range of the per-pair ratios,
@@ -96,13 +97,14 @@ def old_vs_new():
         ru = resource.getrusage(resource.RUSAGE_CHILDREN)
         return ru.ru_utime + ru.ru_stime
 
-    def alternate(make_cmd, fresh):
-        """make_cmd(binary, out) -> argv; alternating old/new runs. Wall seconds and CPU
-        seconds (user + system, the process and its workers) of each run."""
+    def alternate(make_cmd, fresh, pairs=None):
+        """make_cmd(binary, out) -> argv; alternating old/new runs (args.repeat pairs unless
+        given). Wall seconds and CPU seconds (user + system, the process and its workers) of
+        each run."""
         wall = {old: [], new: []}
         cpu = {old: [], new: []}
         outs = {old: os.path.join(tmp, "old"), new: os.path.join(tmp, "new")}
-        for _ in range(args.repeat):
+        for _ in range(pairs or args.repeat):
             for q in (old, new):
                 if fresh:
                     shutil.rmtree(outs[q], ignore_errors=True)
@@ -121,15 +123,19 @@ def old_vs_new():
              verdict=False)
         return outs
 
-    def study(j):
-        return lambda q, out: [q, "run", args.study, "-o", out, "-j", str(j), "-q",
-                               "--no-figures"]
+    def study(j, figures=False):
+        return lambda q, out: [q, "run", args.study, "-o", out, "-j", str(j), "-q"] + (
+            [] if figures else ["--no-figures"])
 
     outs = both("study -j %d, empty output folder" % args.jobs, alternate(study(args.jobs), True))
     identical = {name: same_bytes(os.path.join(outs[old], "summary", name),
                                   os.path.join(outs[new], "summary", name))
                  for name in ("trials.csv", "table1.csv")}
     both("study -j 1, empty output folder", alternate(study(1), True))
+    # The README's main job: the same with every figure drawn (gnuplot's own time included, the
+    # same on both sides). Fewer pairs: a run takes most of a second.
+    full = alternate(study(args.jobs, figures=True), True, max(3, args.repeat // 4))
+    both("study -j %d, empty, figures drawn" % args.jobs, full)
     # The outputs of the last -j 1 runs stay: every trial is up to date for these.
     both("study -j %d, every trial up to date" % args.jobs, alternate(study(args.jobs), False))
     # The same in one process: without the workers' start-up (their first-touch page faults).

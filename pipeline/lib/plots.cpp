@@ -110,14 +110,17 @@ std::vector<fs::path> render_gnuplot(const fs::path& stem, const std::string& bo
   }
   ProcessOptions run;
   run.timeout = figure_timeout();
+  // The kept script itself, named on the command line by its absolute path (gnuplot opens a
+  // file argument as it is, never parsing the name as a command, and a path from `/` cannot be
+  // taken for an option). Not on standard input: gnuplot reads a piped script one byte per
+  // read(), 160,000 system calls for a Fig. 3 script, three times the drawing's own time.
+  const std::string script_path = fs::absolute(script).string();
   for (const Terminal& t : kTerminals) {
-    // The same script on standard input, the image on standard output (`set output` with no
-    // name; quadwalk_stdout skips the script's own `set output`, which would create the named
-    // file in the working folder): gnuplot opens no file, and the image is written by
-    // quadwalk, checked.
-    run.input = std::string("term = '") + t.name + "'\nquadwalk_stdout = 1\n" + header +
-                "set output\n" + body + "\n";
-    const ProcessResult r = run_process({"gnuplot"}, run);
+    // The image on standard output, gnuplot's output when none is set: quadwalk_stdout skips the
+    // script's own `set output`, which would create the named file in the working folder. So
+    // gnuplot writes no file, and the image is written by quadwalk, checked.
+    const std::string settings = std::string("term = '") + t.name + "'; quadwalk_stdout = 1";
+    const ProcessResult r = run_process({"gnuplot", "-e", settings, script_path}, run);
     const fs::path image = fs::path(stem.string() + t.suffix);
     if (!r.ok() || r.out.empty()) {
       throw FigureError("figure " + image.filename().string() + " not drawn: gnuplot " +

@@ -14,6 +14,8 @@
 #include "pipeline/lib/interrupt.hpp"
 
 extern char** environ;
+// glibc's own (2.36, <sys/pidfd.h>) lacks C linkage when included from C++ (fixed in 2.37).
+extern "C" int pidfd_open(pid_t pid, unsigned int flags) noexcept;
 
 namespace quadwalk {
 namespace {
@@ -163,6 +165,11 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOpt
     return result;
   }
   result.started = true;
+  // Readable once the child has exited: poll wakes then, not at the end of its slice. The pipes
+  // alone cannot tell (they close a moment before the child can be reaped, and poll on no open
+  // pipe waited out the slice: 50 ms after each gnuplot, a third of the figures' time). Without
+  // pidfds (Linux < 5.3) the slice still bounds the wait.
+  const Fd exited(::pidfd_open(pid, 0));
   in.read.reset();
   out.write.reset();
   err.write.reset();
@@ -181,6 +188,7 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOpt
     if (in.write.get() >= 0) fds.push_back({in.write.get(), POLLOUT, 0});
     if (out_open) fds.push_back({out.read.get(), POLLIN, 0});
     if (err_open) fds.push_back({err.read.get(), POLLIN, 0});
+    if (exited.get() >= 0) fds.push_back({exited.get(), POLLIN, 0});
     ::poll(fds.data(), fds.size(), kPollSliceMs);  // EINTR: looked at below like a timeout
     if (in.write.get() >= 0) {
       bool give_up = false;

@@ -141,6 +141,31 @@ TEST(SafetyProcesses, AHangingGnuplotIsStoppedAndTheFigureIsAnError) {
   EXPECT_FALSE(has_temporaries(tmp / "out"));
 }
 
+// gnuplot draws each figure from the script kept beside it, named by its absolute path after
+// the terminal's settings, and gets nothing on standard input (gnuplot reads a piped script one
+// byte per read()); what it writes on standard output is the image, written by quadwalk.
+TEST(SafetyProcesses, GnuplotDrawsTheKeptScriptNamedOnItsCommandLine) {
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path study = make_study(tmp.path(), "dogA", {"trial_01", "trial_02"});
+  const fs::path calls = tmp / "calls";
+  const CliOptions o =
+      with_fake_gnuplot(tmp / "bin", tmp / "pids",
+                        "{ printf '%s|' \"$@\"; printf 'stdin %s\\n' \"$(wc -c)\"; } >> '" +
+                            calls.string() + "'; printf 'IMAGE'");
+  // A relative OUT (run in tmp): the script's path is made absolute.
+  const CliResult r = run_quadwalk(run_args(study, "out", {"-j", "1"}), tmp / "log.txt", o);
+  EXPECT_EQ(r.status, 0) << r.output;
+  const fs::path script = fs::canonical(tmp / "out/summary") / "fig4.gp";
+  const std::string text = read_text(calls);
+  for (const char* term : {"png", "svg"}) {
+    const std::string call = std::string("-e|term = '") + term + "'; quadwalk_stdout = 1|" +
+                             script.string() + "|stdin 0\n";
+    EXPECT_NE(text.find(call), std::string::npos) << call << "\nnot in\n" << text;
+  }
+  EXPECT_EQ(read_text(tmp / "out/summary/fig4.png"), "IMAGE");
+  EXPECT_EQ(read_text(tmp / "out/summary/fig4.svg"), "IMAGE");
+}
+
 TEST(SafetyProcesses, AFailingGnuplotIsAnErrorNamingTheFigure) {
   const TempDir tmp = TempDir::for_current_test();
   const fs::path study = make_study(tmp.path(), "dogA", {"trial_01", "trial_02"});
