@@ -1,8 +1,12 @@
 #include "pipeline/lib/plots.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string_view>
 
 #include "pipeline/lib/output_file.hpp"
 #include "pipeline/lib/subprocess.hpp"
@@ -13,10 +17,23 @@ namespace fs = std::filesystem;
 namespace quadwalk {
 
 bool gnuplot_available() {
+  // An executable `gnuplot` in a PATH folder, looked for as posix_spawnp looks (glibc's default
+  // path when PATH is unset). No process is started: `gnuplot --version` cost 25-30 ms a run.
+  // A gnuplot that is there but fails is then an error naming the figure, not "not found".
   static const bool available = [] {
-    ProcessOptions o;
-    o.timeout = std::chrono::seconds(10);
-    return run_process({"gnuplot", "--version"}, o).ok();
+    const char* env = std::getenv("PATH");
+    const std::string_view path = env != nullptr ? env : "/bin:/usr/bin";
+    for (std::size_t begin = 0; begin <= path.size();) {
+      const std::size_t end = std::min(path.find(':', begin), path.size());
+      const std::string dir(path.substr(begin, end - begin));
+      const fs::path candidate = fs::path(dir.empty() ? "." : dir) / "gnuplot";
+      std::error_code ec;
+      if (fs::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0) {
+        return true;
+      }
+      begin = end + 1;
+    }
+    return false;
   }();
   return available;
 }
