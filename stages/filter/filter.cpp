@@ -111,8 +111,15 @@ Eigen::Index max_gap_samples(double max_gap_s, double rate_hz) {
 
 std::vector<ChannelGaps> fill_and_filter(Eigen::Ref<Eigen::MatrixXd> x, const FilterDesign& design,
                                          Eigen::Index max_gap_samples, GapFill fill) {
-  const Eigen::Index n = x.rows();
-  const Eigen::Index nc = x.cols();
+  std::vector<double*> columns;
+  for (Eigen::Index c = 0; c < x.cols(); ++c) columns.push_back(x.col(c).data());
+  return fill_and_filter(columns, x.rows(), design, max_gap_samples, fill);
+}
+
+std::vector<ChannelGaps> fill_and_filter(std::span<double* const> columns, Eigen::Index n,
+                                         const FilterDesign& design, Eigen::Index max_gap_samples,
+                                         GapFill fill) {
+  const auto nc = static_cast<Eigen::Index>(columns.size());
   std::vector<ChannelGaps> gaps(static_cast<std::size_t>(nc));
   // Contiguous segments (start, length) -> the columns that have exactly that segment; columns
   // sharing segments (the usual case: a whole row missing) are filtered together.
@@ -121,11 +128,12 @@ std::vector<ChannelGaps> fill_and_filter(Eigen::Ref<Eigen::MatrixXd> x, const Fi
   std::vector<std::vector<char>> present_cols(static_cast<std::size_t>(nc));
 
   for (Eigen::Index c = 0; c < nc; ++c) {
-    if (n > 0 && x.col(c).allFinite()) {  // the usual case: nothing to fill
+    double* const column = columns[static_cast<std::size_t>(c)];
+    if (n > 0 && Eigen::Map<const Eigen::VectorXd>(column, n).allFinite()) {  // nothing to fill
       segments[{0, n}].push_back(c);
       continue;
     }
-    double* col = x.col(c).data();
+    double* col = column;
     ChannelGaps& g = gaps[static_cast<std::size_t>(c)];
     std::vector<char>& present = present_cols[static_cast<std::size_t>(c)];
     present.assign(static_cast<std::size_t>(n), 0);
@@ -177,7 +185,7 @@ std::vector<ChannelGaps> fill_and_filter(Eigen::Ref<Eigen::MatrixXd> x, const Fi
     const auto [start, len] = seg;
     if (len < filter.min_length()) {
       for (Eigen::Index c : cols) {
-        double* col = x.col(c).data();
+        double* col = columns[static_cast<std::size_t>(c)];
         const std::vector<char>& present = present_cols[static_cast<std::size_t>(c)];
         ChannelGaps& g = gaps[static_cast<std::size_t>(c)];
         for (Eigen::Index i = start; i < start + len; ++i) {
@@ -194,7 +202,7 @@ std::vector<ChannelGaps> fill_and_filter(Eigen::Ref<Eigen::MatrixXd> x, const Fi
     }
     ptrs.clear();
     for (Eigen::Index c : cols) {
-      ptrs.push_back(x.col(c).data() + start);
+      ptrs.push_back(columns[static_cast<std::size_t>(c)] + start);
       ChannelGaps& g = gaps[static_cast<std::size_t>(c)];
       ++g.segments;
       kept[static_cast<std::size_t>(c)] += len;
@@ -232,6 +240,13 @@ FilterOutput run_filter(FilterInput&& input, const FilterParams& params) {
                                         " must have 3 columns (x, y, z), got " +
                                         std::to_string(input.markers_m[k].cols()));
     }
+    if (input.markers_m[k].rows() != input.markers_m.front().rows()) {
+      throw NumericsError("filter", "marker " + std::to_string(k) + " has " +
+                                        std::to_string(input.markers_m[k].rows()) +
+                                        " samples, marker 0 " +
+                                        std::to_string(input.markers_m.front().rows()) +
+                                        ": the markers share one time base");
+    }
   }
 
   FilterOutput out;
@@ -249,10 +264,17 @@ FilterOutput run_filter(FilterInput&& input, const FilterParams& params) {
     out.marker_design = design_filter(params.reading, params.marker_cutoff_hz, input.marker_rate_hz,
                                       params.pad_factor);
     const Eigen::Index max_gap = max_gap_samples(params.max_marker_gap_s, input.marker_rate_hz);
+    // Every marker's columns in one call: those with the same segments (all of them, without
+    // gaps) share the filter's lanes, four at a time instead of three per marker.
+    std::vector<double*> columns;
+    for (auto& m : out.markers_m) {
+      for (Eigen::Index c = 0; c < 3; ++c) columns.push_back(m.col(c).data());
+    }
+    const std::vector<ChannelGaps> mg = fill_and_filter(
+        columns, out.markers_m.front().rows(), out.marker_design, max_gap, GapFill::monotone_cubic);
     for (std::size_t k = 0; k < out.markers_m.size(); ++k) {
-      const std::vector<ChannelGaps> mg =
-          fill_and_filter(out.markers_m[k], out.marker_design, max_gap, GapFill::monotone_cubic);
-      std::copy(mg.begin(), mg.end(), out.marker_gaps[k].begin());
+      const auto first = mg.begin() + static_cast<std::ptrdiff_t>(3 * k);
+      std::copy(first, first + 3, out.marker_gaps[k].begin());
     }
   } else {
     out.marker_design.reading = params.reading;

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <span>
 #include <vector>
 
 #include "stages/filter/butterworth.hpp"
@@ -69,6 +70,11 @@ enum class GapFill {
 // contiguous segment is filtered on its own, or set to NaN if shorter than the filter accepts.
 std::vector<ChannelGaps> fill_and_filter(Eigen::Ref<Eigen::MatrixXd> x, const FilterDesign& design,
                                          Eigen::Index max_gap_samples, GapFill fill);
+// The same for n samples of each of `columns` (every marker's x, y and z at once: columns with
+// the same segments are filtered side by side, in the filter's SIMD lanes). Gaps per column.
+std::vector<ChannelGaps> fill_and_filter(std::span<double* const> columns, Eigen::Index n,
+                                         const FilterDesign& design, Eigen::Index max_gap_samples,
+                                         GapFill fill);
 
 // Longest gap, in samples, that max_gap_s allows at rate_hz: floor(max_gap_s * rate_hz), with a
 // tolerance of 1e-6 samples for the rounding of the product.

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <limits>
 #include <string>
@@ -279,6 +280,40 @@ TEST(FilterStage, MarkerGapFillIsMonotoneCubic) {
   }
 }
 
+// run_filter filters every marker's columns in one call (those with the same segments share the
+// filter's lanes): each marker comes out bit for bit as when it is the only one, gaps included.
+TEST(FilterStage, MarkersFilteredTogetherComeOutAsEachAlone) {
+  const FilterInput one = fixture_input();
+  Eigen::MatrixXd gappy = one.markers_m[0].reverse().eval();    // other values, same length
+  for (Eigen::Index i = 200; i < 210; ++i) gappy(i, 0) = kNaN;  // filled (10 < 12 frames)
+  for (Eigen::Index i = 300; i < 320; ++i) gappy(i, 2) = kNaN;  // kept (20 > 12 frames)
+  FilterInput alone = one;
+  alone.markers_m = {gappy};
+  FilterInput three = one;
+  three.markers_m = {one.markers_m[0], gappy, one.markers_m[0]};
+  const FilterOutput a = quadwalk::run_filter(one, FilterParams{});
+  const FilterOutput b = quadwalk::run_filter(alone, FilterParams{});
+  const FilterOutput t = quadwalk::run_filter(three, FilterParams{});
+  auto same_bits = [](const Eigen::MatrixXd& x, const Eigen::MatrixXd& y) {
+    return x.size() == y.size() &&
+           std::memcmp(x.data(), y.data(), sizeof(double) * static_cast<std::size_t>(x.size())) ==
+               0;
+  };
+  ASSERT_EQ(t.markers_m.size(), 3u);
+  EXPECT_TRUE(same_bits(t.markers_m[0], a.markers_m[0]));
+  EXPECT_TRUE(same_bits(t.markers_m[1], b.markers_m[0]));
+  EXPECT_TRUE(same_bits(t.markers_m[2], a.markers_m[0]));
+  for (std::size_t c = 0; c < 3; ++c) {
+    EXPECT_EQ(t.marker_gaps[1][c].filled, b.marker_gaps[0][c].filled) << c;
+    EXPECT_EQ(t.marker_gaps[1][c].segments, b.marker_gaps[0][c].segments) << c;
+    EXPECT_EQ(t.marker_gaps[1][c].missing, b.marker_gaps[0][c].missing) << c;
+    EXPECT_EQ(t.marker_gaps[0][c].segments, 1) << c;
+    EXPECT_EQ(t.marker_gaps[2][c].missing, 0) << c;
+  }
+  EXPECT_EQ(t.marker_gaps[1][0].filled, 10);
+  EXPECT_EQ(t.marker_gaps[1][2].missing, 20);
+}
+
 TEST(FilterStage, MarkersWithAGapThroughRunFilter) {
   FilterInput in = fixture_input();
   for (Eigen::Index i = 200; i < 210; ++i) in.markers_m[0](i, 1) = kNaN;  // 10 frames < 12
@@ -340,6 +375,17 @@ TEST(FilterStage, RejectsInvalidParametersAndShapes) {
   in = fixture_input();
   in.markers_m.push_back(Eigen::MatrixXd::Zero(10, 4));
   EXPECT_THROW(quadwalk::run_filter(in, FilterParams{}), quadwalk::NumericsError);
+  in = fixture_input();
+  const Eigen::Index rows = in.markers_m[0].rows();
+  in.markers_m.push_back(Eigen::MatrixXd::Zero(10, 3));
+  try {
+    quadwalk::run_filter(in, FilterParams{});
+    FAIL() << "no exception";
+  } catch (const quadwalk::NumericsError& e) {
+    EXPECT_EQ(std::string(e.what()), "filter: marker 1 has 10 samples, marker 0 " +
+                                         std::to_string(rows) +
+                                         ": the markers share one time base");
+  }
 }
 
 TEST(FilterStage, ForceRecordTooShortIsMissingNotAnError) {
