@@ -131,13 +131,15 @@ std::vector<fs::path> render_gnuplot(const fs::path& stem, const std::string& bo
   // file argument as it is, never parsing the name as a command, and a path from `/` cannot be
   // taken for an option). Not on standard input: gnuplot reads a piped script one byte per
   // read(), 160,000 system calls for a Fig. 3 script, three times the drawing's own time.
-  const std::string script_path = fs::absolute(script).string();
+  std::error_code ec;
+  fs::path script_path = fs::absolute(script, ec);
+  if (ec) script_path = fs::path(".") / script;  // no working folder to resolve against
   for (const Terminal& t : kTerminals) {
     // The image on standard output, gnuplot's output when none is set: quadwalk_stdout skips the
     // script's own `set output`, which would create the named file in the working folder. So
     // gnuplot writes no file, and the image is written by quadwalk, checked.
     const std::string settings = std::string("term = '") + t.name + "'; quadwalk_stdout = 1";
-    const ProcessResult r = run_process({"gnuplot", "-e", settings, script_path}, run);
+    const ProcessResult r = run_process({"gnuplot", "-e", settings, script_path.string()}, run);
     const fs::path image = fs::path(stem.string() + t.suffix);
     if (!r.ok() || r.out.empty()) {
       throw FigureError("figure " + image.filename().string() + " not drawn: gnuplot " +

@@ -91,7 +91,7 @@ FootContacts detect_contacts(const Eigen::MatrixXd& foot_m, double rate_hz, doub
   }
   out.valid_samples = static_cast<long>(heights.size());
   if (heights.empty()) return out;
-  const double z_stance = percentile(heights, p.stance_height_percentile);
+  const double z_stance = percentile(std::move(heights), p.stance_height_percentile);
   out.stance_height_m = z_stance;
 
   // Stance margin per sample: < 0 in stance, > 0 in swing. Taking the larger
