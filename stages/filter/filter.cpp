@@ -128,12 +128,11 @@ std::vector<ChannelGaps> fill_and_filter(std::span<double* const> columns, Eigen
   std::vector<std::vector<char>> present_cols(static_cast<std::size_t>(nc));
 
   for (Eigen::Index c = 0; c < nc; ++c) {
-    double* const column = columns[static_cast<std::size_t>(c)];
-    if (n > 0 && Eigen::Map<const Eigen::VectorXd>(column, n).allFinite()) {  // nothing to fill
+    double* const col = columns[static_cast<std::size_t>(c)];
+    if (n > 0 && Eigen::Map<const Eigen::VectorXd>(col, n).allFinite()) {  // nothing to fill
       segments[{0, n}].push_back(c);
       continue;
     }
-    double* col = column;
     ChannelGaps& g = gaps[static_cast<std::size_t>(c)];
     std::vector<char>& present = present_cols[static_cast<std::size_t>(c)];
     present.assign(static_cast<std::size_t>(n), 0);
