@@ -18,50 +18,16 @@
 
 #include <H5public.h>
 
-#include <nlohmann/json.hpp>
-
 #include "pipeline/lib/interrupt.hpp"
 #include "pipeline/lib/output_file.hpp"
 #include "pipeline/lib/subprocess.hpp"
+#include "pipeline/lib/trial_report.hpp"
 #include "stages/common/errors.hpp"
 
 namespace fs = std::filesystem;
 
 namespace quadwalk {
 namespace {
-
-// The child's report to the parent, one JSON document on its pipe.
-std::string encode(const TrialRun& r) {
-  nlohmann::json j;
-  j["summary"] = summary_json(r.summary);
-  j["h5_file"] = r.h5_file.string();
-  j["up_to_date"] = r.up_to_date;
-  j["recomputed"] = r.recomputed;
-  j["reused"] = r.reused;
-  j["log"] = r.log;
-  if (r.uncertainty) {
-    j["uncertainty"] = {{"input_hash", r.uncertainty->input_hash},
-                        {"processing", r.uncertainty->processing}};
-  }
-  return j.dump();
-}
-
-TrialRun decode(const std::string& text) {
-  const nlohmann::json j = nlohmann::json::parse(text);
-  TrialRun r;
-  r.summary = summary_from_json(j.at("summary"));
-  r.h5_file = j.at("h5_file").get<std::string>();
-  r.up_to_date = j.at("up_to_date").get<bool>();
-  r.recomputed = j.at("recomputed").get<std::vector<std::string>>();
-  r.reused = j.at("reused").get<std::vector<std::string>>();
-  r.log = j.at("log").get<std::vector<std::string>>();
-  if (j.contains("uncertainty")) {
-    const nlohmann::json& u = j.at("uncertainty");
-    r.uncertainty =
-        UncertaintyStamp{u.at("input_hash").get<std::string>(), u.at("processing").get<bool>()};
-  }
-  return r;
-}
 
 // The one way a job becomes a trial run, for the worker processes and the in-process path (-j 1)
 // alike: the batch's options reach the trial the same way whatever -j is, which is what keeps
@@ -203,13 +169,13 @@ void worker_loop(const std::vector<BatchJob>& jobs, const BatchOptions& options,
     throw_if_interrupted();
     std::string report;
     try {
-      report = encode(run_one(jobs[i], options));
+      report = encode_report(run_one(jobs[i], options));
     } catch (const std::exception& e) {
-      report = encode(crashed(jobs[i], e.what()));
+      report = encode_report(crashed(jobs[i], e.what()));
     } catch (const Interrupted&) {
       throw;
     } catch (...) {
-      report = encode(crashed(jobs[i], "unknown exception"));
+      report = encode_report(crashed(jobs[i], "unknown exception"));
     }
     const std::uint64_t head[2] = {i, report.size()};
     if (!write_exact(result_fd, head, sizeof head) ||
@@ -443,7 +409,7 @@ BatchResult run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
         bool known = job < jobs.size();
         if (known) {
           try {
-            run = decode(w.buffer.substr(sizeof head, head[1]));
+            run = decode_report(std::string_view(w.buffer).substr(sizeof head, head[1]));
           } catch (const std::exception& e) {
             run = crashed(jobs[job], std::string("worker report unreadable: ") + e.what());
           }

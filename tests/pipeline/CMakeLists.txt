@@ -1,6 +1,7 @@
 quadwalk_test(test_pipeline SOURCES test_config.cpp test_summary.cpp test_trial_runner.cpp
   test_trial_bad_inputs.cpp test_trial_incremental.cpp test_study_run.cpp test_fits.cpp trial_fixture.cpp
   test_stale_temporaries.cpp test_registry.cpp test_layouts.cpp test_golden.cpp
+  test_trial_report.cpp
   DEPS quadwalk_pipeline)
 target_compile_definitions(test_pipeline PRIVATE QUADWALK_BINARY="$<TARGET_FILE:quadwalk>")
 add_dependencies(test_pipeline quadwalk)
