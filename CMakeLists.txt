@@ -41,10 +41,13 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode kinsol nvecserial sunmatrixdense sunlinsoldense)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
-include(cmake/QuadwalkHdf5.cmake)  # the quadwalk_hdf5 target (static archives preferred)
+find_package(yaml-cpp REQUIRED)
+include(cmake/QuadwalkStatic.cmake)  # programs link static archives (QUADWALK_STATIC_DEPS)
+include(cmake/QuadwalkSundials.cmake)  # quadwalk_sundials: CVODE, KINSOL
+include(cmake/QuadwalkHdf5.cmake)  # quadwalk_hdf5
 include(cmake/QuadwalkCrypto.cmake)  # quadwalk_crypto: nettle's SHA-256
 include(cmake/QuadwalkLibyaml.cmake)  # quadwalk_libyaml: the trial.yaml parser
-find_package(yaml-cpp REQUIRED)
+include(cmake/QuadwalkYamlCpp.cmake)  # quadwalk_yaml_cpp: the configuration files' parser
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)

@@ -7,6 +7,6 @@ if(NOT QUADWALK_LIBYAML_INCLUDE_DIR OR NOT QUADWALK_LIBYAML_LIBRARY)
   message(FATAL_ERROR "libyaml not found: install Debian's libyaml-dev "
                       "(scripts/setup.sh --deps-only does)")
 endif()
-add_library(quadwalk_libyaml INTERFACE)
-target_include_directories(quadwalk_libyaml SYSTEM INTERFACE ${QUADWALK_LIBYAML_INCLUDE_DIR})
-target_link_libraries(quadwalk_libyaml INTERFACE ${QUADWALK_LIBYAML_LIBRARY})
+quadwalk_archive_of(_qw_libyaml_archive "${QUADWALK_LIBYAML_LIBRARY}")
+quadwalk_prefer_static(quadwalk_libyaml ARCHIVES "${_qw_libyaml_archive}"
+  SHARED ${QUADWALK_LIBYAML_LIBRARY} INCLUDES ${QUADWALK_LIBYAML_INCLUDE_DIR})

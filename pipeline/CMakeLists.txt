@@ -3,7 +3,7 @@ file(GLOB QUADWALK_PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 quadwalk_library(quadwalk_pipeline SOURCES ${QUADWALK_PIPELINE_SOURCES}
   DEPS quadwalk_load_stage quadwalk_filter_stage quadwalk_events_stage quadwalk_com_stage
        quadwalk_energetics_stage quadwalk_model_stage quadwalk_simulate quadwalk_uncertainty
-       quadwalk_hdf5 yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
+       quadwalk_hdf5 quadwalk_yaml_cpp nlohmann_json::nlohmann_json fmt::fmt-header-only)
 # The build commit (cmake/QuadwalkVersion.cmake): compiled on its own, outside the unity
 # batches, so a new commit recompiles this one file.
 target_sources(quadwalk_pipeline PRIVATE ${QUADWALK_BUILD_COMMIT_SOURCE})
@@ -15,6 +15,7 @@ add_dependencies(quadwalk_pipeline quadwalk_build_commit)
 file(GLOB QUADWALK_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(quadwalk main.cpp ${QUADWALK_CLI_SOURCES})
 target_link_libraries(quadwalk PRIVATE quadwalk_pipeline CLI11::CLI11)
+quadwalk_static_runtime(quadwalk)
 quadwalk_warnings(quadwalk)
 quadwalk_unity(quadwalk)
 # build/quadwalk, as the README says.

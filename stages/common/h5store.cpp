@@ -365,7 +365,11 @@ void write_table(H5::Group& g, const std::string& name, const std::vector<Column
   for (std::size_t j = 0; j < k; ++j) {
     ok = ok && H5Tinsert(type, columns[j].name.c_str(), j * sizeof(double), H5T_NATIVE_DOUBLE) >= 0;
   }
-  std::vector<double> buf(rows * k);
+  // The rows are interleaved in a buffer kept from one table to the next, for the reason the
+  // file image is (above): a fresh one per table took pages from the system anew at each trial's
+  // largest table (/model/series), since malloc hands a freed top of its heap back.
+  thread_local std::vector<double> buf;
+  buf.resize(rows * k);
   for (std::size_t j = 0; j < k; ++j) {
     const std::vector<double>& v = *columns[j].values;
     for (std::size_t i = 0; i < rows; ++i) buf[i * k + j] = v[i];

@@ -51,3 +51,11 @@ quadwalk_test(test_uncertainty_stage SOURCES test_uncertainty_stage.cpp
 add_test(NAME cli_uncertainty COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_uncertainty.sh
          $<TARGET_FILE:quadwalk> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_uncertainty PROPERTIES COST 8)
+
+# build/quadwalk loads no shared library but libc's (cmake/QuadwalkStatic.cmake), where the
+# build links it so (QUADWALK_STATIC_DEPS, no sanitizer).
+get_property(_qw_self_contained GLOBAL PROPERTY QUADWALK_SELF_CONTAINED_PROGRAM)
+if(_qw_self_contained)
+  add_test(NAME static_link COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/static_link.sh
+           $<TARGET_FILE:quadwalk>)
+endif()
