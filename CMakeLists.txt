@@ -40,7 +40,7 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode kinsol nvecserial sunmatrixdense sunlinsoldense)
-find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(yaml-cpp REQUIRED)
 include(cmake/QuadwalkStatic.cmake)  # programs link static archives (QUADWALK_STATIC_DEPS)
 include(cmake/QuadwalkSundials.cmake)  # quadwalk_sundials: CVODE, KINSOL

@@ -29,18 +29,18 @@ namespace {
 void write_h5(const std::string& path, const model::ModelOutput& o) {
   h5::configure_library();
   try {
-    H5::H5File file = h5::create_in_memory(path);
+    h5::File file = h5::create_in_memory(path);
     std::string image;
     {
-      H5::Group root = file.openGroup("/");
-      H5::Group g = h5::create_group(root, "model");
+      h5::Group root = file.open_group("/");
+      h5::Group g = h5::create_group(root, "model");
       // The same layout as a trial file's /model (the compression ratios stay NaN).
       model_stage().write(g, std::any(matched_model(o, o.series)));
     }
     image = h5::close_to_image(file);
     write_file_atomically(path, image);
-  } catch (const H5::Exception& e) {
-    throw std::runtime_error("cannot write " + path + ": " + e.getDetailMsg());
+  } catch (const h5::Error& e) {
+    throw std::runtime_error("cannot write " + path + ": " + e.what());
   }
 }
 

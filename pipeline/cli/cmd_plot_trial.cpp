@@ -1,12 +1,11 @@
 // `quadwalk plot-trial OUT/dog3/trial_04.h5 [-o STEM]`: Fig. 3 for one trial.
 
-#include <H5Cpp.h>
-
 #include <iostream>
 
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/lib/fig3.hpp"
 #include "stages/common/errors.hpp"
+#include "stages/common/h5store.hpp"
 
 namespace quadwalk::cli {
 
@@ -32,9 +31,9 @@ void add_plot_trial_command(CLI::App& app, int& exit_code) {
     std::vector<std::filesystem::path> made;
     try {
       made = plot_trial(opt->h5_file, stem, note);
-    } catch (const H5::Exception& e) {
+    } catch (const h5::Error& e) {
       throw ConfigError(opt->h5_file, "FILE",
-                        "not a complete quadwalk trial file: " + e.getDetailMsg());
+                        std::string("not a complete quadwalk trial file: ") + e.what());
     }
     for (const auto& p : made) std::cout << p.string() << "\n";
     if (!note.empty()) std::cerr << "quadwalk: " << note << "\n";

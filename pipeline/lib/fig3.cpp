@@ -1,7 +1,5 @@
 #include "pipeline/lib/fig3.hpp"
 
-#include <H5Cpp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -27,12 +25,12 @@ std::vector<double> minus_mean(std::vector<double> v) {
 
 std::vector<fs::path> plot_trial(const fs::path& h5_file, const fs::path& stem, std::string& note) {
   h5::configure_library();
-  const H5::H5File f(h5_file.string(), H5F_ACC_RDONLY);
-  const H5::Group com = f.openGroup("com");
-  const H5::Group en = f.openGroup("energetics");
-  const Gait gait = std::any_cast<Gait>(events_stage().read(f.openGroup("events")));
+  const h5::File f = h5::open_read(h5_file.string());
+  const h5::Group com = f.open_group("com");
+  const h5::Group en = f.open_group("energetics");
+  const Gait gait = std::any_cast<Gait>(events_stage().read(f.open_group("events")));
   std::string title =
-      h5::attr_string(f.openGroup("/"), "dog") + "/" + h5::attr_string(f.openGroup("/"), "trial");
+      h5::attr_string(f.open_group("/"), "dog") + "/" + h5::attr_string(f.open_group("/"), "trial");
   // Underscores would turn into subscripts in gnuplot's enhanced text.
   for (std::size_t at = title.find('_'); at != std::string::npos; at = title.find('_', at + 2)) {
     title.replace(at, 1, "\\_");
@@ -42,9 +40,9 @@ std::vector<fs::path> plot_trial(const fs::path& h5_file, const fs::path& stem, 
   std::string body = data_block(
       "obs", {cs.column("t_s"), minus_mean(es.column("Ep_J")), minus_mean(es.column("Ek_J")),
               cs.column("ax_mps2"), cs.column("az_mps2"), es.column("P_com_W")});
-  const bool model = f.nameExists("model");
+  const bool model = f.has("model");
   if (model) {
-    const h5::Table ms = h5::read_table(f.openGroup("model"), "series");
+    const h5::Table ms = h5::read_table(f.open_group("model"), "series");
     body += data_block(
         "mod", {ms.column("t_s"), minus_mean(ms.column("Ep_J")), minus_mean(ms.column("Ek_J")),
                 ms.column("ax_mps2"), ms.column("az_mps2"), ms.column("P_com_W")});

@@ -10,7 +10,7 @@
 namespace quadwalk {
 
 // Writes stem.gp (+ .png/.svg with gnuplot). The model traces appear when
-// the file has a /model group. Throws H5::Exception for an unreadable file.
+// the file has a /model group. Throws h5::Error for an unreadable file.
 std::vector<std::filesystem::path> plot_trial(const std::filesystem::path& h5_file,
                                               const std::filesystem::path& stem, std::string& note);
 

@@ -1,7 +1,5 @@
 #include "pipeline/lib/study_record.hpp"
 
-#include <H5Cpp.h>
-
 #include <algorithm>
 #include <fstream>
 #include <map>
@@ -52,8 +50,8 @@ struct FileIdentity {
 std::optional<FileIdentity> read_identity(const fs::path& f, std::string& why) {
   h5::configure_library();
   try {
-    const H5::H5File file(f.string(), H5F_ACC_RDONLY);
-    const H5::Group root = file.openGroup("/");
+    const h5::File file = h5::open_read(f.string());
+    const h5::Group root = file.open_group("/");
     FileIdentity id;
     id.summary = summary_from_json(nlohmann::json::parse(h5::attr_string(root, "summary_json")));
     DogInfo& d = id.dog;
@@ -66,9 +64,8 @@ std::optional<FileIdentity> read_identity(const fs::path& f, std::string& why) {
     d.forelimb_m = h5::attr_double(root, "forelimb_m");
     d.exclude_from_fig4 = h5::attr_long(root, "exclude_from_fig4") != 0;
     return id;
-  } catch (const H5::Exception& e) {
-    // H5::Exception is no std::exception: not catching it here aborted summarize (exit 134).
-    why = "not a readable HDF5 trial file (" + e.getDetailMsg() + ")";
+  } catch (const h5::Error& e) {
+    why = std::string("not a readable HDF5 trial file (") + e.what() + ")";
   } catch (const std::exception& e) {
     why = std::string("not a trial file of quadwalk (") + e.what() + ")";
   }

@@ -1,7 +1,5 @@
 #include "pipeline/lib/study_stages.hpp"
 
-#include <H5Cpp.h>
-
 #include <algorithm>
 #include <fstream>
 #include <map>
@@ -51,10 +49,10 @@ void draw(StudyBuild& b, const std::string& stem, const std::string& body, int w
 std::string trial_run_hash(const fs::path& file) {
   try {
     h5::configure_library();
-    const H5::H5File f(file.string(), H5F_ACC_RDONLY);
-    const H5::Group root = f.openGroup("/");
+    const h5::File f = h5::open_read(file.string());
+    const h5::Group root = f.open_group("/");
     return h5::has_attr(root, "run_hash") ? h5::attr_string(root, "run_hash") : "";
-  } catch (const H5::Exception&) {
+  } catch (const h5::Error&) {
     return "unreadable";
   }
 }
@@ -453,12 +451,9 @@ StudyStagesResult run_study_stages(const StudySummary& s, const fs::path& out_di
     bool ok = true;
     try {
       stage.build(b);
-    } catch (const std::exception& e) {
+    } catch (const std::exception& e) {  // h5::Error too
       ok = false;
       result.errors.push_back(stage.name + ": " + e.what());
-    } catch (const H5::Exception& e) {
-      ok = false;
-      result.errors.push_back(stage.name + ": " + e.getDetailMsg());
     }
     std::set<fs::path> written(b.written().begin(), b.written().end());
     std::string missing;

@@ -1,6 +1,5 @@
 #include "pipeline/lib/trial_runner.hpp"
 
-#include <H5Cpp.h>
 #include <algorithm>
 #include <map>
 #include <new>
@@ -78,18 +77,18 @@ std::vector<Provenance> expected_provenance(const fs::path& trial_dir, const Dog
 namespace {
 
 // The stored group of `stage` is fresh when its input_hash is the expected one.
-bool group_fresh(const H5::H5File& file, const Provenance& expected) {
-  if (!file.nameExists(expected.stage)) return false;
-  const H5::Group g = file.openGroup(expected.stage);
+bool group_fresh(const h5::File& file, const Provenance& expected) {
+  if (!file.has(expected.stage)) return false;
+  const h5::Group g = file.open_group(expected.stage);
   return h5::has_attr(g, "input_hash") && h5::attr_string(g, "input_hash") == expected.input_hash;
 }
 
 // When the file's stored run_hash is `run_hash` (run_hash_of(expected)), `run` becomes the run
 // the file stands for (its summary row and /uncertainty stamp, every stage reused) and true is
 // returned; else `run` is left as it was.
-bool stored_run_if_current(const H5::H5File& file, const std::vector<Provenance>& expected,
+bool stored_run_if_current(const h5::File& file, const std::vector<Provenance>& expected,
                            const std::string& run_hash, TrialRun& run) {
-  const H5::Group root = file.openGroup("/");
+  const h5::Group root = file.open_group("/");
   if (!h5::has_attr(root, "run_hash") || h5::attr_string(root, "run_hash") != run_hash) {
     return false;
   }
@@ -117,10 +116,10 @@ std::string run_hash_of(const std::vector<Provenance>& expected) {
   return sha256_hex(all);
 }
 
-H5::H5File start_trial_file(const fs::path& h5_file, const DogConfig& dog, const std::string& trial,
-                            const fs::path& trial_dir) {
-  H5::H5File file = h5::create_in_memory(h5_file.string());
-  H5::Group root = file.openGroup("/");
+h5::File start_trial_file(const fs::path& h5_file, const DogConfig& dog, const std::string& trial,
+                          const fs::path& trial_dir) {
+  h5::File file = h5::create_in_memory(h5_file.string());
+  h5::Group root = file.open_group("/");
   h5::set_attr(root, "quadwalk_version", std::string(kQuadwalkVersion));
   h5::set_attr(root, "build_commit", std::string(kBuildCommit));
   h5::set_attr(root, "dog", dog.id);
@@ -137,18 +136,18 @@ H5::H5File start_trial_file(const fs::path& h5_file, const DogConfig& dog, const
   return file;
 }
 
-void write_stage_group(H5::H5File& file, const StageDecl& stage, const std::any& output,
+void write_stage_group(h5::File& file, const StageDecl& stage, const std::any& output,
                        const Provenance& provenance) {
-  H5::Group root = file.openGroup("/");
-  H5::Group g = root.createGroup(stage.name);
+  h5::Group root = file.open_group("/");
+  h5::Group g = root.create_group(stage.name);
   stage.write(g, output);
   write_provenance(g, provenance);
 }
 
-void finish_trial_file(H5::H5File& file, const fs::path& h5_file, const TrialSummary& summary,
+void finish_trial_file(h5::File& file, const fs::path& h5_file, const TrialSummary& summary,
                        const Registry& registry, const std::string& run_hash) {
   {
-    H5::Group root = file.openGroup("/");
+    h5::Group root = file.open_group("/");
     h5::set_attr(root, "status", summary.status);
     h5::set_attr(root, "summary_json", summary_json(summary, registry).dump());
     h5::set_attr(root, "run_hash", run_hash);
@@ -165,7 +164,7 @@ void write_trial_file(const fs::path& h5_file, const DogConfig& dog, const std::
                       const TrialSummary& summary) {
   h5::configure_library();
   const Registry& registry = dog.params.registry();
-  H5::H5File file = start_trial_file(h5_file, dog, trial, trial_dir);
+  h5::File file = start_trial_file(h5_file, dog, trial, trial_dir);
   for (const StageDecl* stage : registry.stages()) {
     if (!data.has(stage->name)) continue;
     const auto p = std::find_if(provenance.begin(), provenance.end(),
@@ -195,9 +194,9 @@ fs::path study_trial_file(const fs::path& out_dir, const std::string& dog,
 
 TrialSummary read_trial_summary(const fs::path& h5_file) {
   h5::configure_library();
-  const H5::H5File f(h5_file.string(), H5F_ACC_RDONLY);
+  const h5::File f = h5::open_read(h5_file.string());
   return summary_from_json(
-      nlohmann::json::parse(h5::attr_string(f.openGroup("/"), "summary_json")));
+      nlohmann::json::parse(h5::attr_string(f.open_group("/"), "summary_json")));
 }
 
 TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs::path& out_dir,
@@ -227,14 +226,14 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
   const std::string run_hash = run_hash_of(expected);
 
   // What the existing file already holds.
-  std::optional<H5::H5File> old;
+  std::optional<h5::File> old;
   std::vector<bool> fresh(expected.size(), false);
   if (!options.force && fs::exists(run.h5_file, ec)) {
     try {
-      old.emplace(run.h5_file.string(), H5F_ACC_RDONLY);
+      old.emplace(h5::open_read(run.h5_file.string()));
       if (stored_run_if_current(*old, expected, run_hash, run)) return run;
       for (std::size_t i = 0; i < expected.size(); ++i) fresh[i] = group_fresh(*old, expected[i]);
-    } catch (const H5::Exception&) {
+    } catch (const h5::Error&) {
       old.reset();  // unreadable: recompute everything
       fresh.assign(expected.size(), false);
     } catch (const nlohmann::json::exception&) {
@@ -244,11 +243,11 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
 
   // Built in memory and written out whole at the end: a full disk fails one checked write
   // (with the OS reason), never HDF5 half-way through the file.
-  std::optional<H5::H5File> file;
+  std::optional<h5::File> file;
   try {
     file.emplace(start_trial_file(run.h5_file, dog, s.trial, trial_dir));
-  } catch (const H5::Exception& e) {
-    s.status = "failed: cannot create " + run.h5_file.string() + " in memory: " + e.getDetailMsg();
+  } catch (const h5::Error& e) {
+    s.status = "failed: cannot create " + run.h5_file.string() + " in memory: " + e.what();
     return run;
   }
 
@@ -267,11 +266,11 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
       if (!fresh[i] || !old) continue;
       throw_if_interrupted();
       const StageDecl& stage = *registry.find(expected[i].stage);
-      if (H5Ocopy(old->getId(), stage.name.c_str(), file->getId(), stage.name.c_str(), H5P_DEFAULT,
+      if (H5Ocopy(old->id(), stage.name.c_str(), file->id(), stage.name.c_str(), H5P_DEFAULT,
                   H5P_DEFAULT) < 0) {
-        throw H5::GroupIException("H5Ocopy", "cannot copy group " + stage.name);
+        throw h5::Error("cannot copy the group /" + stage.name + " of " + old->where());
       }
-      data.put(stage.name, stage.read(old->openGroup(stage.name)));
+      data.put(stage.name, stage.read(old->open_group(stage.name)));
       run.reused.push_back(stage.name);
     }
     // The others computed, each written to its group with the provenance expected for it.
@@ -289,8 +288,8 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
     s.status = std::string("failed: configuration: ") + e.what();
   } catch (const NumericsError& e) {
     s.status = std::string("failed: ") + e.what();
-  } catch (const H5::Exception& e) {
-    s.status = "failed: HDF5: " + e.getDetailMsg();
+  } catch (const h5::Error& e) {
+    s.status = std::string("failed: HDF5: ") + e.what();
     cacheable = false;
   } catch (const std::bad_alloc&) {
     s.status = "failed: out of memory";
@@ -310,9 +309,8 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
     finish_trial_file(*file, run.h5_file, s, registry, run_hash);
     file.reset();
     run.uncertainty = stamp;
-  } catch (const H5::Exception& e) {
-    s = failed_row(s,
-                   "failed: HDF5: cannot make " + run.h5_file.string() + ": " + e.getDetailMsg());
+  } catch (const h5::Error& e) {
+    s = failed_row(s, "failed: HDF5: cannot make " + run.h5_file.string() + ": " + e.what());
   } catch (const OutputError& e) {
     // Reported, not stored: the next run recomputes this trial once the cause is gone.
     s = failed_row(s, std::string("failed: ") + e.what());
@@ -336,10 +334,9 @@ std::optional<TrialRun> up_to_date_run(const fs::path& trial_dir, const DogConfi
     h5::configure_library();
     FileCache files;
     const std::vector<Provenance> expected = expected_provenance(trial_dir, dog, files);
-    const H5::H5File old(run.h5_file.string(), H5F_ACC_RDONLY);
+    const h5::File old = h5::open_read(run.h5_file.string());
     if (stored_run_if_current(old, expected, run_hash_of(expected), run)) return run;
-  } catch (const std::exception&) {
-  } catch (const H5::Exception&) {
+  } catch (const std::exception&) {  // h5::Error among them
   }
   return std::nullopt;
 }

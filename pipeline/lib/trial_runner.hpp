@@ -15,8 +15,6 @@
 // recomputed, and with them everything that reads them. A file whose run hash matches is left
 // untouched.
 
-#include <H5Cpp.h>
-
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -25,6 +23,7 @@
 #include "pipeline/lib/config.hpp"
 #include "pipeline/lib/summary.hpp"
 #include "pipeline/lib/uncertainty_stamp.hpp"
+#include "stages/common/h5store.hpp"
 #include "stages/common/provenance.hpp"
 
 namespace quadwalk {
@@ -90,12 +89,12 @@ std::optional<TrialRun> up_to_date_run(const std::filesystem::path& trial_dir, c
 // write the same file. start_trial_file: an in-memory file with the root attributes (dog,
 // trial, morphology, versions); write_stage_group: one stage's group with its provenance;
 // finish_trial_file: status, summary_json and run_hash, then the file written atomically
-// (OutputFile; OutputError, H5::Exception).
-H5::H5File start_trial_file(const std::filesystem::path& h5_file, const DogConfig& dog,
-                            const std::string& trial, const std::filesystem::path& trial_dir);
-void write_stage_group(H5::H5File& file, const StageDecl& stage, const std::any& output,
+// (OutputFile; OutputError, h5::Error).
+h5::File start_trial_file(const std::filesystem::path& h5_file, const DogConfig& dog,
+                          const std::string& trial, const std::filesystem::path& trial_dir);
+void write_stage_group(h5::File& file, const StageDecl& stage, const std::any& output,
                        const Provenance& provenance);
-void finish_trial_file(H5::H5File& file, const std::filesystem::path& h5_file,
+void finish_trial_file(h5::File& file, const std::filesystem::path& h5_file,
                        const TrialSummary& summary, const Registry& registry,
                        const std::string& run_hash);
 // The whole file of outputs held in memory (run_chain, or read back): every stage `data`

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <string>
 
-namespace H5 {
-class H5File;
+namespace quadwalk::h5 {
+class File;
 }
 
 namespace quadwalk {
@@ -21,7 +21,7 @@ struct UncertaintyStamp {
 };
 
 // The stamp of an open trial file (also one still being built in memory).
-UncertaintyStamp uncertainty_stamp(const H5::H5File& file);
+UncertaintyStamp uncertainty_stamp(const h5::File& file);
 // The same, of the file at h5_file.
 UncertaintyStamp read_uncertainty_stamp(const std::filesystem::path& h5_file);
 

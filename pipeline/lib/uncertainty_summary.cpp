@@ -1,7 +1,5 @@
 #include "pipeline/lib/uncertainty_summary.hpp"
 
-#include <H5Cpp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -29,9 +27,9 @@ std::string row(const TrialSummary& t, const char* quantity, const uncertainty::
 std::optional<uncertainty::UncertaintyOutput> read_trial_uncertainty(const fs::path& h5_file) {
   const StageDecl& decl = uncertainty_stage();
   h5::configure_library();
-  const H5::H5File f(h5_file.string(), H5F_ACC_RDONLY);
-  if (!f.nameExists(decl.name)) return std::nullopt;
-  return std::any_cast<uncertainty::UncertaintyOutput>(decl.read(f.openGroup(decl.name)));
+  const h5::File f = h5::open_read(h5_file.string());
+  if (!f.has(decl.name)) return std::nullopt;
+  return std::any_cast<uncertainty::UncertaintyOutput>(decl.read(f.open_group(decl.name)));
 }
 
 bool dog_has_draws(const StudySummary& s, const TrialUncertainties& u, const std::string& dog) {

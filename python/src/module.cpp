@@ -330,8 +330,8 @@ Result load_trial(const py::object& path) {
   const std::lock_guard<std::mutex> lock(hdf5_lock());
   h5::configure_library();
   try {
-    const H5::H5File f(file.string(), H5F_ACC_RDONLY);
-    const H5::Group root = f.openGroup("/");
+    const h5::File f = h5::open_read(file.string());
+    const h5::Group root = f.open_group("/");
     auto dog = std::make_shared<DogConfig>();
     dog->id = h5::attr_string(root, "dog");
     dog->file = h5::attr_string(root, "dog_file");
@@ -350,8 +350,8 @@ Result load_trial(const py::object& path) {
     auto data = std::make_shared<StageData>();
     r.provenance.emplace();
     for (const StageDecl* st : builtin_registry().stages()) {
-      if (!f.nameExists(st->name)) continue;
-      const H5::Group g = f.openGroup(st->name);
+      if (!f.has(st->name)) continue;
+      const h5::Group g = f.open_group(st->name);
       data->put(st->name, st->read(g));
       r.provenance->push_back(read_provenance(g));
     }
@@ -359,8 +359,8 @@ Result load_trial(const py::object& path) {
     r.data = std::move(data);
     r.dog = std::move(dog);
     return r;
-  } catch (const H5::Exception& e) {
-    throw InputError(file.string(), "not a quadwalk trial file: " + e.getDetailMsg());
+  } catch (const h5::Error& e) {
+    throw InputError(file.string(), std::string("not a quadwalk trial file: ") + e.what());
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file.string(), std::string("summary_json: ") + e.what(), 0, 0, "summary_json");
   }

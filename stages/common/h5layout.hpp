@@ -7,8 +7,6 @@
 // helpers, so every numeric dataset has a `units` attribute and every scalar attribute carries its
 // units in its name.
 
-#include <H5Cpp.h>
-
 #include <Eigen/Core>
 
 #include <functional>
@@ -43,8 +41,8 @@ class Layout {
   Layout& scalar(std::string name, std::string unit, At at, std::string doc = {}) {
     add(
         {name, "attribute", unit, doc},
-        [=](H5::Group& g, const Out& o) { write_scalar(g, name, get(at, o), unit); },
-        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = read_scalar(g, name); },
+        [=](h5::Group& g, const Out& o) { write_scalar(g, name, get(at, o), unit); },
+        [=](const h5::Group& g, Out& o) { std::invoke(at, o) = read_scalar(g, name); },
         [=](FieldSink& s, const Out& o) { s.number(name, unit, get(at, o)); });
     return *this;
   }
@@ -53,8 +51,8 @@ class Layout {
   Layout& integer(std::string name, At at, std::string doc = {}) {
     add(
         {name, "attribute", "", doc},
-        [=](H5::Group& g, const Out& o) { set_attr(g, name, static_cast<long>(get(at, o))); },
-        [=](const H5::Group& g, Out& o) {
+        [=](h5::Group& g, const Out& o) { set_attr(g, name, static_cast<long>(get(at, o))); },
+        [=](const h5::Group& g, Out& o) {
           auto& f = std::invoke(at, o);
           f = static_cast<std::remove_reference_t<decltype(f)>>(attr_long(g, name));
         },
@@ -66,8 +64,8 @@ class Layout {
   Layout& text(std::string name, At at, std::string doc = {}) {
     add(
         {name, "attribute", "", doc},
-        [=](H5::Group& g, const Out& o) { set_attr(g, name, std::string(get(at, o))); },
-        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = attr_string(g, name); },
+        [=](h5::Group& g, const Out& o) { set_attr(g, name, std::string(get(at, o))); },
+        [=](const h5::Group& g, Out& o) { std::invoke(at, o) = attr_string(g, name); },
         [=](FieldSink& s, const Out& o) { s.text(name, std::string(get(at, o))); });
     return *this;
   }
@@ -76,8 +74,8 @@ class Layout {
   Layout& text_as(std::string name, At at, To to, From from, std::string doc = {}) {
     add(
         {name, "attribute", "", doc},
-        [=](H5::Group& g, const Out& o) { set_attr(g, name, std::string(to(get(at, o)))); },
-        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = from(attr_string(g, name)); },
+        [=](h5::Group& g, const Out& o) { set_attr(g, name, std::string(to(get(at, o)))); },
+        [=](const h5::Group& g, Out& o) { std::invoke(at, o) = from(attr_string(g, name)); },
         [=](FieldSink& s, const Out& o) { s.text(name, std::string(to(get(at, o)))); });
     return *this;
   }
@@ -86,8 +84,8 @@ class Layout {
   Layout& list(std::string name, std::string unit, At at, std::string doc = {}) {
     add(
         {name, "list attribute", unit, doc},
-        [=](H5::Group& g, const Out& o) { write_list(g, name, get(at, o), unit); },
-        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = read_list(g, name); },
+        [=](h5::Group& g, const Out& o) { write_list(g, name, get(at, o), unit); },
+        [=](const h5::Group& g, Out& o) { std::invoke(at, o) = read_list(g, name); },
         [=](FieldSink& s, const Out& o) { s.list(name, unit, get(at, o), true); });
     return *this;
   }
@@ -96,8 +94,8 @@ class Layout {
   Layout& matrix(std::string name, std::string unit, At at, std::string doc = {}) {
     add(
         {name, "dataset", unit, doc},
-        [=](H5::Group& g, const Out& o) { write_matrix(g, name, get(at, o), unit); },
-        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = read_matrix(g, name); },
+        [=](h5::Group& g, const Out& o) { write_matrix(g, name, get(at, o), unit); },
+        [=](const h5::Group& g, Out& o) { std::invoke(at, o) = read_matrix(g, name); },
         [=](FieldSink& s, const Out& o) { s.matrix(name, unit, get(at, o), true); });
     return *this;
   }
@@ -107,8 +105,8 @@ class Layout {
                     std::string doc = {}) {
     add(
         {name, "dataset", unit, doc},
-        [=](H5::Group& g, const Out& o) { write_matrix(g, name, to(get(at, o)), unit); },
-        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = from(read_matrix(g, name)); },
+        [=](h5::Group& g, const Out& o) { write_matrix(g, name, to(get(at, o)), unit); },
+        [=](const h5::Group& g, Out& o) { std::invoke(at, o) = from(read_matrix(g, name)); },
         [=](FieldSink& s, const Out& o) { s.matrix(name, unit, to(get(at, o)), false); });
     return *this;
   }
@@ -117,8 +115,8 @@ class Layout {
   Layout& array3(std::string name, std::string unit, At at, std::string doc = {}) {
     add(
         {name, "dataset", unit, doc},
-        [=](H5::Group& g, const Out& o) { write_array3(g, name, get(at, o), unit); },
-        [=](const H5::Group& g, Out& o) { std::invoke(at, o) = read_array3(g, name); },
+        [=](h5::Group& g, const Out& o) { write_array3(g, name, get(at, o), unit); },
+        [=](const h5::Group& g, Out& o) { std::invoke(at, o) = read_array3(g, name); },
         [=](FieldSink& s, const Out& o) { s.array3(name, unit, get(at, o)); });
     return *this;
   }
@@ -127,14 +125,14 @@ class Layout {
     items_.push_back({name, "table", "", doc});
     for (const auto& c : columns)
       items_.push_back({name + "." + c.name, "table column", c.unit, ""});
-    entries_.push_back({[=](H5::Group& g, const Out& o) {
+    entries_.push_back({[=](h5::Group& g, const Out& o) {
                           std::vector<Column> cols;
                           for (const auto& c : columns) {
                             cols.push_back({c.name, &c.at(const_cast<Out&>(o)), c.unit});
                           }
                           write_table(g, name, cols);
                         },
-                        [=](const H5::Group& g, Out& o) {
+                        [=](const h5::Group& g, Out& o) {
                           const Table t = read_table(g, name);
                           for (const auto& c : columns) c.at(o) = t.column(c.name);
                         },
@@ -153,7 +151,7 @@ class Layout {
                   std::string doc = {}) {
     for (const auto& f : fields)
       items_.push_back({prefix + f.suffix, "list attribute", f.unit, doc});
-    entries_.push_back({[=](H5::Group& g, const Out& o) {
+    entries_.push_back({[=](h5::Group& g, const Out& o) {
                           const std::vector<R>& rs = get(at, o);
                           for (const auto& f : fields) {
                             std::vector<double> v;
@@ -162,16 +160,16 @@ class Layout {
                             write_list(g, prefix + f.suffix, v, f.unit);
                           }
                         },
-                        [=](const H5::Group& g, Out& o) {
+                        [=](const h5::Group& g, Out& o) {
                           std::vector<R>& rs = std::invoke(at, o);
                           rs.clear();
                           for (std::size_t k = 0; k < fields.size(); ++k) {
                             const std::vector<double> v = read_list(g, prefix + fields[k].suffix);
                             if (k == 0) rs.resize(v.size());
                             if (v.size() != rs.size()) {
-                              throw H5::AttributeIException(
-                                  "read " + prefix + fields[k].suffix,
-                                  "list lengths of one record type differ");
+                              throw Error("read " + prefix + fields[k].suffix +
+                                          ": list lengths of one record type differ in " +
+                                          g.where());
                             }
                             for (std::size_t i = 0; i < v.size(); ++i) fields[k].set(rs[i], v[i]);
                           }
@@ -193,32 +191,32 @@ class Layout {
                          std::string doc = {}) {
     add(
         {name, "attribute", unit, doc + (doc.empty() ? "" : "; ") + "derived, not read back"},
-        [=](H5::Group& g, const Out& o) { write_scalar(g, name, fn(o), unit); },
-        [](const H5::Group&, Out&) {},
+        [=](h5::Group& g, const Out& o) { write_scalar(g, name, fn(o), unit); },
+        [](const h5::Group&, Out&) {},
         [=](FieldSink& s, const Out& o) { s.number(name, unit, fn(o)); });
     return *this;
   }
   // A fixed text attribute for readers (axes conventions).
   Layout& note(std::string name, std::string value) {
     add(
-        {name, "attribute", "", value}, [=](H5::Group& g, const Out&) { set_attr(g, name, value); },
-        [](const H5::Group&, Out&) {}, [=](FieldSink& s, const Out&) { s.text(name, value); });
+        {name, "attribute", "", value}, [=](h5::Group& g, const Out&) { set_attr(g, name, value); },
+        [](const h5::Group&, Out&) {}, [=](FieldSink& s, const Out&) { s.text(name, value); });
     return *this;
   }
   // A whole adapter written by hand (the load stage's /raw group), with its own round-trip test;
   // `e` hands the group's fields to a FieldSink under the names `w` writes.
-  Layout& adapter(std::function<void(H5::Group&, const Out&)> w,
-                  std::function<Out(const H5::Group&)> r,
+  Layout& adapter(std::function<void(h5::Group&, const Out&)> w,
+                  std::function<Out(const h5::Group&)> r,
                   std::function<void(FieldSink&, const Out&)> e, std::string doc) {
     items_.push_back({"(group)", "adapter", "", doc});
-    entries_.push_back({std::move(w), [r](const H5::Group& g, Out& o) { o = r(g); }, std::move(e)});
+    entries_.push_back({std::move(w), [r](const h5::Group& g, Out& o) { o = r(g); }, std::move(e)});
     return *this;
   }
 
-  void write(H5::Group& g, const Out& o) const {
+  void write(h5::Group& g, const Out& o) const {
     for (const auto& e : entries_) e.write(g, o);
   }
-  Out read(const H5::Group& g) const {
+  Out read(const h5::Group& g) const {
     Out o{};
     for (const auto& e : entries_) e.read(g, o);
     return o;
@@ -230,8 +228,8 @@ class Layout {
 
  private:
   struct Entry {
-    std::function<void(H5::Group&, const Out&)> write;
-    std::function<void(const H5::Group&, Out&)> read;
+    std::function<void(h5::Group&, const Out&)> write;
+    std::function<void(const h5::Group&, Out&)> read;
     std::function<void(FieldSink&, const Out&)> expose;
   };
   // The accessor used for writing: the same one as for reading, on the (unmodified) output.
@@ -239,8 +237,8 @@ class Layout {
   static decltype(auto) get(const At& at, const Out& o) {
     return std::invoke(at, const_cast<Out&>(o));
   }
-  void add(LayoutItem item, std::function<void(H5::Group&, const Out&)> w,
-           std::function<void(const H5::Group&, Out&)> r,
+  void add(LayoutItem item, std::function<void(h5::Group&, const Out&)> w,
+           std::function<void(const h5::Group&, Out&)> r,
            std::function<void(FieldSink&, const Out&)> e) {
     items_.push_back(std::move(item));
     entries_.push_back({std::move(w), std::move(r), std::move(e)});

@@ -17,7 +17,7 @@ Provenance make_provenance(const std::string& stage, long stage_version,
   return p;
 }
 
-void write_provenance(H5::H5Object& group, const Provenance& p) {
+void write_provenance(h5::Object& group, const Provenance& p) {
   h5::set_attr(group, "stage", p.stage);
   h5::set_attr(group, "stage_version", p.stage_version);
   h5::set_attr(group, "config", p.config_text);
@@ -25,7 +25,7 @@ void write_provenance(H5::H5Object& group, const Provenance& p) {
   h5::set_attr(group, "input_hash", p.input_hash);
 }
 
-Provenance read_provenance(const H5::H5Object& group) {
+Provenance read_provenance(const h5::Object& group) {
   Provenance p;
   p.stage = h5::attr_string(group, "stage");
   p.stage_version = h5::attr_long(group, "stage_version");

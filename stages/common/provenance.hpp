@@ -5,9 +5,8 @@
 // stage's configuration and version). A stage is fresh when its recorded
 // input_hash equals the one the current inputs would give.
 
-#include <H5Cpp.h>
-
 #include <string>
+#include "stages/common/h5store.hpp"
 
 namespace quadwalk {
 
@@ -22,7 +21,7 @@ struct Provenance {
 Provenance make_provenance(const std::string& stage, long stage_version,
                            const std::string& config_text, const std::string& upstream_hash);
 
-void write_provenance(H5::H5Object& group, const Provenance& p);
-Provenance read_provenance(const H5::H5Object& group);
+void write_provenance(h5::Object& group, const Provenance& p);
+Provenance read_provenance(const h5::Object& group);
 
 }  // namespace quadwalk

@@ -20,7 +20,7 @@
 #include "stages/common/param_field.hpp"
 #include "stages/common/subject.hpp"
 
-namespace H5 {
+namespace quadwalk::h5 {
 class Group;
 }
 
@@ -121,8 +121,8 @@ struct StageDecl {
   // The stage's pure core, wrapped: (context, earlier outputs, params) -> Output.
   std::function<std::any(const StageContext&, const StageData&, const std::any&)> compute;
   // The HDF5 adapter: one table-driven layout, so read(write(x)) == x by construction.
-  std::function<void(H5::Group&, const std::any&)> write;
-  std::function<std::any(const H5::Group&)> read;
+  std::function<void(h5::Group&, const std::any&)> write;
+  std::function<std::any(const h5::Group&)> read;
   std::vector<LayoutItem> layout;  // what write() writes, for the docs
   // The same fields, by the same names, to a FieldSink (field_sink.hpp): the Python module.
   std::function<void(FieldSink&, const std::any&)> expose;

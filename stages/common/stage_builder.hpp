@@ -69,10 +69,10 @@ class StageBuilder {
   StageBuilder& layout(h5::Layout<Out> l) {
     d_.layout = l.items();
     auto shared = std::make_shared<const h5::Layout<Out>>(std::move(l));
-    d_.write = [shared](H5::Group& g, const std::any& o) {
+    d_.write = [shared](h5::Group& g, const std::any& o) {
       shared->write(g, std::any_cast<const Out&>(o));
     };
-    d_.read = [shared](const H5::Group& g) { return std::any(shared->read(g)); };
+    d_.read = [shared](const h5::Group& g) { return std::any(shared->read(g)); };
     d_.expose = [shared](FieldSink& s, const std::any& o) {
       shared->expose(s, std::any_cast<const Out&>(o));
     };

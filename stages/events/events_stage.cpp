@@ -33,7 +33,7 @@ Foot foot_from(const std::string& name) {
   for (Foot f : kAllFeet) {
     if (foot_name(f) == name) return f;
   }
-  throw H5::AttributeIException("read events", "unknown foot '" + name + "'");
+  throw h5::Error("read events: unknown foot '" + name + "'");
 }
 
 std::string foot_text(Foot f) {

@@ -74,7 +74,7 @@ void add_design(h5::Layout<FilterOutput>& l, const std::string& prefix,
           [](FilterReading r) { return std::string(to_string(r)); },
           [](const std::string& s) {
             const auto r = parse_filter_reading(s);
-            if (!r) throw H5::AttributeIException("read filter", "unknown reading '" + s + "'");
+            if (!r) throw h5::Error("read filter: unknown reading '" + s + "'");
             return *r;
           })
       .integer(prefix + "order_per_pass", at(&FilterDesign::order_per_pass))

@@ -15,9 +15,9 @@ std::vector<double> times(double t0, double rate, Eigen::Index n) {
 
 }  // namespace
 
-void write_raw(H5::Group& g, const Raw& raw) {
+void write_raw(h5::Group& g, const Raw& raw) {
   h5::write_matrix(g, "force_N", raw.force_N, "N");
-  H5::DataSet f = g.openDataSet("force_N");
+  h5::Object f = g.open_dataset("force_N");
   h5::set_attr(f, "columns", std::string("Fx,Fy,Fz"));
   h5::set_attr(f, "frame", std::string("lab axes; force on the dog from the ground"));
   h5::write_vector(g, "force_time_s", times(raw.force_t0_s, raw.force_rate_hz, raw.force_N.rows()),
@@ -51,7 +51,7 @@ void write_raw(H5::Group& g, const Raw& raw) {
   h5::set_attr(g, "notes", raw.meta.notes);
 }
 
-Raw read_raw(const H5::Group& g) {
+Raw read_raw(const h5::Group& g) {
   Raw raw;
   raw.force_N = h5::read_matrix(g, "force_N");
   raw.force_rate_hz = h5::read_scalar(g, "force_rate_hz");
@@ -60,7 +60,7 @@ Raw read_raw(const H5::Group& g) {
   raw.marker_names = h5::read_strings(g, "marker_names");
   raw.marker_rate_hz = h5::read_scalar(g, "marker_rate_hz");
   raw.marker_t0_s = h5::read_scalar(g, "marker_t0_s");
-  if (g.nameExists("plate_force_N")) {
+  if (g.has("plate_force_N")) {
     raw.plate_force_N = h5::read_array3(g, "plate_force_N");
     raw.plate_cop_m = h5::read_array3(g, "plate_cop_m");
   }

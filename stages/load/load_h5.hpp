@@ -9,8 +9,7 @@
 //   source_files, source_sha256; warnings (the loader's findings, for the log when the group
 //   is reused); attributes markers_file, force_file, dog, speed_label, notes
 
-#include <H5Cpp.h>
-
+#include "stages/common/h5store.hpp"
 #include "stages/load/raw.hpp"
 
 namespace quadwalk {
@@ -23,8 +22,8 @@ inline constexpr long kLoadVersion = 4;
 
 class FieldSink;
 
-void write_raw(H5::Group& g, const Raw& raw);
-Raw read_raw(const H5::Group& g);
+void write_raw(h5::Group& g, const Raw& raw);
+Raw read_raw(const h5::Group& g);
 // The fields write_raw writes, by the same names, to a FieldSink (the Python module).
 void expose_raw(FieldSink& s, const Raw& raw);
 

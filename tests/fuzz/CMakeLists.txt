@@ -30,7 +30,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)
   find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode kinsol nvecserial sunmatrixdense
                sunlinsoldense)
-  find_package(HDF5 REQUIRED COMPONENTS C CXX)
+  find_package(HDF5 REQUIRED COMPONENTS C)
   find_package(yaml-cpp REQUIRED)
   include(${QW_ROOT}/cmake/QuadwalkStatic.cmake)
   include(${QW_ROOT}/cmake/QuadwalkSundials.cmake)

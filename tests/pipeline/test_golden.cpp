@@ -5,7 +5,6 @@
 // of users would be silently stale: bump the version) from "the version was bumped" (review the
 // change, then regenerate with scripts/update_golden.sh).
 
-#include <H5Cpp.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -67,10 +66,10 @@ const Actual& actual() {
       const TrialRun run = process_trial(job.trial_dir, *job.dog, tmp / job.dog->id);
       out.trials_csv += summary_csv_row(run.summary) + "\n";
       if (!run.summary.ok()) continue;
-      const H5::H5File f(run.h5_file.string(), H5F_ACC_RDONLY);
+      const h5::File f = h5::open_read(run.h5_file.string());
       for (const auto& [stage, attr] : kScalars) {
         out.scalars += run.summary.dog + "/" + run.summary.trial + " " + stage + "." + attr + " " +
-                       g8(h5::read_scalar(f.openGroup(stage), attr)) + "\n";
+                       g8(h5::read_scalar(f.open_group(stage), attr)) + "\n";
       }
     }
     for (const StageDecl* s : builtin_registry().stages()) {

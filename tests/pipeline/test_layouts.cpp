@@ -2,7 +2,6 @@
 // again gives the same group, attribute for attribute and dataset for dataset (so a stage reused
 // from a file hands the next stages exactly what computing it would have).
 
-#include <H5Cpp.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -29,23 +28,59 @@ namespace {
 const std::set<std::string> kProvenance = {"stage", "stage_version", "config", "config_hash",
                                            "input_hash"};
 
-std::vector<std::string> attribute_names(const H5::Group& g) {
+// The names of an object's attributes, or of a group's members, in HDF5's name order.
+herr_t collect_attribute(hid_t, const char* name, const H5A_info_t*, void* out) {
+  static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+  return 0;
+}
+herr_t collect_link(hid_t, const char* name, const H5L_info_t*, void* out) {
+  static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+  return 0;
+}
+std::vector<std::string> all_attribute_names(const h5::Object& o) {
   std::vector<std::string> out;
-  for (int i = 0; i < g.getNumAttrs(); ++i) {
-    const std::string n = g.openAttribute(static_cast<unsigned>(i)).getName();
+  hsize_t at = 0;
+  EXPECT_GE(H5Aiterate2(o.id(), H5_INDEX_NAME, H5_ITER_INC, &at, collect_attribute, &out), 0);
+  return out;
+}
+std::vector<std::string> member_names(const h5::Group& g) {
+  std::vector<std::string> out;
+  hsize_t at = 0;
+  EXPECT_GE(H5Literate(g.id(), H5_INDEX_NAME, H5_ITER_INC, &at, collect_link, &out), 0);
+  return out;
+}
+
+std::vector<std::string> attribute_names(const h5::Group& g) {
+  std::vector<std::string> out;
+  for (const std::string& n : all_attribute_names(g)) {
     if (!kProvenance.count(n)) out.push_back(n);
   }
   std::sort(out.begin(), out.end());
   return out;
 }
 
-// An attribute or dataset's values as doubles (numbers) or as text (strings).
-std::string attribute_text(const H5::Attribute& a) {
-  const auto n = static_cast<std::size_t>(a.getSpace().getSimpleExtentNpoints());
-  if (a.getTypeClass() == H5T_STRING) {
+H5T_class_t type_class(const h5::Object& dataset) {
+  const h5::Object t(H5Dget_type(dataset.id()));
+  return H5Tget_class(t.id());
+}
+
+std::size_t points(hid_t space_id) {
+  const h5::Object space(space_id);
+  return static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id()));
+}
+
+// An attribute's values as doubles (numbers) or as text (strings).
+std::string attribute_text(const h5::Object& owner, const std::string& name) {
+  const h5::Object a(H5Aopen(owner.id(), name.c_str(), H5P_DEFAULT));
+  if (a.id() < 0) return "(no attribute " + name + ")";
+  const std::size_t n = points(H5Aget_space(a.id()));
+  const h5::Object type(H5Aget_type(a.id()));
+  if (H5Tget_class(type.id()) == H5T_STRING) {
     // quadwalk writes variable-length strings: one or a list of them (a table's units).
     std::vector<char*> ptrs(n, nullptr);
-    if (n > 0) a.read(a.getStrType(), ptrs.data());
+    if (n > 0) {
+      EXPECT_GE(H5Aread(a.id(), type.id(), ptrs.data()), 0);
+    }
     std::string s;
     for (char* p : ptrs) {
       s += std::string(p ? p : "") + "\n";
@@ -54,48 +89,49 @@ std::string attribute_text(const H5::Attribute& a) {
     return s;
   }
   std::vector<double> v(n);
-  if (n > 0) a.read(H5::PredType::NATIVE_DOUBLE, v.data());
+  if (n > 0) {
+    EXPECT_GE(H5Aread(a.id(), H5T_NATIVE_DOUBLE, v.data()), 0);
+  }
   std::string s;
   for (double x : v) s += std::isnan(x) ? "nan " : canonical_number(x) + " ";
   return s;
 }
 
-void expect_same_groups(const H5::Group& a, const H5::Group& b, const std::string& where) {
+void expect_same_groups(const h5::Group& a, const h5::Group& b, const std::string& where) {
   const auto na = attribute_names(a);
   ASSERT_EQ(na, attribute_names(b)) << where;
   for (const auto& n : na) {
-    EXPECT_EQ(attribute_text(a.openAttribute(n)), attribute_text(b.openAttribute(n)))
-        << where << " attribute " << n;
+    EXPECT_EQ(attribute_text(a, n), attribute_text(b, n)) << where << " attribute " << n;
   }
-  ASSERT_EQ(a.getNumObjs(), b.getNumObjs()) << where;
-  for (hsize_t i = 0; i < a.getNumObjs(); ++i) {
-    const std::string n = a.getObjnameByIdx(i);
-    ASSERT_TRUE(b.nameExists(n)) << where << " dataset " << n;
-    const H5::DataSet da = a.openDataSet(n), db = b.openDataSet(n);
-    EXPECT_EQ(da.getSpace().getSimpleExtentNpoints(), db.getSpace().getSimpleExtentNpoints());
-    if (da.getTypeClass() == H5T_COMPOUND) {
+  const std::vector<std::string> members = member_names(a);
+  ASSERT_EQ(members, member_names(b)) << where;
+  for (const std::string& n : members) {
+    const h5::Object da = a.open_dataset(n), db = b.open_dataset(n);
+    const std::size_t count = points(H5Dget_space(da.id()));
+    EXPECT_EQ(count, points(H5Dget_space(db.id())));
+    if (type_class(da) == H5T_COMPOUND) {
       const h5::Table ta = h5::read_table(a, n), tb = h5::read_table(b, n);
       EXPECT_EQ(ta.names, tb.names) << where << "/" << n;
       EXPECT_EQ(ta.units, tb.units) << where << "/" << n;
       EXPECT_EQ(ta.columns, tb.columns) << where << "/" << n;
-    } else if (da.getTypeClass() == H5T_STRING) {
+    } else if (type_class(da) == H5T_STRING) {
       EXPECT_EQ(h5::read_strings(a, n), h5::read_strings(b, n)) << where << "/" << n;
     } else {
-      const auto count = static_cast<std::size_t>(da.getSpace().getSimpleExtentNpoints());
       std::vector<double> va(count), vb(count);
       if (count > 0) {
-        da.read(va.data(), H5::PredType::NATIVE_DOUBLE);
-        db.read(vb.data(), H5::PredType::NATIVE_DOUBLE);
+        ASSERT_GE(H5Dread(da.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, va.data()), 0);
+        ASSERT_GE(H5Dread(db.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, vb.data()), 0);
       }
       for (std::size_t k = 0; k < count; ++k) {
         if (std::isnan(va[k]) && std::isnan(vb[k])) continue;
         ASSERT_EQ(va[k], vb[k]) << where << "/" << n << "[" << k << "]";
       }
     }
-    for (int k = 0; k < da.getNumAttrs(); ++k) {
-      const H5::Attribute x = da.openAttribute(static_cast<unsigned>(k));
-      EXPECT_EQ(attribute_text(x), attribute_text(db.openAttribute(x.getName())))
-          << where << "/" << n << " attribute " << x.getName();
+    const std::vector<std::string> attrs = all_attribute_names(da);
+    EXPECT_EQ(attrs, all_attribute_names(db)) << where << "/" << n;
+    for (const std::string& x : attrs) {
+      EXPECT_EQ(attribute_text(da, x), attribute_text(db, x))
+          << where << "/" << n << " attribute " << x;
     }
   }
 }
@@ -118,12 +154,12 @@ TEST(StageLayouts, EveryStageReadsBackWhatItWrote) {
   const TrialRun run = dog3_trial_01(tmp);
   ASSERT_TRUE(run.summary.ok()) << run.summary.status;
   h5::configure_library();
-  const H5::H5File original(run.h5_file.string(), H5F_ACC_RDONLY);
-  H5::H5File copy = h5::create_file((tmp / "copy.h5").string());
-  H5::Group root = copy.openGroup("/");
+  const h5::File original = h5::open_read(run.h5_file.string());
+  h5::File copy = h5::create_file((tmp / "copy.h5").string());
+  h5::Group root = copy.open_group("/");
   for (const StageDecl* s : builtin_registry().stages()) {
-    const H5::Group from = original.openGroup(s->name);
-    H5::Group to = root.createGroup(s->name);
+    const h5::Group from = original.open_group(s->name);
+    h5::Group to = root.create_group(s->name);
     s->write(to, s->read(from));
     expect_same_groups(from, to, "/" + s->name);
   }
@@ -163,19 +199,20 @@ TEST(StageLayouts, ExposeNamesWhatTheGroupHolds) {
   const TempDir tmp = TempDir::for_current_test();
   const TrialRun run = dog3_trial_01(tmp);
   ASSERT_TRUE(run.summary.ok()) << run.summary.status;
-  const H5::H5File file(run.h5_file.string(), H5F_ACC_RDONLY);
+  const h5::File file = h5::open_read(run.h5_file.string());
   for (const StageDecl* s : builtin_registry().stages()) {
-    const H5::Group g = file.openGroup(s->name);
+    const h5::Group g = file.open_group(s->name);
     std::set<std::string> in_file;
     for (const auto& a : attribute_names(g)) in_file.insert(a);
-    for (hsize_t i = 0; i < g.getNumObjs(); ++i) {
-      const std::string n = g.getObjnameByIdx(i);
+    for (const std::string& n : member_names(g)) {
       in_file.insert(n);
-      const H5::DataSet d = g.openDataSet(n);
-      if (d.getTypeClass() == H5T_COMPOUND) {
-        const H5::CompType t = d.getCompType();
-        for (int k = 0; k < t.getNmembers(); ++k) {
-          in_file.insert(n + "." + t.getMemberName(static_cast<unsigned>(k)));
+      const h5::Object d = g.open_dataset(n);
+      if (type_class(d) == H5T_COMPOUND) {
+        const h5::Object t(H5Dget_type(d.id()));
+        for (int k = 0; k < H5Tget_nmembers(t.id()); ++k) {
+          char* member = H5Tget_member_name(t.id(), static_cast<unsigned>(k));
+          in_file.insert(n + "." + member);
+          H5free_memory(member);
         }
       }
     }

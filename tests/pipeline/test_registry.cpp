@@ -4,7 +4,6 @@
 
 #include "pipeline/lib/registry.hpp"
 
-#include <H5Cpp.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -93,9 +92,9 @@ TEST(Registry, ExtraStageFlowsIntoProvenanceFileHashAndRow) {
   EXPECT_EQ(run.recomputed.back(), "stride_work");
 
   h5::configure_library();
-  const H5::H5File f(run.h5_file.string(), H5F_ACC_RDONLY);
-  const H5::Group g = f.openGroup("stride_work");
-  const double sum_pos_Em_J = h5::read_scalar(f.openGroup("energetics"), "sum_pos_Em_J");
+  const h5::File f = h5::open_read(run.h5_file.string());
+  const h5::Group g = f.open_group("stride_work");
+  const double sum_pos_Em_J = h5::read_scalar(f.open_group("energetics"), "sum_pos_Em_J");
   // The HDF5 group holds the stage's output and its provenance.
   EXPECT_DOUBLE_EQ(h5::read_scalar(g, "work_J"), 2.5 * sum_pos_Em_J);
   EXPECT_DOUBLE_EQ(h5::read_scalar(g, "work_per_kg_J"), 2.5 * sum_pos_Em_J / dog.mass_kg);

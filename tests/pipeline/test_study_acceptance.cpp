@@ -2,7 +2,6 @@
 // of config/study.yaml through `run_batch`, then Table 1 against the paper,
 // every trial against the truth its generator (quadwalk simulate,
 // config/simulate.yaml) wrote into trial.yaml, and the Fig. 4 trends.
-#include <H5Cpp.h>
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -143,8 +142,8 @@ TEST(StudyAcceptance, EveryTrialMatchesItsTruth) {
     track("dvz_resid_mps", *s.number("dvz_resid_mps"));
     // Every foot-on and foot-off the events stage found, against the
     // nearest true one; each true contact inside the analysed stride found.
-    H5::H5File f(st.summary.trial_files[i].string(), H5F_ACC_RDONLY);
-    const H5::Group ev = f.openGroup("events");
+    h5::File f = h5::open_read(st.summary.trial_files[i].string());
+    const h5::Group ev = f.open_group("events");
     const double H1 = tv("H1_s"), T = tv("T_s");
     for (const char* foot : {"LH", "RH", "LF", "RF"}) {
       const YAML::Node tc = truth["contacts"][foot];

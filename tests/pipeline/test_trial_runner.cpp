@@ -2,7 +2,6 @@
 // generator (quadwalk simulate, config/simulate.yaml) wrote into trial.yaml.
 #include "pipeline/lib/trial_runner.hpp"
 
-#include <H5Cpp.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -64,42 +63,42 @@ TEST(TrialRunner, HdfFileHasEveryStageWithUnitsAndProvenance) {
   const TrialRun run = process_trial(dir, dog3(), out);
   ASSERT_EQ(run.summary.status, "ok");
   h5::configure_library();
-  H5::H5File f(run.h5_file.string(), H5F_ACC_RDONLY);
+  h5::File f = h5::open_read(run.h5_file.string());
   for (const char* g : {"raw", "filter", "events", "com", "energetics", "model"}) {
     SCOPED_TRACE(g);
-    H5::Group grp = f.openGroup(g);
+    h5::Group grp = f.open_group(g);
     EXPECT_EQ(h5::attr_string(grp, "stage"), g);
     // The version its declaration gives (tests/golden/versions.txt records them too).
     EXPECT_EQ(h5::attr_long(grp, "stage_version"), builtin_registry().find(g)->version);
     EXPECT_EQ(h5::attr_string(grp, "config_hash").size(), 64u);
     EXPECT_EQ(h5::attr_string(grp, "input_hash").size(), 64u);
   }
-  H5::Group com = f.openGroup("com");
+  h5::Group com = f.open_group("com");
   // The series of a stage are one table; each column's units are listed in field order.
   const h5::Table cs = h5::read_table(com, "series");
   EXPECT_EQ(cs.names, (std::vector<std::string>{"t_s", "ax_mps2", "az_mps2", "vx_mps", "vz_mps",
                                                 "z_m", "Fx_N", "Fz_N"}));
   EXPECT_EQ(cs.units[3], "m/s");
   EXPECT_EQ(cs.column("t_s").size(), cs.column("Fz_N").size());
-  const h5::Table es = h5::read_table(f.openGroup("energetics"), "series");
+  const h5::Table es = h5::read_table(f.open_group("energetics"), "series");
   EXPECT_EQ(es.units.at(3), "W");
   EXPECT_EQ(es.names.at(3), "P_com_W");
-  EXPECT_EQ(h5::read_table(f.openGroup("model"), "series").names.size(), 15u);
+  EXPECT_EQ(h5::read_table(f.open_group("model"), "series").names.size(), 15u);
   // Every other numeric dataset carries `units`.
-  EXPECT_EQ(h5::read_units(f.openGroup("filter"), "force_N"), "N");
-  EXPECT_EQ(h5::attr_string(f.openGroup("events"), "direction"), "-x");
-  EXPECT_EQ(h5::attr_string(f.openGroup("/"), "status"), "ok");
+  EXPECT_EQ(h5::read_units(f.open_group("filter"), "force_N"), "N");
+  EXPECT_EQ(h5::attr_string(f.open_group("events"), "direction"), "-x");
+  EXPECT_EQ(h5::attr_string(f.open_group("/"), "status"), "ok");
   // Scalar results are attributes of their group, named with their units (write_scalar).
-  EXPECT_DOUBLE_EQ(h5::attr_double(f.openGroup("events"), "V_mps"), *run.summary.number("V_mps"));
-  EXPECT_DOUBLE_EQ(h5::attr_double(f.openGroup("energetics"), "energy_recovery"),
+  EXPECT_DOUBLE_EQ(h5::attr_double(f.open_group("events"), "V_mps"), *run.summary.number("V_mps"));
+  EXPECT_DOUBLE_EQ(h5::attr_double(f.open_group("energetics"), "energy_recovery"),
                    *run.summary.number("ER"));
   EXPECT_DOUBLE_EQ(h5::attr_double(com, "plate_mass_kg"), *run.summary.number("plate_mass_kg"));
   // Per-event lists too: the model has two hind and two fore contacts per stride.
-  EXPECT_EQ(h5::read_list(f.openGroup("model"), "contact_is_fore"),
+  EXPECT_EQ(h5::read_list(f.open_group("model"), "contact_is_fore"),
             (std::vector<double>{0, 1, 0, 1}));
-  EXPECT_FALSE(h5::read_list(f.openGroup("events"), "LH_on_s").empty());
+  EXPECT_FALSE(h5::read_list(f.open_group("events"), "LH_on_s").empty());
   // The raw group records each source file's SHA-256.
-  const auto hashes = h5::read_strings(f.openGroup("raw"), "source_sha256");
+  const auto hashes = h5::read_strings(f.open_group("raw"), "source_sha256");
   EXPECT_EQ(hashes.size(), 3u);
   // No temporary file left behind.
   for (const auto& e : fs::directory_iterator(out)) {
@@ -116,9 +115,9 @@ TEST(TrialRunner, ConfigChangeChangesOnlyDownstreamHashes) {
   const TrialRun ra = process_trial(dir, a, tmp / "a");
   const TrialRun rb = process_trial(dir, b, tmp / "b");
   h5::configure_library();
-  H5::H5File fa(ra.h5_file.string(), H5F_ACC_RDONLY), fb(rb.h5_file.string(), H5F_ACC_RDONLY);
-  auto hash = [](H5::H5File& f, const char* g) {
-    return h5::attr_string(f.openGroup(g), "input_hash");
+  h5::File fa = h5::open_read(ra.h5_file.string()), fb = h5::open_read(rb.h5_file.string());
+  auto hash = [](h5::File& f, const char* g) {
+    return h5::attr_string(f.open_group(g), "input_hash");
   };
   EXPECT_EQ(hash(fa, "raw"), hash(fb, "raw"));
   EXPECT_NE(hash(fa, "filter"), hash(fb, "filter"));

@@ -4,8 +4,6 @@
 // closed-form scaling.
 #include <gtest/gtest.h>
 
-#include <H5Cpp.h>
-
 #include <cmath>
 
 #include "pipeline/lib/batch.hpp"
@@ -58,13 +56,13 @@ std::size_t index_of(const std::string& quantity) {
 }
 
 std::string root_attr(const fs::path& f, const std::string& name) {
-  const H5::H5File h(f.string(), H5F_ACC_RDONLY);
-  return h5::attr_string(h.openGroup("/"), name);
+  const h5::File h = h5::open_read(f.string());
+  return h5::attr_string(h.open_group("/"), name);
 }
 
 std::string group_hash(const fs::path& f, const std::string& group) {
-  const H5::H5File h(f.string(), H5F_ACC_RDONLY);
-  return h5::attr_string(h.openGroup(group), "input_hash");
+  const h5::File h = h5::open_read(f.string());
+  return h5::attr_string(h.open_group(group), "input_hash");
 }
 
 }  // namespace

@@ -18,8 +18,14 @@ using quadwalk::testing::TempDir;
 
 namespace {
 
-H5D_layout_t layout_of(const H5::Group& g, const std::string& name) {
-  return g.openDataSet(name).getCreatePlist().getLayout();
+H5D_layout_t layout_of(const h5::Group& g, const std::string& name) {
+  const h5::Object plist(H5Dget_create_plist(g.open_dataset(name).id()));
+  return H5Pget_layout(plist.id());
+}
+
+hssize_t points_of(const h5::Object& ds) {
+  const h5::Object space(H5Dget_space(ds.id()));
+  return H5Sget_simple_extent_npoints(space.id());
 }
 
 }  // namespace
@@ -42,17 +48,17 @@ TEST(H5Store, ScalarIsAnAttributeOfTheGroup) {
   const TempDir tmp = TempDir::for_current_test();
   const fs::path p = tmp / "scalar.h5";
   {
-    H5::H5File f = h5::create_file(p.string());
-    H5::Group g = f.createGroup("events");
+    h5::File f = h5::create_file(p.string());
+    h5::Group g = f.create_group("events");
     h5::write_scalar(g, "V_mps", 1.25, "m/s");
     h5::write_scalar(g, "froude", 0.3, "1");
     EXPECT_THROW(h5::write_scalar(g, "T_m", 0.5, "s"), std::logic_error);
   }
-  H5::H5File f(p.string(), H5F_ACC_RDONLY);
-  const H5::Group g = f.openGroup("events");
+  h5::File f = h5::open_read(p.string());
+  const h5::Group g = f.open_group("events");
   EXPECT_EQ(h5::read_scalar(g, "V_mps"), 1.25);
   EXPECT_EQ(h5::attr_double(g, "froude"), 0.3);
-  EXPECT_FALSE(g.nameExists("V_mps"));  // not a dataset
+  EXPECT_FALSE(g.has("V_mps"));  // not a dataset
   EXPECT_FALSE(h5::has_attr(g, "T_m"));
   fs::remove(p);
 }
@@ -65,14 +71,14 @@ TEST(H5Store, SmallDatasetsCompactLargeContiguousBothExact) {
   for (std::size_t i = 0; i < small.size(); ++i) small[i] = 0.1 * static_cast<double>(i);
   for (std::size_t i = 0; i < large.size(); ++i) large[i] = 1.0 / (1.0 + static_cast<double>(i));
   {
-    H5::H5File f = h5::create_file(p.string());
-    H5::Group g = f.createGroup("com");
+    h5::File f = h5::create_file(p.string());
+    h5::Group g = f.create_group("com");
     h5::write_vector(g, "small_m", small, "m");  // 800 bytes: in the object header
     h5::write_vector(g, "large_s", large, "s");  // 80 kB: over HDF5's 64 KiB compact limit
     h5::write_strings(g, "names", {"trunk", "LH"});
   }
-  H5::H5File f(p.string(), H5F_ACC_RDONLY);
-  const H5::Group g = f.openGroup("com");
+  h5::File f = h5::open_read(p.string());
+  const h5::Group g = f.open_group("com");
   EXPECT_EQ(layout_of(g, "small_m"), H5D_COMPACT);
   EXPECT_EQ(layout_of(g, "large_s"), H5D_CONTIGUOUS);
   EXPECT_EQ(h5::read_vector(g, "small_m"), small);
@@ -88,17 +94,17 @@ TEST(H5Store, ListsAreAttributesEmptyIncluded) {
   const TempDir tmp = TempDir::for_current_test();
   const fs::path p = tmp / "list.h5";
   {
-    H5::H5File f = h5::create_file(p.string());
-    H5::Group g = f.createGroup("events");
+    h5::File f = h5::create_file(p.string());
+    h5::Group g = f.create_group("events");
     h5::write_list(g, "LH_on_s", {0.125, 0.875, 1.5}, "s");
     h5::write_list(g, "RF_window_on_s", {}, "s");
     EXPECT_THROW(h5::write_list(g, "LH_off_m", {1.0}, "s"), std::logic_error);
   }
-  H5::H5File f(p.string(), H5F_ACC_RDONLY);
-  const H5::Group g = f.openGroup("events");
+  h5::File f = h5::open_read(p.string());
+  const h5::Group g = f.open_group("events");
   EXPECT_EQ(h5::read_list(g, "LH_on_s"), (std::vector<double>{0.125, 0.875, 1.5}));
   EXPECT_TRUE(h5::read_list(g, "RF_window_on_s").empty());
-  EXPECT_FALSE(g.nameExists("LH_on_s"));
+  EXPECT_FALSE(g.has("LH_on_s"));
   fs::remove(p);
 }
 
@@ -111,14 +117,14 @@ TEST(H5Store, TableIsOneCompoundDatasetWithNamedColumnsAndUnits) {
   const fs::path p = tmp / "table.h5";
   const std::vector<double> t = {0.0, 0.001, 0.002}, v = {1.5, -2.25, 3.0}, z = {0.1, 0.2, -0.3};
   {
-    H5::H5File f = h5::create_file(p.string());
-    H5::Group g = f.createGroup("com");
+    h5::File f = h5::create_file(p.string());
+    h5::Group g = f.create_group("com");
     h5::write_table(g, "series", {{"t_s", &t, "s"}, {"vx_mps", &v, "m/s"}, {"z_m", &z, "m"}});
   }
-  H5::H5File f(p.string(), H5F_ACC_RDONLY);
-  const H5::Group g = f.openGroup("com");
-  const H5::DataSet ds = g.openDataSet("series");
-  const hid_t type = H5Dget_type(ds.getId());
+  h5::File f = h5::open_read(p.string());
+  const h5::Group g = f.open_group("com");
+  const h5::Object ds = g.open_dataset("series");
+  const hid_t type = H5Dget_type(ds.id());
   ASSERT_EQ(H5Tget_class(type), H5T_COMPOUND);
   ASSERT_EQ(H5Tget_nmembers(type), 3);
   char* second = H5Tget_member_name(type, 1);
@@ -126,7 +132,7 @@ TEST(H5Store, TableIsOneCompoundDatasetWithNamedColumnsAndUnits) {
   H5free_memory(second);
   EXPECT_EQ(H5Tget_size(type), 3 * sizeof(double));
   H5Tclose(type);
-  EXPECT_EQ(ds.getSpace().getSimpleExtentNpoints(), 3);
+  EXPECT_EQ(points_of(ds), 3);
   EXPECT_EQ(layout_of(g, "series"), H5D_COMPACT);  // 72 bytes
 
   const h5::Table table = h5::read_table(g, "series");
@@ -138,9 +144,9 @@ TEST(H5Store, TableIsOneCompoundDatasetWithNamedColumnsAndUnits) {
   try {
     (void)table.column("vz_mps");
     ADD_FAILURE() << "a missing column must throw";
-  } catch (const H5::Exception& e) {
-    EXPECT_NE(e.getDetailMsg().find("/com/series has no column 'vz_mps'"), std::string::npos)
-        << e.getDetailMsg();
+  } catch (const h5::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/com/series has no column 'vz_mps'"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -154,12 +160,12 @@ TEST(H5Store, LargeTableIsContiguousAndReadsBackExactly) {
     b[i] = -static_cast<double>(i * i);
   }
   {
-    H5::H5File f = h5::create_file(p.string());
-    H5::Group g = f.createGroup("model");
+    h5::File f = h5::create_file(p.string());
+    h5::Group g = f.create_group("model");
     h5::write_table(g, "series", {{"Ep_J", &a, "J"}, {"P_com_W", &b, "W"}});
   }
-  H5::H5File f(p.string(), H5F_ACC_RDONLY);
-  const H5::Group g = f.openGroup("model");
+  h5::File f = h5::open_read(p.string());
+  const h5::Group g = f.open_group("model");
   EXPECT_EQ(layout_of(g, "series"), H5D_CONTIGUOUS);  // 48 KB > the compact limit
   const h5::Table table = h5::read_table(g, "series");
   EXPECT_EQ(table.column("Ep_J"), a);
@@ -170,8 +176,8 @@ TEST(H5Store, TableRefusesUnequalLengthsRepeatedNamesAndNamesWithoutUnits) {
   h5::configure_library();
   const TempDir tmp = TempDir::for_current_test();
   const fs::path p = tmp / "table_bad.h5";
-  H5::H5File f = h5::create_file(p.string());
-  H5::Group g = f.createGroup("com");
+  h5::File f = h5::create_file(p.string());
+  h5::Group g = f.create_group("com");
   const std::vector<double> two = {1, 2}, three = {1, 2, 3};
   EXPECT_THROW(h5::write_table(g, "a", {{"t_s", &two, "s"}, {"z_m", &three, "m"}}),
                std::logic_error);
@@ -179,10 +185,10 @@ TEST(H5Store, TableRefusesUnequalLengthsRepeatedNamesAndNamesWithoutUnits) {
   EXPECT_THROW(h5::write_table(g, "c", {{"t_m", &two, "s"}}), std::logic_error);
   EXPECT_THROW(h5::write_table(g, "d", {}), std::logic_error);
   // Nothing half-written.
-  EXPECT_FALSE(g.nameExists("a") || g.nameExists("b") || g.nameExists("c") || g.nameExists("d"));
+  EXPECT_FALSE(g.has("a") || g.has("b") || g.has("c") || g.has("d"));
   // A plain dataset is not a table.
   h5::write_vector(g, "t_s", two, "s");
-  EXPECT_THROW((void)h5::read_table(g, "t_s"), H5::Exception);
+  EXPECT_THROW((void)h5::read_table(g, "t_s"), h5::Error);
 }
 
 TEST(H5Store, EmptyTableReadsBackEmpty) {
@@ -191,12 +197,12 @@ TEST(H5Store, EmptyTableReadsBackEmpty) {
   const fs::path p = tmp / "table_empty.h5";
   const std::vector<double> none;
   {
-    H5::H5File f = h5::create_file(p.string());
-    H5::Group g = f.createGroup("com");
+    h5::File f = h5::create_file(p.string());
+    h5::Group g = f.create_group("com");
     h5::write_table(g, "series", {{"t_s", &none, "s"}, {"vx_mps", &none, "m/s"}});
   }
-  H5::H5File f(p.string(), H5F_ACC_RDONLY);
-  const h5::Table table = h5::read_table(f.openGroup("com"), "series");
+  h5::File f = h5::open_read(p.string());
+  const h5::Table table = h5::read_table(f.open_group("com"), "series");
   EXPECT_EQ(table.names.size(), 2u);
   EXPECT_TRUE(table.column("vx_mps").empty());
 }
@@ -214,21 +220,21 @@ TEST(H5Store, InMemoryFilesOpenTogetherOrInTurnGiveExactImages) {
     for (std::size_t i = 0; i < n; ++i) v[i] = scale * static_cast<double>(i) + 0.25;
     return v;
   };
-  auto fill = [](H5::H5File& f, const std::vector<double>& v) {
-    H5::Group root = f.openGroup("/");
-    H5::Group g = h5::create_group(root, "g");
+  auto fill = [](h5::File& f, const std::vector<double>& v) {
+    h5::Group root = f.open_group("/");
+    h5::Group g = h5::create_group(root, "g");
     h5::write_vector(g, "x_m", v, "m");
   };
   // in_place: the file was built in the thread's kept buffer, so its image is that memory
   // itself (the core driver's, H5Fget_vfd_handle), not a copy of it.
-  auto save = [&](H5::H5File& f, const std::string& name, bool in_place) {
+  auto save = [&](h5::File& f, const std::string& name, bool in_place) {
     // HDF5's own copy of the image, taken while the file is open.
-    f.flush(H5F_SCOPE_GLOBAL);
-    std::string reference(static_cast<std::size_t>(H5Fget_file_image(f.getId(), nullptr, 0)), '\0');
-    ASSERT_EQ(H5Fget_file_image(f.getId(), reference.data(), reference.size()),
+    f.flush();
+    std::string reference(static_cast<std::size_t>(H5Fget_file_image(f.id(), nullptr, 0)), '\0');
+    ASSERT_EQ(H5Fget_file_image(f.id(), reference.data(), reference.size()),
               static_cast<ssize_t>(reference.size()));
     void* handle = nullptr;
-    ASSERT_GE(H5Fget_vfd_handle(f.getId(), H5P_DEFAULT, &handle), 0);
+    ASSERT_GE(H5Fget_vfd_handle(f.id(), H5P_DEFAULT, &handle), 0);
     const void* driver_memory = *static_cast<unsigned char**>(handle);
     const std::string_view image = h5::close_to_image(f);
     EXPECT_EQ(static_cast<const void*>(image.data()) == driver_memory, in_place) << name;
@@ -236,20 +242,20 @@ TEST(H5Store, InMemoryFilesOpenTogetherOrInTurnGiveExactImages) {
     std::ofstream(tmp / name, std::ios::binary).write(image.data(), image.size());
   };
   auto read_back = [&](const std::string& name) {
-    const H5::H5File f((tmp / name).string(), H5F_ACC_RDONLY);
-    return h5::read_vector(f.openGroup("g"), "x_m");
+    const h5::File f = h5::open_read((tmp / name).string());
+    return h5::read_vector(f.open_group("g"), "x_m");
   };
   const std::vector<double> a = values(200000, 1.0), b = values(3000, -2.0), c = values(10, 3.0);
   {
-    H5::H5File fa = h5::create_in_memory("a.h5");
-    H5::H5File fb = h5::create_in_memory("b.h5");
+    h5::File fa = h5::create_in_memory("a.h5");
+    h5::File fb = h5::create_in_memory("b.h5");
     fill(fa, a);
     fill(fb, b);
     save(fb, "b.h5", false);  // the buffer is a's
     save(fa, "a.h5", true);
   }
   {
-    H5::H5File fc = h5::create_in_memory("c.h5");
+    h5::File fc = h5::create_in_memory("c.h5");
     fill(fc, c);
     save(fc, "c.h5", true);
   }
@@ -268,21 +274,22 @@ TEST(H5Store, InMemoryFileWithAnObjectStillOpenGivesHdf5sCopy) {
   std::string reference;
   std::string image;
   {
-    H5::H5File f = h5::create_in_memory("open.h5");
-    H5::Group root = f.openGroup("/");
-    H5::Group g = h5::create_group(root, "g");
+    h5::File f = h5::create_in_memory("open.h5");
+    h5::Group root = f.open_group("/");
+    h5::Group g = h5::create_group(root, "g");
     h5::write_vector(g, "x_m", v, "m");
-    f.flush(H5F_SCOPE_GLOBAL);
-    reference.resize(static_cast<std::size_t>(H5Fget_file_image(f.getId(), nullptr, 0)));
-    ASSERT_EQ(H5Fget_file_image(f.getId(), reference.data(), reference.size()),
+    f.flush();
+    reference.resize(static_cast<std::size_t>(H5Fget_file_image(f.id(), nullptr, 0)));
+    ASSERT_EQ(H5Fget_file_image(f.id(), reference.data(), reference.size()),
               static_cast<ssize_t>(reference.size()));
     image = std::string(h5::close_to_image(f));  // g and root still open
   }
   EXPECT_TRUE(image == reference);
   // Read back from the image: the same values.
-  H5::FileAccPropList fapl;
-  fapl.setCore(64 * 1024, false);
-  H5Pset_file_image(fapl.getId(), image.data(), image.size());
-  const H5::H5File back("open-back.h5", H5F_ACC_RDONLY, H5::FileCreatPropList::DEFAULT, fapl);
-  EXPECT_EQ(h5::read_vector(back.openGroup("g"), "x_m"), v);
+  const h5::Object fapl(H5Pcreate(H5P_FILE_ACCESS));
+  ASSERT_GE(H5Pset_fapl_core(fapl.id(), 64 * 1024, false), 0);
+  ASSERT_GE(H5Pset_file_image(fapl.id(), image.data(), image.size()), 0);
+  const h5::File back(H5Fopen("open-back.h5", H5F_ACC_RDONLY, fapl.id()));
+  ASSERT_GE(back.id(), 0);
+  EXPECT_EQ(h5::read_vector(back.open_group("g"), "x_m"), v);
 }

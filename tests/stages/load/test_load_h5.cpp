@@ -34,12 +34,12 @@ void expect_same(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const std::
 Raw round_trip(const Raw& raw, const quadwalk::testing::TempDir& tmp) {
   const std::string path = (tmp / "trial.h5").string();
   {
-    H5::H5File file = h5::create_file(path);
-    H5::Group g = h5::create_group(file, "raw");
+    h5::File file = h5::create_file(path);
+    h5::Group g = h5::create_group(file, "raw");
     write_raw(g, raw);
   }
-  H5::H5File file(path, H5F_ACC_RDONLY);
-  return read_raw(file.openGroup("raw"));
+  h5::File file = h5::open_read(path);
+  return read_raw(file.open_group("raw"));
 }
 
 Raw full_raw() {
@@ -135,8 +135,8 @@ TEST(LoadH5, TimeColumnsFromRateAndOrigin) {
   const auto tmp = quadwalk::testing::TempDir::for_current_test();
   const Raw a = full_raw();
   round_trip(a, tmp);
-  H5::H5File file((tmp / "trial.h5").string(), H5F_ACC_RDONLY);
-  const H5::Group g = file.openGroup("raw");
+  h5::File file = h5::open_read((tmp / "trial.h5").string());
+  const h5::Group g = file.open_group("raw");
   const std::vector<double> t = h5::read_vector(g, "force_time_s");
   ASSERT_EQ(t.size(), 4u);
   EXPECT_EQ(t[3], 3.52 + 3.0 / 1000.0);
