@@ -4,9 +4,9 @@
 # Programs link Debian's static archives of the C and C++ libraries that ship one (HDF5, SUNDIALS,
 # yaml-cpp, libyaml, szip, zlib), and build/quadwalk links libstdc++ statically too. A shared
 # library is mapped and relocated at every process start, and quadwalk starts once per command
-# (and once per Slurm array task); docs/performance.md has what this saves. The archives hold
-# only the objects quadwalk calls. Shared objects (the Python module, python/) link the shared
-# libraries: Debian's archives are not position-independent.
+# (and once per Slurm array task); CHANGELOG.md (session 16) has what this saves. The archives
+# hold only the objects quadwalk calls. Shared objects (the Python module, python/) link the
+# shared libraries: Debian's archives are not position-independent.
 option(QUADWALK_STATIC_DEPS
        "Link programs against the static archives of HDF5, SUNDIALS, yaml-cpp, libyaml, szip and zlib where installed, and build/quadwalk against libstdc++ statically"
        ON)

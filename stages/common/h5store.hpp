@@ -4,7 +4,7 @@
 // are variable-length UTF-8. HDF5 is not thread-safe in Debian's build: callers serialise all
 // use. The C API rather than HDF5's C++ one: a program linked with the C++ library builds its
 // predefined objects, and so starts the whole C library, before main() and tears them down at
-// exit, whether it opens a file or not (docs/performance.md); and its exceptions are not
+// exit, whether it opens a file or not (CHANGELOG.md, session 16); and its exceptions are not
 // std::exceptions, which let an HDF5 failure escape two catch blocks (CHANGELOG.md).
 
 #include <hdf5.h>
