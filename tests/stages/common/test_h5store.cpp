@@ -293,3 +293,66 @@ TEST(H5Store, InMemoryFileWithAnObjectStillOpenGivesHdf5sCopy) {
   ASSERT_GE(back.id(), 0);
   EXPECT_EQ(h5::read_vector(back.open_group("g"), "x_m"), v);
 }
+
+// h5::Error is a std::exception (HDF5's C++ exceptions were not, and twice let a bad file abort
+// a command) and names the file and the object that failed.
+TEST(H5Store, ErrorsAreStdExceptionsNamingFileAndObject) {
+  h5::configure_library();
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path junk = tmp / "junk.h5";
+  std::ofstream(junk) << "not an HDF5 file\n";
+  try {
+    (void)h5::open_read(junk.string());
+    ADD_FAILURE() << "a text file must not open as HDF5";
+  } catch (const std::exception& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot open " + junk.string() + " as an HDF5 file");
+  }
+  const fs::path p = tmp / "groups.h5";
+  {
+    h5::File f = h5::create_file(p.string());
+    h5::Group g = f.create_group("com");
+    h5::write_scalar(g, "V_mps", 1.0, "m/s");
+  }
+  const h5::File f = h5::open_read(p.string());
+  try {
+    (void)f.open_group("model");
+    ADD_FAILURE() << "a missing group must throw";
+  } catch (const h5::Error& e) {
+    EXPECT_EQ(std::string(e.what()), "no group " + p.string() + ":/model");
+  }
+  try {
+    (void)h5::attr_double(f.open_group("com"), "T_s");
+    ADD_FAILURE() << "a missing attribute must throw";
+  } catch (const h5::Error& e) {
+    EXPECT_EQ(std::string(e.what()), "no attribute 'T_s' on " + p.string() + ":/com");
+  }
+}
+
+// Copies of a handle share the object: it stays open while any copy lives, and the last one
+// closes it.
+TEST(H5Store, HandlesCloseTheirObjectWithTheLastCopy) {
+  h5::configure_library();
+  const TempDir tmp = TempDir::for_current_test();
+  const fs::path p = tmp / "handles.h5";
+  {
+    h5::File f = h5::create_file(p.string());
+    (void)f.create_group("com");
+  }
+  hid_t id = H5I_INVALID_HID;
+  {
+    const h5::File f = h5::open_read(p.string());
+    h5::Group copy;
+    {
+      const h5::Group g = f.open_group("com");
+      id = g.id();
+      copy = g;
+      EXPECT_EQ(H5Iget_ref(id), 2);
+    }
+    EXPECT_GT(H5Iis_valid(id), 0);  // the copy keeps it open
+    EXPECT_EQ(H5Iget_ref(id), 1);
+    h5::Group moved = std::move(copy);
+    EXPECT_EQ(copy.id(), H5I_INVALID_HID);
+    EXPECT_EQ(moved.id(), id);
+  }
+  EXPECT_LE(H5Iis_valid(id), 0);  // closed with its last handle
+}
