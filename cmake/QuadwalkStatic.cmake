@@ -18,14 +18,20 @@ set(QUADWALK_IS_PROGRAM "$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>")
 #                        [INCLUDES <dir>...])
 # An interface target <name>: programs link ARCHIVES (in that order, each after those it
 # depends on), everything else SHARED. When QUADWALK_STATIC_DEPS is OFF or an archive is
-# missing, everything links SHARED. INCLUDES are given to every consumer (a shared imported
-# target brings its own only where it is linked).
+# missing, everything links SHARED. Every consumer gets INCLUDES and the include directories of
+# the SHARED imported targets (which bring their own only where they are linked).
 function(quadwalk_prefer_static name)
   cmake_parse_arguments(A "" "" "ARCHIVES;SHARED;INCLUDES" ${ARGN})
   add_library(${name} INTERFACE)
   if(A_INCLUDES)
     target_include_directories(${name} SYSTEM INTERFACE ${A_INCLUDES})
   endif()
+  foreach(_s IN LISTS A_SHARED)
+    if(TARGET ${_s})
+      target_include_directories(${name} SYSTEM INTERFACE
+                                 "$<TARGET_PROPERTY:${_s},INTERFACE_INCLUDE_DIRECTORIES>")
+    endif()
+  endforeach()
   set(_static ${QUADWALK_STATIC_DEPS})
   foreach(_a IN LISTS A_ARCHIVES)
     if(NOT _a OR NOT EXISTS "${_a}")

@@ -27,13 +27,11 @@ namespace {
 
 // The series and scalars under /model (units on every dataset).
 void write_h5(const std::string& path, const model::ModelOutput& o) {
-  h5::configure_library();
   try {
     h5::File file = h5::create_in_memory(path);
     std::string image;
     {
-      h5::Group root = file.open_group("/");
-      h5::Group g = h5::create_group(root, "model");
+      h5::Group g = file.create_group("model");
       // The same layout as a trial file's /model (the compression ratios stay NaN).
       model_stage().write(g, std::any(matched_model(o, o.series)));
     }

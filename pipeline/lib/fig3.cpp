@@ -24,13 +24,11 @@ std::vector<double> minus_mean(std::vector<double> v) {
 }  // namespace
 
 std::vector<fs::path> plot_trial(const fs::path& h5_file, const fs::path& stem, std::string& note) {
-  h5::configure_library();
   const h5::File f = h5::open_read(h5_file.string());
   const h5::Group com = f.open_group("com");
   const h5::Group en = f.open_group("energetics");
   const Gait gait = std::any_cast<Gait>(events_stage().read(f.open_group("events")));
-  std::string title =
-      h5::attr_string(f.open_group("/"), "dog") + "/" + h5::attr_string(f.open_group("/"), "trial");
+  std::string title = h5::attr_string(f, "dog") + "/" + h5::attr_string(f, "trial");
   // Underscores would turn into subscripts in gnuplot's enhanced text.
   for (std::size_t at = title.find('_'); at != std::string::npos; at = title.find('_', at + 2)) {
     title.replace(at, 1, "\\_");

@@ -48,10 +48,9 @@ struct FileIdentity {
   TrialSummary summary;
 };
 std::optional<FileIdentity> read_identity(const fs::path& f, std::string& why) {
-  h5::configure_library();
   try {
     const h5::File file = h5::open_read(f.string());
-    const h5::Group root = file.open_group("/");
+    const h5::Group& root = file;
     FileIdentity id;
     id.summary = summary_from_json(nlohmann::json::parse(h5::attr_string(root, "summary_json")));
     DogInfo& d = id.dog;

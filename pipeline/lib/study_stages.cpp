@@ -48,10 +48,8 @@ void draw(StudyBuild& b, const std::string& stem, const std::string& body, int w
 // cannot be opened): it changes whenever anything the trial file was computed from changes.
 std::string trial_run_hash(const fs::path& file) {
   try {
-    h5::configure_library();
     const h5::File f = h5::open_read(file.string());
-    const h5::Group root = f.open_group("/");
-    return h5::has_attr(root, "run_hash") ? h5::attr_string(root, "run_hash") : "";
+    return h5::has_attr(f, "run_hash") ? h5::attr_string(f, "run_hash") : "";
   } catch (const h5::Error&) {
     return "unreadable";
   }

@@ -88,7 +88,7 @@ bool group_fresh(const h5::File& file, const Provenance& expected) {
 // returned; else `run` is left as it was.
 bool stored_run_if_current(const h5::File& file, const std::vector<Provenance>& expected,
                            const std::string& run_hash, TrialRun& run) {
-  const h5::Group root = file.open_group("/");
+  const h5::Group& root = file;
   if (!h5::has_attr(root, "run_hash") || h5::attr_string(root, "run_hash") != run_hash) {
     return false;
   }
@@ -119,7 +119,7 @@ std::string run_hash_of(const std::vector<Provenance>& expected) {
 h5::File start_trial_file(const fs::path& h5_file, const DogConfig& dog, const std::string& trial,
                           const fs::path& trial_dir) {
   h5::File file = h5::create_in_memory(h5_file.string());
-  h5::Group root = file.open_group("/");
+  h5::Group& root = file;
   h5::set_attr(root, "quadwalk_version", std::string(kQuadwalkVersion));
   h5::set_attr(root, "build_commit", std::string(kBuildCommit));
   h5::set_attr(root, "dog", dog.id);
@@ -138,20 +138,16 @@ h5::File start_trial_file(const fs::path& h5_file, const DogConfig& dog, const s
 
 void write_stage_group(h5::File& file, const StageDecl& stage, const std::any& output,
                        const Provenance& provenance) {
-  h5::Group root = file.open_group("/");
-  h5::Group g = root.create_group(stage.name);
+  h5::Group g = file.create_group(stage.name);
   stage.write(g, output);
   write_provenance(g, provenance);
 }
 
 void finish_trial_file(h5::File& file, const fs::path& h5_file, const TrialSummary& summary,
                        const Registry& registry, const std::string& run_hash) {
-  {
-    h5::Group root = file.open_group("/");
-    h5::set_attr(root, "status", summary.status);
-    h5::set_attr(root, "summary_json", summary_json(summary, registry).dump());
-    h5::set_attr(root, "run_hash", run_hash);
-  }
+  h5::set_attr(file, "status", summary.status);
+  h5::set_attr(file, "summary_json", summary_json(summary, registry).dump());
+  h5::set_attr(file, "run_hash", run_hash);
   const std::string_view image = h5::close_to_image(file);
   OutputFile out(h5_file);
   out.write(image);
@@ -162,7 +158,6 @@ void write_trial_file(const fs::path& h5_file, const DogConfig& dog, const std::
                       const fs::path& trial_dir, const std::vector<Provenance>& provenance,
                       const std::string& run_hash, const StageData& data,
                       const TrialSummary& summary) {
-  h5::configure_library();
   const Registry& registry = dog.params.registry();
   h5::File file = start_trial_file(h5_file, dog, trial, trial_dir);
   for (const StageDecl* stage : registry.stages()) {
@@ -193,10 +188,8 @@ fs::path study_trial_file(const fs::path& out_dir, const std::string& dog,
 }
 
 TrialSummary read_trial_summary(const fs::path& h5_file) {
-  h5::configure_library();
   const h5::File f = h5::open_read(h5_file.string());
-  return summary_from_json(
-      nlohmann::json::parse(h5::attr_string(f.open_group("/"), "summary_json")));
+  return summary_from_json(nlohmann::json::parse(h5::attr_string(f, "summary_json")));
 }
 
 TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs::path& out_dir,
@@ -206,7 +199,6 @@ TrialRun process_trial(const fs::path& trial_dir, const DogConfig& dog, const fs
   s.dog = dog.id;
   s.trial = trial_name(trial_dir);
   const Registry& registry = dog.params.registry();
-  h5::configure_library();
   // The configuration and the command line refuse such names; a caller that did not check
   // still cannot write outside out_dir.
   for (const std::string* name : {&s.dog, &s.trial}) {
@@ -331,7 +323,6 @@ std::optional<TrialRun> up_to_date_run(const fs::path& trial_dir, const DogConfi
   if (!fs::is_regular_file(run.h5_file, ec)) return std::nullopt;
   // Any fault (an input gone, the file unreadable) is process_trial's to report.
   try {
-    h5::configure_library();
     FileCache files;
     const std::vector<Provenance> expected = expected_provenance(trial_dir, dog, files);
     const h5::File old = h5::open_read(run.h5_file.string());

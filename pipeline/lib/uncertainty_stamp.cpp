@@ -21,7 +21,6 @@ UncertaintyStamp uncertainty_stamp(const h5::File& file) {
 
 UncertaintyStamp read_uncertainty_stamp(const std::filesystem::path& h5_file) {
   try {
-    h5::configure_library();
     return uncertainty_stamp(h5::open_read(h5_file.string()));
   } catch (const h5::Error&) {
     return {};

@@ -26,7 +26,6 @@ std::string row(const TrialSummary& t, const char* quantity, const uncertainty::
 
 std::optional<uncertainty::UncertaintyOutput> read_trial_uncertainty(const fs::path& h5_file) {
   const StageDecl& decl = uncertainty_stage();
-  h5::configure_library();
   const h5::File f = h5::open_read(h5_file.string());
   if (!f.has(decl.name)) return std::nullopt;
   return std::any_cast<uncertainty::UncertaintyOutput>(decl.read(f.open_group(decl.name)));

@@ -328,10 +328,9 @@ Result load_trial(const py::object& path) {
   const fs::path file = to_path(path);
   py::gil_scoped_release release;
   const std::lock_guard<std::mutex> lock(hdf5_lock());
-  h5::configure_library();
   try {
     const h5::File f = h5::open_read(file.string());
-    const h5::Group root = f.open_group("/");
+    const h5::Group& root = f;
     auto dog = std::make_shared<DogConfig>();
     dog->id = h5::attr_string(root, "dog");
     dog->file = h5::attr_string(root, "dog_file");

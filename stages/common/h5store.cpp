@@ -143,18 +143,15 @@ struct Extent {
   }
 };
 
-Extent extent_of_space(hid_t space, hid_t owner) {
-  if (space < 0) fail("cannot read the dataspace of", owner, "");
+// `space_id`: a dataspace just obtained for `owner` (taken over and closed here).
+Extent extent_of_space(hid_t space_id, hid_t owner) {
+  const Object space(space_id);
+  const int rank = space_id < 0 ? -1 : H5Sget_simple_extent_ndims(space_id);
+  if (rank < 0) fail("cannot read the dataspace of", owner, "");
   Extent e;
-  e.null = H5Sget_simple_extent_type(space) == H5S_NULL;
-  const int rank = H5Sget_simple_extent_ndims(space);
-  if (rank < 0) {
-    H5Sclose(space);
-    fail("cannot read the dataspace of", owner, "");
-  }
+  e.null = H5Sget_simple_extent_type(space_id) == H5S_NULL;
   e.dims.assign(static_cast<std::size_t>(rank), 0);
-  if (rank > 0) H5Sget_simple_extent_dims(space, e.dims.data(), nullptr);
-  H5Sclose(space);
+  if (rank > 0) H5Sget_simple_extent_dims(space_id, e.dims.data(), nullptr);
   return e;
 }
 
@@ -492,11 +489,13 @@ void write_strings(Group& g, const std::string& name, const std::vector<std::str
 
 namespace {
 
-void write_attr(const Object& obj, const std::string& name, hid_t type, const void* value) {
-  const hid_t a =
-      H5Acreate2(obj.id(), name.c_str(), type, scalar_space(), H5P_DEFAULT, H5P_DEFAULT);
+// An attribute `name` of `obj` with `value` over `space` (a scalar by default); a null `value`
+// leaves it without data (an empty list's null dataspace).
+void write_attr(const Object& obj, const std::string& name, hid_t type, const void* value,
+                hid_t space = scalar_space()) {
+  const hid_t a = H5Acreate2(obj.id(), name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
   if (a < 0) fail("cannot create the attribute '" + name + "' of", obj.id(), "");
-  const herr_t written = H5Awrite(a, type, value);
+  const herr_t written = value == nullptr ? 0 : H5Awrite(a, type, value);
   const herr_t closed = H5Aclose(a);
   if (written < 0 || closed < 0) fail("cannot write the attribute '" + name + "' of", obj.id(), "");
 }
@@ -660,15 +659,9 @@ void write_list(Group& g, const std::string& name, const std::vector<double>& v,
   require_units_in_name("h5::write_list", name, units);
   // An empty list has a null dataspace (HDF5 has no zero-length simple attribute).
   const hsize_t dims[1] = {v.size()};
-  const hid_t space = v.empty() ? H5Screate(H5S_NULL) : H5Screate_simple(1, dims, nullptr);
-  if (space < 0) fail("cannot make a dataspace for the list '" + name + "' of", g.id(), "");
-  const hid_t a =
-      H5Acreate2(g.id(), name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Sclose(space);
-  if (a < 0) fail("cannot create the attribute '" + name + "' of", g.id(), "");
-  const herr_t written = v.empty() ? 0 : H5Awrite(a, H5T_NATIVE_DOUBLE, v.data());
-  const herr_t closed = H5Aclose(a);
-  if (written < 0 || closed < 0) fail("cannot write the attribute '" + name + "' of", g.id(), "");
+  const Object space(v.empty() ? H5Screate(H5S_NULL) : H5Screate_simple(1, dims, nullptr));
+  if (space.id() < 0) fail("cannot make a dataspace for the list '" + name + "' of", g.id(), "");
+  write_attr(g, name, H5T_NATIVE_DOUBLE, v.empty() ? nullptr : v.data(), space.id());
 }
 
 std::vector<double> read_list(const Group& g, const std::string& name) {

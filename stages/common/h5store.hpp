@@ -67,7 +67,8 @@ File open_read(const std::string& path);
 
 // Sets HDF5 up the way quadwalk uses it: no automatic error-stack printing (errors become
 // exceptions with context), free lists bounded to what a stream of trial files reuses. Cheap and
-// idempotent: call before any HDF5 use.
+// idempotent. open_read, create_file and create_in_memory call it, so only HDF5 calls that start
+// elsewhere need it.
 void configure_library();
 
 // Creates (truncates) a trial file in the layout all writers share.
