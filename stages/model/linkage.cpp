@@ -1,6 +1,8 @@
 #include "stages/model/linkage.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "stages/common/constants.hpp"
 #include "stages/common/errors.hpp"
@@ -12,10 +14,6 @@ namespace {
 Eigen::Vector2d unit(double a) {
   return {std::sin(a), std::cos(a)};
 }  // from vertical
-
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
 
 // The message is a literal, turned into a string only when the check fails: eval_linkage runs
 // thousands of times per matched run, and a std::string parameter would build (and, past the
@@ -48,53 +46,146 @@ double body_inertia_kgm2(const Morphology& m) {
   return m.mass_kg * m.back_m * m.back_m * m.p * (1.0 - m.p) / 3.0;
 }
 
-LinkageState eval_linkage(const Morphology& m, double hind_foot_m, double fore_foot_m,
-                          double theta_rad) {
+namespace {
+
+// The closure's arithmetic, once for every lane type: T is double (one angle) or Lanes (four
+// angles, whose independent square roots and divisions then overlap instead of each waiting on
+// the one before; Eigen computes each lane with the scalar's operations in the scalar's order,
+// so every lane is bit for bit the one-angle result). sin_t, cos_t: of theta.
+using Lanes = Eigen::Array<double, 4, 1>;
+
+template <class T>
+struct Closed {
+  T dphi, hip_x, hip_z, shoulder_x, shoulder_z, com_x, com_z, dcom_x, dcom_z, d2com_x, d2com_z,
+      dbeta, d2beta;
+};
+
+bool all_of(bool b) {
+  return b;
+}
+bool all_of(const Eigen::Array<bool, 4, 1>& b) {
+  return b.all();
+}
+
+// What the first failing check of the closure says, nullptr when every lane closes.
+template <class T>
+const char* close(const Morphology& m, double hind_foot_m, double fore_foot_m, const T& sin_t,
+                  const T& cos_t, Closed<T>& s) {
+  using std::abs;
+  using std::sqrt;
   const double Lh = m.hindlimb_m, Lf = m.forelimb_m, B = m.back_m;
-  LinkageState s;
-  s.theta_rad = theta_rad;
-  s.fore_foot_m = fore_foot_m;
-  const Eigen::Vector2d uh = unit(theta_rad);
-  const Eigen::Vector2d H = Eigen::Vector2d(hind_foot_m, 0.0) + Lh * uh;
-  const Eigen::Vector2d H1 = Lh * Eigen::Vector2d(uh.y(), -uh.x());  // Lh dunit(theta)
-  const Eigen::Vector2d H2 = -Lh * uh;
-  const Eigen::Vector2d F(fore_foot_m, 0.0);
+  // uh = u(theta) = (sin, cos); H = hind foot + Lh uh; H1 = Lh du(theta) = Lh (cos, -sin);
+  // H2 = -Lh uh.
+  const T Hx = hind_foot_m + Lh * sin_t, Hz = Lh * cos_t;
+  const T H1x = Lh * cos_t, H1z = -Lh * sin_t;
+  const T H2x = -Lh * sin_t, H2z = -Lh * cos_t;
 
   // Fore angle: |F + Lf u(phi) - H| = B with w = H - F = |w| u(alpha) gives
   // cos(phi - alpha) = c = (Lf^2 + |w|^2 - B^2) / (2 Lf |w|); the shoulder ahead of the hip is
   // the root phi = alpha + acos(c). Its direction u(phi) is u(alpha) = w / |w| turned by that
   // angle, whose cosine is c and sine sqrt((1 - c)(1 + c)): no angle is needed.
-  const Eigen::Vector2d w = H - F;
-  const double wn = w.norm();
-  require(wn > 1e-12, "linkage degenerate: hip over the fore foot");
-  const double c = (Lf * Lf + wn * wn - B * B) / (2.0 * Lf * wn);
-  require(std::abs(c) <= 1.0,
-          "the 4-bar linkage cannot close (legs, back and foot spacing incompatible)");
-  const double sn = std::sqrt((1.0 - c) * (1.0 + c));
-  const Eigen::Vector2d ua = w / wn;  // (sin alpha, cos alpha)
-  const Eigen::Vector2d u(ua.x() * c + ua.y() * sn, ua.y() * c - ua.x() * sn);
-  const Eigen::Vector2d uf(u.y(), -u.x());  // dunit(phi)
-  const Eigen::Vector2d S = F + Lf * u;
-  const Eigen::Vector2d d = S - H;
+  const T wx = Hx - fore_foot_m, wz = Hz;
+  const T wn = sqrt(wx * wx + wz * wz);
+  if (!all_of(wn > 1e-12)) return "linkage degenerate: hip over the fore foot";
+  const T c = (Lf * Lf + wn * wn - B * B) / (2.0 * Lf * wn);
+  if (!all_of(abs(c) <= 1.0)) {
+    return "the 4-bar linkage cannot close (legs, back and foot spacing incompatible)";
+  }
+  const T sn = sqrt((1.0 - c) * (1.0 + c));
+  const T uax = wx / wn, uaz = wz / wn;  // (sin alpha, cos alpha)
+  const T ux = uax * c + uaz * sn, uz = uaz * c - uax * sn;
+  const T ufx = uz, ufz = -ux;  // du(phi)
+  const T Sx = fore_foot_m + Lf * ux, Sz = Lf * uz;
+  const T dx = Sx - Hx, dz = Sz - Hz;
 
   // Implicit derivatives of |d|^2 = B^2: d . d' = 0 and d' . d' + d . d'' = 0.
-  const double den = Lf * d.dot(uf);
-  require(std::abs(den) > 1e-12 * Lf * B, "the 4-bar linkage is at a toggle point");
-  const double phi1 = d.dot(H1) / den;
-  const Eigen::Vector2d d1 = Lf * uf * phi1 - H1;
-  const double phi2 = (-d1.dot(d1) + Lf * phi1 * phi1 * d.dot(u) + d.dot(H2)) / den;
-  const Eigen::Vector2d d2 = Lf * (uf * phi2 - u * phi1 * phi1) - H2;
+  const T den = Lf * (dx * ufx + dz * ufz);
+  if (!all_of(abs(den) > 1e-12 * Lf * B)) return "the 4-bar linkage is at a toggle point";
+  const T phi1 = (dx * H1x + dz * H1z) / den;
+  const T d1x = Lf * ufx * phi1 - H1x, d1z = Lf * ufz * phi1 - H1z;
+  const T phi2 =
+      (-(d1x * d1x + d1z * d1z) + Lf * phi1 * phi1 * (dx * ux + dz * uz) + (dx * H2x + dz * H2z)) /
+      den;
+  const T d2x = Lf * (ufx * phi2 - ux * phi1 * phi1) - H2x;
+  const T d2z = Lf * (ufz * phi2 - uz * phi1 * phi1) - H2z;
 
   s.dphi = phi1;
-  s.hip_m = H;
-  s.shoulder_m = S;
-  s.com_m = H + m.p * d;
-  s.dcom = H1 + m.p * d1;
-  s.d2com = H2 + m.p * d2;
-  const double B2 = d.squaredNorm();
-  s.dbeta = cross(d, d1) / B2;
-  s.d2beta = cross(d, d2) / B2;
+  s.hip_x = Hx;
+  s.hip_z = Hz;
+  s.shoulder_x = Sx;
+  s.shoulder_z = Sz;
+  s.com_x = Hx + m.p * dx;
+  s.com_z = Hz + m.p * dz;
+  s.dcom_x = H1x + m.p * d1x;
+  s.dcom_z = H1z + m.p * d1z;
+  s.d2com_x = H2x + m.p * d2x;
+  s.d2com_z = H2z + m.p * d2z;
+  const T B2 = dx * dx + dz * dz;
+  s.dbeta = (dx * d1z - dz * d1x) / B2;
+  s.d2beta = (dx * d2z - dz * d2x) / B2;
+  return nullptr;
+}
+
+template <class T>
+LinkageState state_of(const Closed<T>& c, int l, double theta_rad, double fore_foot_m) {
+  auto at = [l](const T& v) {
+    if constexpr (std::is_same_v<T, double>) {
+      return v;
+    } else {
+      return v[l];
+    }
+  };
+  LinkageState s;
+  s.theta_rad = theta_rad;
+  s.fore_foot_m = fore_foot_m;
+  s.dphi = at(c.dphi);
+  s.hip_m = {at(c.hip_x), at(c.hip_z)};
+  s.shoulder_m = {at(c.shoulder_x), at(c.shoulder_z)};
+  s.com_m = {at(c.com_x), at(c.com_z)};
+  s.dcom = {at(c.dcom_x), at(c.dcom_z)};
+  s.d2com = {at(c.d2com_x), at(c.d2com_z)};
+  s.dbeta = at(c.dbeta);
+  s.d2beta = at(c.d2beta);
   return s;
+}
+
+}  // namespace
+
+LinkageState eval_linkage(const Morphology& m, double hind_foot_m, double fore_foot_m,
+                          double theta_rad) {
+  Closed<double> c;
+  if (const char* what =
+          close(m, hind_foot_m, fore_foot_m, std::sin(theta_rad), std::cos(theta_rad), c)) {
+    throw NumericsError("model", what);
+  }
+  return state_of(c, 0, theta_rad, fore_foot_m);
+}
+
+void eval_linkage(const Morphology& m, double hind_foot_m, double fore_foot_m,
+                  std::span<const double> theta_rad, std::vector<LinkageState>& out) {
+  out.clear();
+  out.reserve(theta_rad.size());
+  const std::size_t n = theta_rad.size();
+  for (std::size_t i = 0; i < n; i += 4) {
+    // The last group repeats its last angle in the lanes past the end.
+    Lanes s, co;
+    for (std::size_t l = 0; l < 4; ++l) {
+      const double th = theta_rad[std::min(i + l, n - 1)];
+      s[static_cast<Eigen::Index>(l)] = std::sin(th);
+      co[static_cast<Eigen::Index>(l)] = std::cos(th);
+    }
+    Closed<Lanes> c;
+    if (close(m, hind_foot_m, fore_foot_m, s, co, c) != nullptr) {
+      // Some lane does not close: angle by angle, so the error is the one-angle form's.
+      for (std::size_t l = i; l < std::min(i + 4, n); ++l) {
+        out.push_back(eval_linkage(m, hind_foot_m, fore_foot_m, theta_rad[l]));
+      }
+      continue;
+    }
+    for (std::size_t l = i; l < std::min(i + 4, n); ++l) {
+      out.push_back(state_of(c, static_cast<int>(l - i), theta_rad[l], fore_foot_m));
+    }
+  }
 }
 
 double LinkageState::phi_rad() const {

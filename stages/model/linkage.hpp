@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,12 @@ struct LinkageState {
 // foot at x = fore_foot_m. Throws NumericsError("model", ...) when it cannot close.
 LinkageState eval_linkage(const Morphology& m, double hind_foot_m, double fore_foot_m,
                           double theta_rad);
+// The same at every angle of theta_rad, into out (cleared first): bit for bit the one-angle
+// results, computed four angles at a time. A scan's closures are independent of one another, so
+// their square roots and divisions overlap instead of each waiting on the one before, as they
+// do one angle at a time.
+void eval_linkage(const Morphology& m, double hind_foot_m, double fore_foot_m,
+                  std::span<const double> theta_rad, std::vector<LinkageState>& out);
 
 // The geometry of one step (hind contact to the next hind contact), with the hind foot at
 // x = 0. Segment 0 runs from theta = -theta_hind to theta_contact with the fore foot at

@@ -21,12 +21,21 @@ double finite_or_inf(double v) {
   return std::isnan(v) ? std::numeric_limits<double>::infinity() : v;
 }
 
+// The residual, counting its evaluations. It keeps its last argument and value: KINSOL starts
+// by evaluating the start value that solve_decreasing has just checked, and the answer it
+// returns is the argument of its last evaluation, so each would otherwise be computed twice.
 struct Counted {
   const std::function<double(double)>* f;
   int n = 0;
+  bool has_last = false;
+  double last_x = 0.0, last_f = 0.0;
   double operator()(double x) {
+    if (has_last && x == last_x) return last_f;
     ++n;
-    return finite_or_inf((*f)(x));
+    last_f = finite_or_inf((*f)(x));
+    last_x = x;
+    has_last = true;
+    return last_f;
   }
 };
 

@@ -32,13 +32,15 @@ StepModel::StepModel(const Morphology& m, double theta_hind_rad, double phase_pc
   gamma_f_ = angle_between(fb_.dcom, fa_.dcom);
 
   const std::array<double, 2> a{-th, tc}, b{tc, th};
+  std::vector<double> angles;
   for (int k = 0; k < 2; ++k) {
     if (empty_[k]) {
       scan_[k] = {state(k, a[k])};
     } else {
       const int n = p.scan_points;
-      scan_[k].reserve(n + 1);
-      for (int i = 0; i <= n; ++i) scan_[k].push_back(state(k, a[k] + (b[k] - a[k]) * i / n));
+      angles.clear();
+      for (int i = 0; i <= n; ++i) angles.push_back(a[k] + (b[k] - a[k]) * i / n);
+      states(k, angles, scan_[k]);
     }
     const auto ez = extremes(k, [](const LinkageState& s) { return s.com_m.y(); });
     zmin_[k] = ez[0];
@@ -51,6 +53,7 @@ StepModel::StepModel(const Morphology& m, double theta_hind_rad, double phase_pc
     const int N = p.increments_per_theta;
     const double dth = th / N;
     const double mg = m.mass_kg * g_mps2;
+    std::vector<LinkageState> node_states;
     for (int k = 0; k < 2; ++k) {
       auto& nodes = node_theta_[k];
       nodes.push_back(a[k]);
@@ -61,25 +64,27 @@ StepModel::StepModel(const Morphology& m, double theta_hind_rad, double phase_pc
         }
         nodes.push_back(b[k]);
       }
-      LinkageState prev = state(k, nodes[0]);
-      double prev_beta = prev.beta_rad();  // each node's body angle taken once
+      std::vector<LinkageState>& at = node_states;
+      states(k, nodes, at);
+      const LinkageState* prev = &at[0];
+      double prev_beta = prev->beta_rad();  // each node's body angle taken once
       node_z_[k].reserve(nodes.size());
       node_M_[k].reserve(nodes.size());
-      node_z_[k].push_back(prev.com_m.y());
-      node_M_[k].push_back(M(prev));
+      node_z_[k].push_back(prev->com_m.y());
+      node_M_[k].push_back(M(*prev));
       double zmax = -kInf;
       for (std::size_t j = 1; j < nodes.size(); ++j) {
-        const LinkageState cur = state(k, nodes[j]);
+        const LinkageState& cur = at[j];
         const double cur_beta = cur.beta_rad();
         node_z_[k].push_back(cur.com_m.y());
         node_M_[k].push_back(M(cur));
         const double dbeta = cur_beta - prev_beta;
-        inc_num_[k].push_back(m.mass_kg * (cur.com_m - prev.com_m).squaredNorm() +
+        inc_num_[k].push_back(m.mass_kg * (cur.com_m - prev->com_m).squaredNorm() +
                               I_ * dbeta * dbeta);
-        const double zmid = 0.5 * (cur.com_m.y() + prev.com_m.y());
+        const double zmid = 0.5 * (cur.com_m.y() + prev->com_m.y());
         inc_zmid_[k].push_back(zmid);
         zmax = std::max(zmax, mg * zmid);
-        prev = cur;
+        prev = &cur;
         prev_beta = cur_beta;
       }
       inc_zmid_max_[k] = zmax / mg;
@@ -89,6 +94,11 @@ StepModel::StepModel(const Morphology& m, double theta_hind_rad, double phase_pc
 
 LinkageState StepModel::state(int k, double theta_rad) const {
   return eval_linkage(m_, 0.0, segment_fore_foot_m(g_, k), theta_rad);
+}
+
+void StepModel::states(int k, std::span<const double> theta_rad,
+                       std::vector<LinkageState>& out) const {
+  eval_linkage(m_, 0.0, segment_fore_foot_m(g_, k), theta_rad, out);
 }
 
 double StepModel::M(const LinkageState& s) const {

@@ -5,6 +5,7 @@
 // and the walking limit are built on it.
 
 #include <array>
+#include <span>
 #include <vector>
 
 #include "stages/model/linkage.hpp"
@@ -42,6 +43,8 @@ class StepModel {
   bool segment_empty(int k) const { return empty_[k]; }
 
   LinkageState state(int k, double theta_rad) const;
+  // The same at every angle of theta_rad, into out (eval_linkage's four-at-a-time form).
+  void states(int k, std::span<const double> theta_rad, std::vector<LinkageState>& out) const;
   // Generalised inertia M = m |r'|^2 + I beta'^2 and its derivative along theta.
   double M(const LinkageState& s) const;
   double dM(const LinkageState& s) const;

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "stages/common/errors.hpp"
 #include "stages/model/linkage.hpp"
@@ -73,6 +75,58 @@ TEST(Linkage, AnalyticDerivativesMatchFiniteDifferences) {
 TEST(Linkage, ThrowsWhenItCannotClose) {
   const Morphology m = dog3();
   EXPECT_THROW(eval_linkage(m, 0.0, 2.0, 0.0), NumericsError);
+}
+
+// The scans' form, four angles at a time, must be the one-angle closure bit for bit: the model's
+// numbers may not depend on which form computed a state. 11 angles: two groups of four and a
+// last group of three, whose fourth lane repeats the last angle.
+TEST(Linkage, ManyAnglesAtOnceAreTheOneAngleClosureBitForBit) {
+  const Morphology m = dog3();
+  std::vector<double> th;
+  for (int i = 0; i <= 10; ++i) th.push_back(-0.41 + 0.08 * i);
+  std::vector<LinkageState> out = {LinkageState{}};  // cleared first
+  eval_linkage(m, 0.0, 0.55, th, out);
+  ASSERT_EQ(out.size(), th.size());
+  for (std::size_t i = 0; i < th.size(); ++i) {
+    const LinkageState s = eval_linkage(m, 0.0, 0.55, th[i]);
+    const LinkageState& b = out[i];
+    EXPECT_EQ(b.theta_rad, th[i]);
+    EXPECT_EQ(b.fore_foot_m, 0.55);
+    // EXPECT_EQ on doubles: equal values, not near ones.
+    for (int c = 0; c < 2; ++c) {
+      EXPECT_EQ(b.hip_m[c], s.hip_m[c]) << i;
+      EXPECT_EQ(b.shoulder_m[c], s.shoulder_m[c]) << i;
+      EXPECT_EQ(b.com_m[c], s.com_m[c]) << i;
+      EXPECT_EQ(b.dcom[c], s.dcom[c]) << i;
+      EXPECT_EQ(b.d2com[c], s.d2com[c]) << i;
+    }
+    EXPECT_EQ(b.dphi, s.dphi) << i;
+    EXPECT_EQ(b.dbeta, s.dbeta) << i;
+    EXPECT_EQ(b.d2beta, s.d2beta) << i;
+  }
+  eval_linkage(m, 0.0, 0.55, std::vector<double>{}, out);
+  EXPECT_TRUE(out.empty());
+}
+
+// One angle of a group that cannot close fails the whole call with the one-angle message.
+TEST(Linkage, ManyAnglesFailWithTheOneAngleError) {
+  const Morphology m = dog3();
+  // The fore foot 1.0 m ahead: reachable with the hind leg forward, not with it back.
+  const std::vector<double> th = {0.4, 0.3, -0.4, 0.35, 0.3};
+  std::string one, many;
+  try {
+    for (const double t : th) (void)eval_linkage(m, 0.0, 1.0, t);
+  } catch (const NumericsError& e) {
+    one = e.what();
+  }
+  try {
+    std::vector<LinkageState> out;
+    eval_linkage(m, 0.0, 1.0, th, out);
+  } catch (const NumericsError& e) {
+    many = e.what();
+  }
+  EXPECT_NE(one, "");
+  EXPECT_EQ(many, one);
 }
 
 TEST(Inertia, TwoUniformSegmentsAboutTheCom) {

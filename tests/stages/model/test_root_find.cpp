@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "stages/common/errors.hpp"
 #include "stages/model/root_find.hpp"
@@ -16,6 +18,23 @@ TEST(RootFind, KinsolSolvesASmoothDecreasingFunction) {
   const RootResult r = solve_decreasing(f, 0.0, 1e-12, "test");
   EXPECT_TRUE(r.kinsol);
   EXPECT_NEAR(r.x, std::log(4.0), 1e-11);
+}
+
+// KINSOL begins at the start value solve_decreasing has already checked, and returns the
+// argument of its last evaluation, which solve_decreasing checks again: each is evaluated once.
+TEST(RootFind, NoArgumentIsEvaluatedTwice) {
+  std::vector<double> args;
+  auto f = [&](double x) {
+    args.push_back(x);
+    return std::exp(-x) - 0.25;
+  };
+  const RootResult r = solve_decreasing(f, 0.0, 1e-12, "test");
+  EXPECT_TRUE(r.kinsol);
+  EXPECT_EQ(r.evaluations, static_cast<int>(args.size()));
+  std::vector<double> sorted = args;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end())
+      << args.size() << " evaluations";
 }
 
 TEST(RootFind, FallsBackToBrentWhereTheFunctionIsUndefined) {
