@@ -202,8 +202,7 @@ MeasurementDraws::MeasurementDraws(const Registry& chain, const ParamSet& params
     : chain_(chain),
       params_(params),
       context_(context),
-      raw_(raw),
-      noise_(noise),
+      perturbation_(raw, noise),
       seed_(seed),
       trial_(std::move(trial)),
       columns_(chain),
@@ -213,9 +212,9 @@ MeasurementDraws::MeasurementDraws(const Registry& chain, const ParamSet& params
 
 bool MeasurementDraws::draw(long d, Values& out) {
   NormalStream rng(draw_seed(seed_, dog_.id, trial_, d));
-  perturb_raw_into(raw_, noise_, rng, perturbed_);
+  perturbation_.draw(rng, perturbed_);
   // The dog is perturbed after the record, from the same stream.
-  const Subject perturbed_dog = perturbed_subject(dog_, noise_, rng);
+  const Subject perturbed_dog = perturbed_subject(dog_, perturbation_.model(), rng);
   context_.dog = &perturbed_dog;
   StageData data;
   data.put("raw", std::move(perturbed_));

@@ -59,8 +59,7 @@ class MeasurementDraws {
   const Registry& chain_;
   const ParamSet& params_;
   StageContext context_;
-  const Raw& raw_;
-  NoiseModel noise_;
+  Perturbation perturbation_;
   long seed_;
   std::string trial_;
   QuantityColumns columns_;

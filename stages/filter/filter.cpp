@@ -65,6 +65,22 @@ void fill_monotone_cubic(double* x, const std::vector<char>& present, Eigen::Ind
   }
 }
 
+// True when no sample of x[0 .. n) is NaN or infinite. x - x is 0 for a finite x and NaN
+// otherwise, and a sum with a NaN in it is NaN: four partial sums, so the additions do not each
+// wait on the one before (Eigen's allFinite took as long as a filter pass over the markers).
+bool all_finite(const double* x, Eigen::Index n) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  Eigen::Index i = 0;
+  for (; i + 4 <= n; i += 4) {
+    s0 += x[i] - x[i];
+    s1 += x[i + 1] - x[i + 1];
+    s2 += x[i + 2] - x[i + 2];
+    s3 += x[i + 3] - x[i + 3];
+  }
+  for (; i < n; ++i) s0 += x[i] - x[i];
+  return (s0 + s1) + (s2 + s3) == 0.0;
+}
+
 }  // namespace
 
 FilterDesign design_filter(FilterReading reading, double cutoff_hz, double rate_hz,
@@ -129,7 +145,7 @@ std::vector<ChannelGaps> fill_and_filter(std::span<double* const> columns, Eigen
 
   for (Eigen::Index c = 0; c < nc; ++c) {
     double* const col = columns[static_cast<std::size_t>(c)];
-    if (n > 0 && Eigen::Map<const Eigen::VectorXd>(col, n).allFinite()) {  // nothing to fill
+    if (n > 0 && all_finite(col, n)) {  // nothing to fill
       segments[{0, n}].push_back(c);
       continue;
     }

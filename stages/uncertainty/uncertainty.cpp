@@ -178,38 +178,44 @@ NoiseModel estimate_noise(const Raw& raw, const FilterOutput& filtered,
 
 Raw perturbed_raw(const Raw& raw, const NoiseModel& model, NormalStream& rng) {
   Raw out;
-  perturb_raw_into(raw, model, rng, out);
+  Perturbation(raw, model).draw(rng, out);
   return out;
 }
 
-void perturb_raw_into(const Raw& raw, const NoiseModel& model, NormalStream& stream, Raw& out) {
-  // A local copy of the stream, given back at the end: its state stays in a register through
-  // the loops (the caller's could be anywhere in memory).
-  NormalStream rng = stream;
-  out = raw;  // copy-assignment: same-sized matrices and strings keep their storage
-  Eigen::MatrixXd& f = out.force_N;
-  const Eigen::Index n = f.rows();
-  // The drift is a ramp from -d/2 to +d/2 over the record: d times this shape, the same for
-  // every channel (one division per sample, not one per sample and channel).
-  std::vector<double> shape(static_cast<std::size_t>(n), 0.0);
+void perturb_raw_into(const Raw& raw, const NoiseModel& model, NormalStream& rng, Raw& out) {
+  Perturbation(raw, model).draw(rng, out);
+}
+
+Perturbation::Perturbation(const Raw& raw, const NoiseModel& model)
+    : raw_(&raw), model_(model), shape_(static_cast<std::size_t>(raw.force_N.rows()), 0.0) {
+  const Eigen::Index n = raw.force_N.rows();
   if (n > 1) {
     for (Eigen::Index i = 0; i < n; ++i) {
-      shape[static_cast<std::size_t>(i)] =
+      shape_[static_cast<std::size_t>(i)] =
           static_cast<double>(i) / static_cast<double>(n - 1) - 0.5;
     }
   }
+}
+
+void Perturbation::draw(NormalStream& stream, Raw& out) const {
+  // A local copy of the stream, given back at the end: its state stays in a register through
+  // the loops (the caller's could be anywhere in memory).
+  NormalStream rng = stream;
+  out = *raw_;  // copy-assignment: same-sized matrices and strings keep their storage
+  Eigen::MatrixXd& f = out.force_N;
+  const Eigen::Index n = f.rows();
+  const double* shape = shape_.data();
   for (Eigen::Index c = 0; c < f.cols() && c < 3; ++c) {
-    const double sd = model.force_N[static_cast<std::size_t>(c)];
-    const double d = model.plate_drift_N * rng.normal();
+    const double sd = model_.force_N[static_cast<std::size_t>(c)];
+    const double d = model_.plate_drift_N * rng.normal();
     double* column = f.col(c).data();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      column[i] += sd * rng.normal() + d * shape[static_cast<std::size_t>(i)];
-    }
+    for (Eigen::Index i = 0; i < n; ++i) column[i] += sd * rng.normal() + d * shape[i];
   }
   for (auto& m : out.markers_m) {
     for (Eigen::Index c = 0; c < m.cols(); ++c) {
+      double* column = m.col(c).data();
       for (Eigen::Index i = 0; i < m.rows(); ++i) {
-        if (std::isfinite(m(i, c))) m(i, c) += model.marker_m * rng.normal();
+        if (std::isfinite(column[i])) column[i] += model_.marker_m * rng.normal();
       }
     }
   }

@@ -159,11 +159,30 @@ NoiseModel estimate_noise(const Raw& raw, const FilterOutput& filtered,
 // The configured model, nothing estimated.
 NoiseModel configured_noise(const UncertaintyParams& params);
 
-// A copy of `raw` with the model's noise and drift added to the force record and its noise to
-// every present marker coordinate (missing samples stay missing).
+// The measurement model applied to one record, draw after draw: what every draw shares (the
+// drift's shape over the record) is computed once. The record is referred to, not copied: it
+// must outlive the perturbation.
+class Perturbation {
+ public:
+  Perturbation(const Raw& raw, const NoiseModel& model);
+  // A copy of the record with the model's noise and drift added to the force record and its
+  // noise to every present marker coordinate (missing samples stay missing), into `out`, whose
+  // buffers are reused when their sizes match (the draw loop keeps one Raw for all of a trial's
+  // draws instead of allocating and faulting in a fresh copy per draw).
+  void draw(NormalStream& rng, Raw& out) const;
+  const NoiseModel& model() const { return model_; }
+
+ private:
+  const Raw* raw_;
+  NoiseModel model_;
+  // The drift is a ramp from -d/2 to +d/2 over the record: d times this shape, the same for
+  // every channel and every draw, i / (n - 1) - 0.5 at sample i.
+  std::vector<double> shape_;
+};
+
+// One draw of Perturbation(raw, model), as a new Raw.
 Raw perturbed_raw(const Raw& raw, const NoiseModel& model, NormalStream& rng);
-// The same into `out`, whose buffers are reused when their sizes match (the draw loop keeps one
-// Raw for all of a trial's draws instead of allocating and faulting in a fresh copy per draw).
+// One draw of Perturbation(raw, model) into `out`.
 void perturb_raw_into(const Raw& raw, const NoiseModel& model, NormalStream& rng, Raw& out);
 // A copy of the dog with its mass scaled by (1 + mass_rel N) and each length moved by
 // length_m N.

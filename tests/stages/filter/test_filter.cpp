@@ -205,6 +205,25 @@ TEST(FilterStage, LeadingAndTrailingMissingStayMissing) {
   EXPECT_EQ((x.col(0).segment(3, n - 5) - inner).cwiseAbs().maxCoeff(), 0.0);
 }
 
+// One missing or infinite sample anywhere is found, whichever of the finiteness check's four
+// partial sums or its tail it falls in (401 samples: 100 groups of four and one more).
+TEST(FilterStage, ASingleNonFiniteSampleAnywhereIsAGap) {
+  const double bad[] = {kNaN, std::numeric_limits<double>::infinity(),
+                        -std::numeric_limits<double>::infinity()};
+  for (Eigen::Index at : {200, 201, 202, 203, 400}) {
+    for (const double v : bad) {
+      Eigen::MatrixXd x(401, 2);
+      x.col(0) = smooth_signal(401);
+      x.col(1) = smooth_signal(401);
+      x(at, 1) = v;
+      const auto g = quadwalk::fill_and_filter(x, force_design(), 5, GapFill::linear);
+      EXPECT_EQ(g[1].filled + g[1].missing, 1) << "sample " << at << ", value " << v;
+      EXPECT_EQ(g[0].filled + g[0].missing, 0);
+      EXPECT_TRUE(x.allFinite() || at == 400);
+    }
+  }
+}
+
 TEST(FilterStage, SegmentTooShortToFilterBecomesMissing) {
   const Eigen::Index n = 400;
   Eigen::MatrixXd x = smooth_signal(n);
