@@ -126,8 +126,9 @@ ComOutput run_com(const ComInput& in, const ComParams& params) {
   }
   // The residual drift: the velocity change the net impulse over the step
   // would cause. For a periodic series the closed trapezoid sum is dt * sum.
-  out.dvx_resid_mps = mean(ax) * step_s;
-  out.dvz_resid_mps = mean(az) * step_s;
+  const double ax_mean = mean(ax), az_mean = mean(az);
+  out.dvx_resid_mps = ax_mean * step_s;
+  out.dvz_resid_mps = az_mean * step_s;
   out.drift_flag = std::abs(out.dvx_resid_mps) > params.drift_limit_mps ||
                    std::abs(out.dvz_resid_mps) > params.drift_limit_mps;
 
@@ -135,7 +136,6 @@ ComOutput run_com(const ComInput& in, const ComParams& params) {
   // change over the step (steady, level walking) -- remove the mean
   // accelerations; then mean horizontal velocity = V and mean vertical
   // velocity = 0 (no net change in COM height).
-  const double ax_mean = mean(ax), az_mean = mean(az);
   for (auto& a : ax) a -= ax_mean;
   for (auto& a : az) a -= az_mean;
   std::vector<double> vx = cumulative(ax, dt), vz = cumulative(az, dt);
