@@ -180,9 +180,7 @@ double StepModel::segment_time(int k, double E) const {
   if (p_.integrator == Integrator::increments) {
     if (!(E > mg * inc_zmid_max_[k])) return kInf;
     double t = 0.0;
-    const auto& num = inc_num_[k];
-    const auto& zm = inc_zmid_[k];
-    for (std::size_t j = 0; j < num.size(); ++j) t += std::sqrt(num[j] / (2.0 * (E - mg * zm[j])));
+    for_increment_durations(k, E, [&t](double dt) { t += dt; });
     return t;
   }
   if (!(E > mg * zmax_[k])) return kInf;
@@ -219,6 +217,26 @@ double StepModel::solve_energy(double T_step_s, Strategy s, RootResult* info) co
   return E_lo + std::exp(r.x);
 }
 
+template <class F>
+void StepModel::for_increment_durations(int k, double E, F&& f) const {
+  // Delta t = sqrt((m |dr|^2 + I dbeta^2) / (2 (E - m g zbar))) of each increment, in order.
+  // The divisions and square roots of a chunk run two to a vector instruction (Eigen, the
+  // scalar's operations in the scalar's order: the same values); f then takes them one by one,
+  // so sums keep their order.
+  const double mg = m_.mass_kg * g_mps2;
+  const auto& num = inc_num_[k];
+  const auto& zm = inc_zmid_[k];
+  constexpr Eigen::Index kChunk = 64;
+  const auto n = static_cast<Eigen::Index>(num.size());
+  Eigen::Array<double, Eigen::Dynamic, 1, 0, kChunk, 1> dt;
+  for (Eigen::Index j = 0; j < n; j += kChunk) {
+    const Eigen::Index len = std::min(kChunk, n - j);
+    const Eigen::Map<const Eigen::ArrayXd> a(num.data() + j, len), z(zm.data() + j, len);
+    dt = (a / (2.0 * (E - mg * z))).sqrt();
+    for (Eigen::Index i = 0; i < len; ++i) f(dt[i]);
+  }
+}
+
 SegmentTable StepModel::segment_table(int k, double E) const {
   SegmentTable T;
   T.hind_foot_m = 0.0;
@@ -237,10 +255,7 @@ SegmentTable StepModel::segment_table(int k, double E) const {
     T.theta_rad = node_theta_[k];
     T.t_s.reserve(T.theta_rad.size());
     T.t_s.push_back(0.0);
-    for (std::size_t j = 0; j < inc_num_[k].size(); ++j) {
-      T.t_s.push_back(T.t_s.back() +
-                      std::sqrt(inc_num_[k][j] / (2.0 * (E - mg * inc_zmid_[k][j]))));
-    }
+    for_increment_durations(k, E, [&T](double dt) { T.t_s.push_back(T.t_s.back() + dt); });
   } else {
     CvodeSegmentSpec spec;
     spec.fore_foot_m = T.fore_foot_m;

@@ -93,6 +93,10 @@ class StepModel {
   const std::vector<LinkageState>& scan(int k) const { return scan_[k]; }
 
  private:
+  // The increments scheme's duration of each increment of segment k at energy E, in order,
+  // passed to f (E must clear the segment's top).
+  template <class F>
+  void for_increment_durations(int k, double E, F&& f) const;
   // extremes(): the maximum refined only when refine_max (else r[2], r[3] are the scan's).
   template <class F>
   std::array<double, 4> search(int k, F&& f, bool refine_max) const;
