@@ -6,6 +6,9 @@
         # N Monte Carlo draws of the study's first trial (issue 17), median CPU time per draw;
         # with the path of build-bench/bench/bench_kernels also quadwalk's BM_UncertaintyDraw
         # and the ratio
+    /usr/bin/python3 bench/baseline.py --draw-stages N STUDY_YAML
+        # the same draws, with the median CPU time of each of the baseline's stages
+        # (perturbation with its deviates, filter, events, com, energetics, model)
     /usr/bin/python3 bench/baseline.py --check QUADWALK STUDY_YAML [TOLERANCE]
         # the baseline against the quadwalk binary on every trial of the study (default
         # tolerance 1e-8 relative); exits 1 when a trial differs by more
@@ -186,6 +189,52 @@ def draws(study_yaml, n, bench_kernels=None):
         print("ratio: %.1fx (goal: at least 30x)" % (py_us / cpp_us))
 
 
+def draw_stages(study_yaml, n):
+    """n draws as draws() makes them, each stage of the chain timed apart (CPU time, median
+    over the draws): where the baseline's time goes, for comparison with quadwalk's
+    (docs/performance.md)."""
+    dog, trial_dir = study_trials(study_yaml)[0]
+    raw = bc.read_trial(trial_dir)
+    noise = bc.noise_model(raw, bc.run_filter(raw))
+    rng = np.random.default_rng(1)
+    count = bc.deviates_needed(raw)
+    spent = {}
+    stages = ("run_filter", "run_events", "run_com", "run_energetics", "run_model")
+    originals = {name: getattr(bc, name) for name in stages}
+
+    def timed(name):
+        f = originals[name]
+
+        def wrapper(*a, **k):
+            t0 = time.process_time()
+            try:
+                return f(*a, **k)
+            finally:
+                spent.setdefault(name, []).append(time.process_time() - t0)
+        return wrapper
+
+    for name in stages:  # the chain calls its stages through the module
+        setattr(bc, name, timed(name))
+    try:
+        for _ in range(n):
+            t0 = time.process_time()
+            perturbed = bc.perturb(raw, dog, noise, rng.standard_normal(count))
+            spent.setdefault("perturbation", []).append(time.process_time() - t0)
+            t0 = time.process_time()
+            try:
+                bc.chain(*perturbed, summary_only=True)
+            except bc.ChainError:
+                pass
+            spent.setdefault("whole draw", []).append(time.process_time() - t0 +
+                                                      spent["perturbation"][-1])
+    finally:
+        for name, f in originals.items():
+            setattr(bc, name, f)
+    print("baseline: %d draws of %s, median CPU time per draw" % (n, trial_dir))
+    for name in ("perturbation",) + stages + ("whole draw",):
+        print("  %-14s %6.0f us" % (name.replace("run_", ""), 1e6 * float(np.median(spent[name]))))
+
+
 # The quantities --check compares, and how (relative difference, except where a value can be
 # near zero).
 CHECKED = ("V_mps", "T_s", "phase_pct", "theta_hind_deg", "froude", "ER", "Ep_amp_obs_J",
@@ -283,6 +332,9 @@ if __name__ == "__main__":
     args = sys.argv[1:]
     if args and args[0] == "--draws" and len(args) in (3, 4):
         draws(args[2], int(args[1]), args[3] if len(args) > 3 else None)
+        sys.exit(0)
+    if args and args[0] == "--draw-stages" and len(args) == 3:
+        draw_stages(args[2], int(args[1]))
         sys.exit(0)
     if args and args[0] == "--check" and len(args) in (3, 4):
         sys.exit(1 if check(args[1], args[2], float(args[3]) if len(args) > 3 else 1e-8) else 0)
