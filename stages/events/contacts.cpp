@@ -82,9 +82,9 @@ FootContacts detect_contacts(const Eigen::MatrixXd& foot_m, double rate_hz, doub
   std::vector<double> heights;
   heights.reserve(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i) {
-    bool finite = true;
-    for (Eigen::Index c = 0; c < foot_m.cols(); ++c) finite = finite && std::isfinite(foot_m(i, c));
-    if (finite) {
+    // Through the three column pointers: indexing the matrix reloaded its data pointer at every
+    // sample (the stores below could, as far as the compiler knew, have changed it).
+    if (std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(z[i])) {
       valid[static_cast<std::size_t>(i)] = 1;
       heights.push_back(z[i]);
     }
