@@ -69,8 +69,8 @@ bool all_of(const Eigen::Array<bool, 4, 1>& b) {
 
 // What the first failing check of the closure says, nullptr when every lane closes.
 template <class T>
-const char* close(const Morphology& m, double hind_foot_m, double fore_foot_m, const T& sin_t,
-                  const T& cos_t, Closed<T>& s) {
+const char* close_linkage(const Morphology& m, double hind_foot_m, double fore_foot_m,
+                          const T& sin_t, const T& cos_t, Closed<T>& s) {
   using std::abs;
   using std::sqrt;
   const double Lh = m.hindlimb_m, Lf = m.forelimb_m, B = m.back_m;
@@ -155,7 +155,7 @@ LinkageState eval_linkage(const Morphology& m, double hind_foot_m, double fore_f
                           double theta_rad) {
   Closed<double> c;
   if (const char* what =
-          close(m, hind_foot_m, fore_foot_m, std::sin(theta_rad), std::cos(theta_rad), c)) {
+          close_linkage(m, hind_foot_m, fore_foot_m, std::sin(theta_rad), std::cos(theta_rad), c)) {
     throw NumericsError("model", what);
   }
   return state_of(c, 0, theta_rad, fore_foot_m);
@@ -175,7 +175,7 @@ void eval_linkage(const Morphology& m, double hind_foot_m, double fore_foot_m,
       co[static_cast<Eigen::Index>(l)] = std::cos(th);
     }
     Closed<Lanes> c;
-    if (close(m, hind_foot_m, fore_foot_m, s, co, c) != nullptr) {
+    if (close_linkage(m, hind_foot_m, fore_foot_m, s, co, c) != nullptr) {
       // Some lane does not close: angle by angle, so the error is the one-angle form's.
       for (std::size_t l = i; l < std::min(i + 4, n); ++l) {
         out.push_back(eval_linkage(m, hind_foot_m, fore_foot_m, theta_rad[l]));

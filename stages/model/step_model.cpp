@@ -53,7 +53,7 @@ StepModel::StepModel(const Morphology& m, double theta_hind_rad, double phase_pc
     const int N = p.increments_per_theta;
     const double dth = th / N;
     const double mg = m.mass_kg * g_mps2;
-    std::vector<LinkageState> node_states;
+    std::vector<LinkageState> node_states;  // one segment's, its buffer reused for the next
     for (int k = 0; k < 2; ++k) {
       auto& nodes = node_theta_[k];
       nodes.push_back(a[k]);
@@ -64,9 +64,8 @@ StepModel::StepModel(const Morphology& m, double theta_hind_rad, double phase_pc
         }
         nodes.push_back(b[k]);
       }
-      std::vector<LinkageState>& at = node_states;
-      states(k, nodes, at);
-      const LinkageState* prev = &at[0];
+      states(k, nodes, node_states);
+      const LinkageState* prev = &node_states[0];
       double prev_beta = prev->beta_rad();  // each node's body angle taken once
       node_z_[k].reserve(nodes.size());
       node_M_[k].reserve(nodes.size());
@@ -74,7 +73,7 @@ StepModel::StepModel(const Morphology& m, double theta_hind_rad, double phase_pc
       node_M_[k].push_back(M(*prev));
       double zmax = -kInf;
       for (std::size_t j = 1; j < nodes.size(); ++j) {
-        const LinkageState& cur = at[j];
+        const LinkageState& cur = node_states[j];
         const double cur_beta = cur.beta_rad();
         node_z_[k].push_back(cur.com_m.y());
         node_M_[k].push_back(M(cur));
