@@ -152,6 +152,16 @@ def run_study(study_yaml, out_dir):
     return rows
 
 
+def draw_setup(study_yaml):
+    """What every draw of the study's first trial shares, as quadwalk's stage has it: the dog,
+    the trial, its record, the noise model estimated once from the trial's own residuals, the
+    seeded generator and the number of deviates a draw takes."""
+    dog, trial_dir = study_trials(study_yaml)[0]
+    raw = bc.read_trial(trial_dir)
+    noise = bc.noise_model(raw, bc.run_filter(raw))
+    return dog, trial_dir, raw, noise, np.random.default_rng(1), bc.deviates_needed(raw)
+
+
 def draws(study_yaml, n, bench_kernels=None):
     """n draws of the study's first trial as quadwalk's uncertainty stage makes them
     (bench_kernels.cpp BM_UncertaintyDraw): the noise model estimated once from the trial's own
@@ -159,11 +169,7 @@ def draws(study_yaml, n, bench_kernels=None):
     filter, events, com, energetics and the model with its energy match re-run in memory.
     Prints the median CPU time per draw; with bench_kernels, quadwalk's BM_UncertaintyDraw and
     the ratio."""
-    dog, trial_dir = study_trials(study_yaml)[0]
-    raw = bc.read_trial(trial_dir)
-    noise = bc.noise_model(raw, bc.run_filter(raw))
-    rng = np.random.default_rng(1)
-    count = bc.deviates_needed(raw)
+    dog, trial_dir, raw, noise, rng, count = draw_setup(study_yaml)
     # CPU time of this process per draw, as Google Benchmark reports quadwalk's: on a shared
     # machine wall time counts the other processes' share too, and differently on each side.
     times, failed = [], 0
@@ -193,11 +199,7 @@ def draw_stages(study_yaml, n):
     """n draws as draws() makes them, each stage of the chain timed apart (CPU time, median
     over the draws): where the baseline's time goes, for comparison with quadwalk's
     (docs/performance.md)."""
-    dog, trial_dir = study_trials(study_yaml)[0]
-    raw = bc.read_trial(trial_dir)
-    noise = bc.noise_model(raw, bc.run_filter(raw))
-    rng = np.random.default_rng(1)
-    count = bc.deviates_needed(raw)
+    dog, trial_dir, raw, noise, rng, count = draw_setup(study_yaml)
     spent = {}
     stages = ("run_filter", "run_events", "run_com", "run_energetics", "run_model")
     originals = {name: getattr(bc, name) for name in stages}

@@ -523,12 +523,13 @@ void write_table(Group& g, const std::string& name, const std::vector<Column>& c
   // Memory and file use the same packed type, so the write needs no conversion (and no
   // conversion buffer).
   const std::size_t record = k * sizeof(double);
-  const hid_t type = H5Tcreate(H5T_COMPOUND, record);
-  if (type < 0) fail("cannot make the type of the table", g.id(), name);
-  bool ok = true;
+  const Object type(H5Tcreate(H5T_COMPOUND, record));
+  bool ok = type.id() >= 0;
   for (std::size_t j = 0; j < k; ++j) {
-    ok = ok && H5Tinsert(type, columns[j].name.c_str(), j * sizeof(double), H5T_NATIVE_DOUBLE) >= 0;
+    ok = ok &&
+         H5Tinsert(type.id(), columns[j].name.c_str(), j * sizeof(double), H5T_NATIVE_DOUBLE) >= 0;
   }
+  if (!ok) fail("cannot make the type of the table", g.id(), name);
   // The rows are interleaved in a buffer kept from one table to the next, for the reason the
   // file image is (above): a fresh one per table took pages from the system anew at each trial's
   // largest table (/model/series), since malloc hands a freed top of its heap back.
@@ -539,30 +540,15 @@ void write_table(Group& g, const std::string& name, const std::vector<Column>& c
     for (std::size_t i = 0; i < rows; ++i) buf[i * k + j] = v[i];
   }
   const hsize_t dims[1] = {rows};
-  const hid_t space = H5Screate_simple(1, dims, nullptr);
-  const hid_t ds = ok && space >= 0 ? H5Dcreate2(g.id(), name.c_str(), type, space, H5P_DEFAULT,
-                                                 creation_plist(rows * record), H5P_DEFAULT)
-                                    : -1;
-  const herr_t written =
-      ds < 0 ? -1 : (rows == 0 ? 0 : H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()));
-  // The units, in field order, as one attribute: a 1-D array of strings.
-  herr_t units_written = -1;
-  if (ds >= 0) {
-    std::vector<const char*> units;
-    for (const Column& c : columns) units.push_back(c.units.c_str());
-    const hsize_t n[1] = {k};
-    const hid_t us = H5Screate_simple(1, n, nullptr);
-    const hid_t a = H5Acreate2(ds, "units", vlen_utf8_type(), us, H5P_DEFAULT, H5P_DEFAULT);
-    units_written = a < 0 ? -1 : H5Awrite(a, vlen_utf8_type(), units.data());
-    if (a >= 0 && H5Aclose(a) < 0) units_written = -1;
-    H5Sclose(us);
-  }
-  const herr_t closed = ds < 0 ? -1 : H5Dclose(ds);
-  if (space >= 0) H5Sclose(space);
-  H5Tclose(type);
-  if (!ok || written < 0 || units_written < 0 || closed < 0) {
+  const Object ds = create_dataset(g, name, type.id(), simple_space(1, dims), rows * record);
+  if (rows > 0 && H5Dwrite(ds.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0) {
     fail("cannot write the table", g.id(), name);
   }
+  // The units, in field order, as one attribute: a 1-D array of strings.
+  std::vector<const char*> units;
+  for (const Column& c : columns) units.push_back(c.units.c_str());
+  const hsize_t n[1] = {k};
+  write_attr(ds, "units", vlen_utf8_type(), units.data(), simple_space(1, n).id());
 }
 
 const std::vector<double>& Table::column(std::string_view name) const {
@@ -576,35 +562,30 @@ Table read_table(const Group& g, const std::string& name) {
   Table t;
   t.dataset = where(g.id(), name);
   const Object ds = g.open_dataset(name);
-  const hid_t file_type = H5Dget_type(ds.id());
-  const bool compound = file_type >= 0 && H5Tget_class(file_type) == H5T_COMPOUND;
-  const int k = compound ? H5Tget_nmembers(file_type) : -1;
-  if (k <= 0) {
-    if (file_type >= 0) H5Tclose(file_type);
-    throw Error(t.dataset + " is not a table of named columns");
-  }
+  const Object file_type(H5Dget_type(ds.id()));
+  const bool compound = file_type.id() >= 0 && H5Tget_class(file_type.id()) == H5T_COMPOUND;
+  const int k = compound ? H5Tget_nmembers(file_type.id()) : -1;
+  if (k <= 0) throw Error(t.dataset + " is not a table of named columns");
   // Read every field as a native double, packed in file order (HDF5 converts by name).
   const auto nk = static_cast<std::size_t>(k);
-  const hid_t mem = H5Tcreate(H5T_COMPOUND, nk * sizeof(double));
-  bool ok = mem >= 0;
+  const Object mem(H5Tcreate(H5T_COMPOUND, nk * sizeof(double)));
+  bool ok = mem.id() >= 0;
   for (unsigned j = 0; ok && j < static_cast<unsigned>(k); ++j) {
-    char* field = H5Tget_member_name(file_type, j);
-    ok = field != nullptr && H5Tinsert(mem, field, j * sizeof(double), H5T_NATIVE_DOUBLE) >= 0;
+    char* field = H5Tget_member_name(file_type.id(), j);
+    ok = field != nullptr && H5Tinsert(mem.id(), field, j * sizeof(double), H5T_NATIVE_DOUBLE) >= 0;
     if (field != nullptr) {
       t.names.emplace_back(field);
       H5free_memory(field);
     }
   }
-  H5Tclose(file_type);
   const auto rows = static_cast<std::size_t>(dataset_extent(ds).points());
   std::vector<double> buf(rows * nk);
   // A conversion buffer the size of the data (HDF5's default is 1 MiB, zeroed per read).
-  const hid_t xfer = H5Pcreate(H5P_DATASET_XFER);
-  ok = ok && xfer >= 0 &&
-       H5Pset_buffer(xfer, std::max<std::size_t>(rows * nk * 8, 4096), nullptr, nullptr) >= 0;
-  ok = ok && (rows == 0 || H5Dread(ds.id(), mem, H5S_ALL, H5S_ALL, xfer, buf.data()) >= 0);
-  if (xfer >= 0) H5Pclose(xfer);
-  if (mem >= 0) H5Tclose(mem);
+  const Object xfer(H5Pcreate(H5P_DATASET_XFER));
+  ok = ok && xfer.id() >= 0 &&
+       H5Pset_buffer(xfer.id(), std::max<std::size_t>(rows * nk * 8, 4096), nullptr, nullptr) >= 0;
+  ok =
+      ok && (rows == 0 || H5Dread(ds.id(), mem.id(), H5S_ALL, H5S_ALL, xfer.id(), buf.data()) >= 0);
   if (!ok) throw Error("cannot read the table " + t.dataset);
   t.columns.assign(nk, std::vector<double>(rows));
   for (std::size_t i = 0; i < rows; ++i) {

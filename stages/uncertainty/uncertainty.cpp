@@ -182,10 +182,6 @@ Raw perturbed_raw(const Raw& raw, const NoiseModel& model, NormalStream& rng) {
   return out;
 }
 
-void perturb_raw_into(const Raw& raw, const NoiseModel& model, NormalStream& rng, Raw& out) {
-  Perturbation(raw, model).draw(rng, out);
-}
-
 Perturbation::Perturbation(const Raw& raw, const NoiseModel& model)
     : raw_(&raw), model_(model), shape_(static_cast<std::size_t>(raw.force_N.rows()), 0.0) {
   const Eigen::Index n = raw.force_N.rows();

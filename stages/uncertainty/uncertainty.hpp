@@ -182,8 +182,6 @@ class Perturbation {
 
 // One draw of Perturbation(raw, model), as a new Raw.
 Raw perturbed_raw(const Raw& raw, const NoiseModel& model, NormalStream& rng);
-// One draw of Perturbation(raw, model) into `out`.
-void perturb_raw_into(const Raw& raw, const NoiseModel& model, NormalStream& rng, Raw& out);
 // A copy of the dog with its mass scaled by (1 + mass_rel N) and each length moved by
 // length_m N.
 Subject perturbed_subject(const Subject& dog, const NoiseModel& model, NormalStream& rng);

@@ -328,15 +328,16 @@ TEST(PerturbedRaw, IntoAKeptBufferGivesAFreshCopysNumbersInTheSameStorage) {
   m.force_N = {1.0, 2.0, 3.0};
   m.marker_m = 0.001;
   m.plate_drift_N = 0.5;
+  const Perturbation perturbation(raw, m);
   Raw kept;
   NormalStream warm(1);
-  perturb_raw_into(raw, m, warm, kept);  // the first draw sizes the buffers
+  perturbation.draw(warm, kept);  // the first draw sizes the buffers
   const double* force_storage = kept.force_N.data();
   const double* marker_storage = kept.markers_m[1].data();
   for (const std::uint64_t seed : {2u, 3u}) {
     NormalStream a(seed), b(seed);
     Raw fresh = perturbed_raw(raw, m, a);
-    perturb_raw_into(raw, m, b, kept);
+    perturbation.draw(b, kept);
     EXPECT_EQ(kept.force_N.data(), force_storage);  // refilled, not reallocated
     EXPECT_EQ(kept.markers_m[1].data(), marker_storage);
     EXPECT_TRUE(kept.force_N.cwiseEqual(fresh.force_N).all());
